@@ -4,12 +4,12 @@ use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use nalgebra::SVector;
-use ridelab::assembly::Assembly;
-use ridelab::newmark::{Newmark, State};
+use ridelab::model::assembly::Assembly;
+use ridelab::model::vehicle::Vehicle;
+use ridelab::pipeline::scenario::Scenario;
+use ridelab::pipeline::study::{paper_study, summarize};
 use ridelab::road::{RoadKind, RoadSpec};
-use ridelab::scenario::Scenario;
-use ridelab::study::{paper_study, summarize};
-use ridelab::vehicle::Vehicle;
+use ridelab::solver::newmark::{Newmark, State};
 
 fn newmark_step(c: &mut Criterion) {
     let asm = Assembly::new(&Vehicle::paper());
@@ -41,15 +41,15 @@ fn runs(c: &mut Criterion) {
     });
     let auto = Scenario::new(RoadSpec::new(RoadKind::Paper1), 60.0);
     struct Discard(f64);
-    impl ridelab::simulate::Observer for Discard {
-        fn observe(&mut self, row: &[f64; ridelab::simulate::NCOL]) {
+    impl ridelab::pipeline::simulate::Observer for Discard {
+        fn observe(&mut self, row: &[f64; ridelab::pipeline::simulate::NCOL]) {
             self.0 += row[1];
         }
     }
     g.bench_function("paper1_60kmh_dt1e-4_rows_only", |b| {
         b.iter(|| {
             let mut d = Discard(0.0);
-            ridelab::simulate::run(black_box(&v), &sc, &mut d).map(|_| d.0)
+            ridelab::pipeline::simulate::run(black_box(&v), &sc, &mut d).map(|_| d.0)
         })
     });
     g.bench_function("paper1_60kmh_auto_summary", |b| {

@@ -3,15 +3,15 @@
 use std::fmt::Write as _;
 use std::io::Write;
 
-use crate::assembly::Assembly;
-use crate::comfort::Comfort;
+use crate::analysis::comfort::Comfort;
+use crate::analysis::modes::Modes;
 use crate::error::{InputError, parse_number};
-use crate::modes::Modes;
-use crate::response::RunSummary;
+use crate::model::assembly::Assembly;
+use crate::model::vehicle::{DOF_NAMES, Vehicle};
+use crate::pipeline::response::RunSummary;
+use crate::pipeline::scenario::Scenario;
+use crate::pipeline::study::{Report, paper_study, simulate};
 use crate::road::RoadSpec;
-use crate::scenario::Scenario;
-use crate::study::{Report, paper_study, simulate};
-use crate::vehicle::{DOF_NAMES, Vehicle};
 
 /// Usage text.
 pub const USAGE: &str = "\
@@ -187,7 +187,7 @@ fn setup(o: &Opts) -> Result<(Vehicle, Scenario), InputError> {
                 format!(
                     "unknown parameter or setting for road '{}' (vehicle: {}; scenario: road, speed_kmh, dt, duration, gamma, beta; road: {})",
                     sc.road.name(),
-                    crate::vehicle::PARAMETERS
+                    crate::model::vehicle::PARAMETERS
                         .iter()
                         .map(|p| p.name)
                         .collect::<Vec<_>>()
@@ -543,7 +543,7 @@ fn parse_count(field: &str, text: &str) -> Result<usize, InputError> {
 }
 
 fn cmd_tune<W: Write>(args: &[String], out: &mut W) -> Result<(), InputError> {
-    use crate::tune::{Combine, Metric, TuneSettings, tune};
+    use crate::analysis::tune::{Combine, Metric, TuneSettings, tune};
     let o = Opts::parse(
         args,
         &[
@@ -580,7 +580,7 @@ fn cmd_tune<W: Write>(args: &[String], out: &mut W) -> Result<(), InputError> {
         if o.value("speed").is_some() {
             return Err(InputError::new("--speed", "conflicts with --paper-speeds"));
         }
-        crate::scenario::PAPER_SPEEDS_KMH
+        crate::pipeline::scenario::PAPER_SPEEDS_KMH
             .iter()
             .map(|&v| Scenario {
                 speed_kmh: v,
@@ -653,7 +653,7 @@ fn cmd_frf<W: Write>(args: &[String], out: &mut W) -> Result<(), InputError> {
     let points = o
         .value("points")
         .map_or(Ok(200), |p| parse_count("--points", p))?;
-    let r = crate::frf::frequency_response(
+    let r = crate::analysis::frf::frequency_response(
         &vehicle,
         sc.speed_kmh,
         num("fmin", 0.1)?,

@@ -1,31 +1,33 @@
 //! RideLab: an 8-DOF full-vehicle ride model (seat, body bounce, pitch, roll, four wheels),
 //! integrated with the Newmark average-acceleration method, with ISO 2631-1 comfort.
 //!
-//! The engine modules (`vehicle`, `road`, `newmark`, `simulate`, `response`, `comfort`,
-//! `weighting`, `modes`, `study`) depend on nalgebra and std only; the egui interface lives in
-//! `app` behind the default `app` feature, and the browser entry point in `web`.
+//! The engine depends on nalgebra, serde and std only (`cargo check --no-default-features
+//! --lib`); the folders follow the data:
+//!
+//! | module | what |
+//! |--------|------|
+//! | [`model`] | the vehicle's parameters and the elements that assemble M, C, K |
+//! | [`road`] | road profiles under the two wheel tracks |
+//! | [`solver`] | the Newmark integrator |
+//! | [`pipeline`] | scenario, run loop, results, the paper's study |
+//! | [`analysis`] | ISO 2631-1 comfort, modes, frequency response, seat-tuning map |
+//! | [`error`] | the one input error type, naming the field |
+//! | `cli` | the `ridelab` command line (native only) |
+//! | `app` | the egui interface (feature `app`) |
+//! | `web` | the browser glue (wasm32 only) |
 
-pub mod comfort;
+pub mod analysis;
 pub mod error;
+pub mod model;
+pub mod pipeline;
 pub mod road;
-pub mod weighting;
+pub mod solver;
 
 pub use error::InputError;
 
 #[cfg(feature = "app")]
 pub mod app;
-pub mod assembly;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
-pub mod frf;
-pub mod modes;
-pub mod newmark;
-pub mod parallel;
-pub mod response;
-pub mod scenario;
-pub mod simulate;
-pub mod study;
-pub mod tune;
-pub mod vehicle;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

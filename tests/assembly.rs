@@ -1,20 +1,20 @@
-//! Tests of the element assembly (`ridelab::assembly`): M, C, K symmetry and definiteness,
+//! Tests of the element assembly (`ridelab::model::assembly`): M, C, K symmetry and definiteness,
 //! every entry of K, C, K_g, C_g against the paper's equations typed in the test (with the
 //! MODEL.md corrections), static loads and deflections by hand, and the roll sign.
 
 mod common;
 
 use common::{M8, PAPER, PaperCar};
-use ridelab::assembly::Assembly;
+use ridelab::model::assembly::Assembly;
+use ridelab::model::vehicle::Vehicle;
+use ridelab::pipeline::scenario::Scenario;
+use ridelab::pipeline::simulate::{COL_ROAD, COL_X};
+use ridelab::pipeline::study::simulate;
 use ridelab::road::{RoadKind, RoadSpec};
-use ridelab::scenario::Scenario;
-use ridelab::simulate::{COL_ROAD, COL_X};
-use ridelab::study::simulate;
-use ridelab::vehicle::Vehicle;
 
 const G: f64 = 9.80665;
 
-fn assert_matrix(name: &str, got: &ridelab::assembly::Mat8, want: &M8) {
+fn assert_matrix(name: &str, got: &ridelab::model::assembly::Mat8, want: &M8) {
     let scale = want.iter().flatten().fold(0.0f64, |a, b| a.max(b.abs()));
     for i in 0..8 {
         for j in 0..8 {
@@ -241,7 +241,7 @@ fn static_loads_of_the_off_centre_seat_balance_forces_and_moments() {
     assert!(f[0] > f[2] && f[1] > f[3]);
 }
 
-fn column_max(resp: &ridelab::response::Response, c: usize) -> f64 {
+fn column_max(resp: &ridelab::pipeline::response::Response, c: usize) -> f64 {
     resp.column(c).fold(0.0, |a, b| a.max(b.abs()))
 }
 
@@ -252,7 +252,7 @@ fn centred_seat_on_a_symmetric_road_gives_zero_roll() {
         let (_, resp, _) = simulate(&v, &Scenario::new(RoadSpec::new(road), 60.0)).unwrap();
         let roll = column_max(&resp, COL_X + 3);
         assert!(roll < 1e-12, "{road:?}: roll {roll}");
-        assert!(column_max(&resp, ridelab::simulate::COL_A + 3) < 1e-12);
+        assert!(column_max(&resp, ridelab::pipeline::simulate::COL_A + 3) < 1e-12);
         assert!(column_max(&resp, COL_X + 1) > 1e-3, "the body moves");
     }
 }

@@ -1,8 +1,8 @@
-//! Integration tests of the ISO 2631-1 weightings (`ridelab::weighting`) and comfort figures
-//! (`ridelab::comfort`) against published reference values and closed-form results.
+//! Integration tests of the ISO 2631-1 weightings (`ridelab::analysis::weighting`) and comfort figures
+//! (`ridelab::analysis::comfort`) against published reference values and closed-form results.
 
-use ridelab::comfort::{Comfort, ComfortClass, ComfortMeter, running_rms, weighted};
-use ridelab::weighting::{Weighting, WeightingFilter, magnitude};
+use ridelab::analysis::comfort::{Comfort, ComfortClass, ComfortMeter, running_rms, weighted};
+use ridelab::analysis::weighting::{Weighting, WeightingFilter, magnitude};
 
 /// ISO 2631-1:1997, Table 3 ("Principal frequency weightings in one-third octaves"), columns
 /// Wk and Wd, weighting factors ×1000 at the nominal one-third-octave band frequencies

@@ -1,12 +1,12 @@
 //! The frequency response against direct time-domain runs on a sine road, its low-frequency
 //! limit, and the `ridelab frf` / `ridelab tune` command lines.
 
-use ridelab::frf::frequency_response;
+use ridelab::analysis::frf::frequency_response;
+use ridelab::analysis::tune::{Metric, TuneSettings, tune};
+use ridelab::model::vehicle::Vehicle;
+use ridelab::pipeline::scenario::Scenario;
+use ridelab::pipeline::study::simulate;
 use ridelab::road::{RoadKind, RoadSpec};
-use ridelab::scenario::Scenario;
-use ridelab::study::simulate;
-use ridelab::tune::{Metric, TuneSettings, tune};
-use ridelab::vehicle::Vehicle;
 
 /// Steady-state amplitude of a column over the last whole periods before `t_end` (s).
 fn amplitude(t: &[f64], x: &[f64], t_start: f64, t_end: f64) -> f64 {
@@ -116,7 +116,7 @@ fn tuning_map_best_cell_is_the_brute_force_minimum() {
     for (i, &k) in map.k_seat.iter().enumerate() {
         for (j, &c) in map.c_seat.iter().enumerate() {
             let car = v.clone().with("k_seat", k).with("c_seat", c);
-            let r = ridelab::study::summarize(&car, &sc).unwrap();
+            let r = ridelab::pipeline::study::summarize(&car, &sc).unwrap();
             assert_eq!(map.values[i][j], r.seat_comfort.aw_rms);
             assert_eq!(map.travel[i][j], r.seat_travel);
             if r.seat_travel > settings.travel_limit {

@@ -1,9 +1,9 @@
-//! Tests of the generic Newmark integrator (`ridelab::newmark`) against closed-form
+//! Tests of the generic Newmark integrator (`ridelab::solver::newmark`) against closed-form
 //! solutions: SDOF free and forced vibration, convergence order, energy, period
 //! elongation, a 2-DOF system by modal superposition, numerical dissipation, bad inputs.
 
 use nalgebra::{SMatrix, SVector};
-use ridelab::newmark::{Newmark, State};
+use ridelab::solver::newmark::{Newmark, State};
 use std::f64::consts::PI;
 
 type M1 = SMatrix<f64, 1, 1>;

@@ -1,4 +1,4 @@
-//! Tests of the paper's findings and of the study report (`ridelab::study`, `ridelab::modes`):
+//! Tests of the paper's findings and of the study report (`ridelab::pipeline::study`, `ridelab::analysis::modes`):
 //! seat isolation, small pitch, trends with speed, natural frequencies against a Jacobi
 //! eigen-solve written here, mode labels, damping ratios and the report's JSON schema.
 
@@ -8,10 +8,10 @@ use std::sync::OnceLock;
 
 use common::{PAPER, natural_modes, rel};
 use nalgebra::{Complex, SMatrix};
-use ridelab::assembly::Assembly;
-use ridelab::modes::Modes;
-use ridelab::study::{Report, paper_study};
-use ridelab::vehicle::Vehicle;
+use ridelab::analysis::modes::Modes;
+use ridelab::model::assembly::Assembly;
+use ridelab::model::vehicle::Vehicle;
+use ridelab::pipeline::study::{Report, paper_study};
 
 fn report() -> &'static Report {
     static R: OnceLock<Report> = OnceLock::new();
@@ -220,7 +220,7 @@ fn report_json_schema() {
     assert!(freqs.iter().all(|f| f.as_f64().is_some_and(|x| x > 0.0)));
     let runs = v["runs"].as_array().unwrap();
     assert_eq!(runs.len(), 10);
-    let columns = ridelab::simulate::COLUMNS;
+    let columns = ridelab::pipeline::simulate::COLUMNS;
     for (i, run) in runs.iter().enumerate() {
         let road = if i < 5 { "paper1" } else { "paper2" };
         assert_eq!(run["road"], road);

@@ -1,4 +1,4 @@
-//! Tests of a whole run (`ridelab::simulate`, `ridelab::response`): the 8-DOF response at
+//! Tests of a whole run (`ridelab::pipeline::simulate`, `ridelab::pipeline::response`): the 8-DOF response at
 //! the automatic step against an independent RK4 solution of the first-order system at a
 //! far finer step, the CSV layout, wheel inputs, default duration and step, equilibrium at
 //! every row, element forces, the step limit and the memory of a stored response.
@@ -6,15 +6,15 @@
 mod common;
 
 use common::{PAPER, PaperCar, natural_modes, paper1, paper2, rel};
-use ridelab::assembly::Assembly;
-use ridelab::response::{Response, Summary};
-use ridelab::road::{RoadKind, RoadSpec};
-use ridelab::scenario::{MAX_STEPS, Scenario};
-use ridelab::simulate::{
+use ridelab::model::assembly::Assembly;
+use ridelab::model::vehicle::Vehicle;
+use ridelab::pipeline::response::{Response, Summary};
+use ridelab::pipeline::scenario::{MAX_STEPS, Scenario};
+use ridelab::pipeline::simulate::{
     COL_A, COL_ELEMENT, COL_F, COL_ROAD, COL_V, COL_X, COLUMNS, NCOL, plan, run,
 };
-use ridelab::study::simulate;
-use ridelab::vehicle::Vehicle;
+use ridelab::pipeline::study::simulate;
+use ridelab::road::{RoadKind, RoadSpec};
 
 type Profile = fn(f64) -> (f64, f64);
 

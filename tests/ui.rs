@@ -8,10 +8,10 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use proptest::prelude::*;
 use ridelab::app::{PlatformRequest, RideLabApp, Settings, View};
+use ridelab::model::vehicle::{PARAMETERS, Vehicle};
+use ridelab::pipeline::scenario::Scenario;
+use ridelab::pipeline::study::summarize;
 use ridelab::road::{RoadKind, RoadSpec};
-use ridelab::scenario::Scenario;
-use ridelab::study::summarize;
-use ridelab::vehicle::{PARAMETERS, Vehicle};
 
 fn harness_with(app: RideLabApp) -> Harness<'static, RideLabApp> {
     Harness::builder()
@@ -365,7 +365,7 @@ fn handle_set_and_summary() {
 fn handle_study_matches_the_report() {
     let app = RideLabApp::default();
     let json = app.handle_study(Some(2e-3)).unwrap();
-    let expect = ridelab::study::paper_study(&Vehicle::paper(), Some(2e-3)).unwrap();
+    let expect = ridelab::pipeline::study::paper_study(&Vehicle::paper(), Some(2e-3)).unwrap();
     assert_eq!(json, serde_json::to_string(&expect).unwrap());
     assert!(app.handle_study(Some(-1.0)).unwrap_err().contains("dt"));
 }

@@ -8,16 +8,16 @@ use egui::{Event, Modifiers, PointerButton, Role, vec2};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use proptest::prelude::*;
+use ridelab::analysis::tune::TuneSettings;
 use ridelab::app::extras::{
     Extras, ExtrasAction, car::G_HEIGHT, car_pose, cell_at, cell_rect, estimate_speed,
 };
-use ridelab::response::Response;
+use ridelab::model::vehicle::Vehicle;
+use ridelab::pipeline::response::Response;
+use ridelab::pipeline::scenario::Scenario;
+use ridelab::pipeline::simulate::COL_X;
+use ridelab::pipeline::study::{simulate, summarize};
 use ridelab::road::{RoadKind, RoadSpec};
-use ridelab::scenario::Scenario;
-use ridelab::simulate::COL_X;
-use ridelab::study::{simulate, summarize};
-use ridelab::tune::TuneSettings;
-use ridelab::vehicle::Vehicle;
 
 struct TuneState {
     extras: Extras,

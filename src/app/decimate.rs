@@ -4,7 +4,7 @@
 
 use std::collections::HashMap;
 
-use crate::response::Response;
+use crate::pipeline::response::Response;
 
 /// Most points drawn per line.
 pub const MAX_POINTS: usize = 2000;

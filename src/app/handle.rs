@@ -2,8 +2,8 @@
 //! [`RideLabApp`], so it is tested natively and behaves exactly like the interface.
 
 use super::RideLabApp;
-use crate::study::paper_study;
-use crate::vehicle::Vehicle;
+use crate::model::vehicle::Vehicle;
+use crate::pipeline::study::paper_study;
 
 impl RideLabApp {
     /// JSON of the run shown: exactly `serde_json::to_string(&RunSummary)` (one entry of

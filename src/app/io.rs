@@ -3,8 +3,8 @@
 
 use super::state::Settings;
 use super::{PlatformRequest, RideLabApp};
+use crate::model::vehicle::Vehicle;
 use crate::road::RoadSpec;
-use crate::vehicle::Vehicle;
 
 impl RideLabApp {
     /// Restores a session from the persisted settings string (the `name=value&…` form of

@@ -29,10 +29,10 @@ use std::sync::Arc;
 pub use state::Settings;
 
 use crate::InputError;
-use crate::response::RunSummary;
+use crate::model::vehicle::{Group, PARAMETERS, Vehicle};
+use crate::pipeline::response::RunSummary;
+use crate::pipeline::scenario::Scenario;
 use crate::road::RoadSpec;
-use crate::scenario::Scenario;
-use crate::vehicle::{Group, PARAMETERS, Vehicle};
 use runs::{Baseline, RunData, RunResult, Study};
 
 /// What the app asks of the platform (the browser glue), collected by
@@ -608,7 +608,7 @@ impl RideLabApp {
         let key = Study::key_of(&self.settings);
         Some(match &self.study {
             Some(s) if s.key == key => (s.done(), s.runs.len()),
-            _ => (0, crate::scenario::PAPER_SPEEDS_KMH.len()),
+            _ => (0, crate::pipeline::scenario::PAPER_SPEEDS_KMH.len()),
         })
     }
 

@@ -5,8 +5,8 @@
 use egui::{CollapsingHeader, RichText, Slider, SliderClamping, TextEdit, Ui};
 
 use super::{ResetScope, RideLabApp, format_sig, theme};
+use crate::model::vehicle::{Group, PARAMETERS};
 use crate::road::{Coherence, IsoClass, RoadKind, Side};
-use crate::vehicle::{Group, PARAMETERS};
 
 /// Width of the name column.
 const NAME_W: f32 = 140.0;

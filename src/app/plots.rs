@@ -7,7 +7,7 @@ use egui_plot::{Corner, Legend, Line, LineStyle, Plot, Span, VLine};
 
 use super::runs::RunData;
 use super::{RideLabApp, View, theme};
-use crate::simulate::{COL_A, COL_F, COL_ROAD, COL_V, COL_X};
+use crate::pipeline::simulate::{COL_A, COL_F, COL_ROAD, COL_V, COL_X};
 
 /// The ISO 2631-1 Annex C band edges (m/s²) and the class from each edge up.
 const BANDS: [(f64, f64, &str); 5] = [
@@ -45,7 +45,7 @@ pub fn column_of(view: View, dof: usize) -> (usize, f64, &'static str) {
 /// Name of the quantity plotted in panel `dof` (`f_seat`, `x_pitch`, …).
 fn quantity(view: View, dof: usize) -> &'static str {
     let (col, _, _) = column_of(view, dof);
-    crate::simulate::COLUMNS[col]
+    crate::pipeline::simulate::COLUMNS[col]
 }
 
 /// Draws the tab.

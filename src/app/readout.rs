@@ -5,7 +5,7 @@
 use egui::{RichText, Ui};
 
 use super::{RideLabApp, format_sig, theme};
-use crate::response::RunSummary;
+use crate::pipeline::response::RunSummary;
 
 /// A figure of the readout: label, unit, and how to read it from a summary.
 struct Figure {

@@ -6,12 +6,12 @@ use std::sync::Arc;
 
 use super::state::Settings;
 use crate::InputError;
-use crate::assembly::Assembly;
-use crate::modes::Modes;
-use crate::response::{Response, RunSummary};
-use crate::scenario::PAPER_SPEEDS_KMH;
-use crate::simulate::Plan;
-use crate::study::simulate;
+use crate::analysis::modes::Modes;
+use crate::model::assembly::Assembly;
+use crate::pipeline::response::{Response, RunSummary};
+use crate::pipeline::scenario::PAPER_SPEEDS_KMH;
+use crate::pipeline::simulate::Plan;
+use crate::pipeline::study::simulate;
 
 /// One finished run and what the interface shows of it.
 #[derive(Debug, Clone)]
@@ -66,7 +66,7 @@ fn check_size(settings: &Settings) -> Result<(), InputError> {
     v.validate()?;
     let road = sc.road.build()?;
     let asm = Assembly::new(v);
-    let p = crate::simulate::plan(v, sc, &asm, &road)?;
+    let p = crate::pipeline::simulate::plan(v, sc, &asm, &road)?;
     if p.steps > UI_MAX_STEPS {
         return Err(InputError::new(
             if sc.dt.is_some() { "dt" } else { "duration" },

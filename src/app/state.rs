@@ -5,9 +5,9 @@
 //! [`Vehicle::set`] or [`Scenario::set`]: the engine's validation is the one rule.
 
 use crate::error::{InputError, parse_number};
+use crate::model::vehicle::{PARAMETERS, Vehicle, WHEEL_MASS_OVERRIDES};
+use crate::pipeline::scenario::{SCENARIO_NAMES, Scenario};
 use crate::road::{RoadKind, RoadSpec};
-use crate::scenario::{SCENARIO_NAMES, Scenario};
-use crate::vehicle::{PARAMETERS, Vehicle, WHEEL_MASS_OVERRIDES};
 
 /// Everything a user can set: the vehicle and the scenario (road, speed, integrator).
 #[derive(Debug, Clone, PartialEq, Default)]

@@ -3,7 +3,7 @@
 
 use egui::{Color32, FontFamily, FontId, TextStyle};
 
-use crate::comfort::ComfortClass;
+use crate::analysis::comfort::ComfortClass;
 
 /// Main text colour.
 pub const TEXT: Color32 = Color32::from_rgb(20, 20, 24);

@@ -3,7 +3,7 @@
 
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, StrokeKind, pos2, vec2};
 
-use crate::vehicle::PARAMETERS;
+use crate::model::vehicle::PARAMETERS;
 
 /// A short note on what changing each parameter does to the ride.
 fn effect(name: &str) -> &'static str {

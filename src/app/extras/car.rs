@@ -5,9 +5,9 @@ use egui::{
     Align2, Color32, FontId, Pos2, Rect, Sense, Shape, Stroke, StrokeKind, Vec2, pos2, vec2,
 };
 
-use crate::response::Response;
-use crate::simulate::{COL_ROAD, COL_X, NCOL};
-use crate::vehicle::{NDOF, Vehicle};
+use crate::model::vehicle::{NDOF, Vehicle};
+use crate::pipeline::response::Response;
+use crate::pipeline::simulate::{COL_ROAD, COL_X, NCOL};
 
 /// Wheel radius of the drawing (m).
 pub const WHEEL_RADIUS: f64 = 0.31;

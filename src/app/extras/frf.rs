@@ -5,12 +5,12 @@ use egui_plot::{
     GridInput, GridMark, HoverPosition, Legend, Line, LineStyle, Plot, PlotPoints, Text, VLine,
 };
 
-use crate::assembly::Assembly;
-use crate::frf::{FrequencyResponse, frequency_response};
-use crate::modes::Modes;
-use crate::scenario::Scenario;
-use crate::vehicle::Vehicle;
-use crate::weighting::{Weighting, magnitude};
+use crate::analysis::frf::{FrequencyResponse, frequency_response};
+use crate::analysis::modes::Modes;
+use crate::analysis::weighting::{Weighting, magnitude};
+use crate::model::assembly::Assembly;
+use crate::model::vehicle::Vehicle;
+use crate::pipeline::scenario::Scenario;
 
 /// Lowest and highest frequency shown (Hz), and the number of points.
 pub const F_MIN: f64 = 0.1;

@@ -1,7 +1,7 @@
 //! The "beyond the paper" views of RideLab: seat-tuning map, frequency response, modes, the
 //! animated car and a page about the model.
 //!
-//! Every view calls the engine (`crate::tune`, `crate::frf`, `crate::modes`, …) and caches
+//! Every view calls the engine (`crate::analysis::tune`, `crate::analysis::frf`, `crate::analysis::modes`, …) and caches
 //! its results, recomputing only when its inputs (the vehicle, the scenario, its own
 //! settings) change. Nothing here uses a clock or threads, so it runs unchanged in the browser.
 
@@ -18,14 +18,14 @@ pub use tune::{TuneView, cell_at, cell_rect};
 
 use egui::Color32;
 
-use crate::response::Response;
-use crate::scenario::Scenario;
-use crate::vehicle::Vehicle;
+use crate::model::vehicle::Vehicle;
+use crate::pipeline::response::Response;
+use crate::pipeline::scenario::Scenario;
 
 /// A change the extras views ask the core interface to make.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ExtrasAction {
-    /// Set the vehicle parameter `name` (a [`crate::vehicle::PARAMETERS`] name) to `value`.
+    /// Set the vehicle parameter `name` (a [`crate::model::vehicle::PARAMETERS`] name) to `value`.
     SetVehicle {
         /// Canonical parameter name.
         name: String,

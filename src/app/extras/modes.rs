@@ -4,9 +4,9 @@
 use egui::{Align2, FontId, vec2};
 
 use super::car::{CarCanvas, CarPose, draw_rear, draw_side};
-use crate::assembly::Assembly;
-use crate::modes::Modes;
-use crate::vehicle::{NDOF, Vehicle};
+use crate::analysis::modes::Modes;
+use crate::model::assembly::Assembly;
+use crate::model::vehicle::{NDOF, Vehicle};
 
 /// Cycles per second of the animation (all modes are shown at this slowed rate).
 const ANIMATION_HZ: f64 = 0.8;

@@ -5,9 +5,9 @@
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Shape, Stroke, StrokeKind, pos2, vec2};
 
 use super::{ExtrasAction, colour_scale, log_ticks, short_number};
-use crate::scenario::{PAPER_SPEEDS_KMH, Scenario};
-use crate::tune::{Best, Combine, Metric, TuneJob, TuneMap, TuneSettings};
-use crate::vehicle::Vehicle;
+use crate::analysis::tune::{Best, Combine, Metric, TuneJob, TuneMap, TuneSettings};
+use crate::model::vehicle::Vehicle;
+use crate::pipeline::scenario::{PAPER_SPEEDS_KMH, Scenario};
 
 /// Most cells computed in one frame.
 const MAX_CELLS_PER_FRAME: usize = 16;

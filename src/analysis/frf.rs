@@ -7,10 +7,10 @@
 use nalgebra::{Complex, SMatrix, SVector};
 use serde::Serialize;
 
-use crate::assembly::Assembly;
+use crate::analysis::weighting::{Weighting, magnitude};
 use crate::error::{InputError, require_positive};
-use crate::vehicle::{NDOF, Vehicle};
-use crate::weighting::{Weighting, magnitude};
+use crate::model::assembly::Assembly;
+use crate::model::vehicle::{NDOF, Vehicle};
 
 /// Magnitudes of the response per metre of road amplitude.
 #[derive(Debug, Clone, PartialEq, Serialize)]

@@ -3,8 +3,8 @@
 use nalgebra::{SMatrix, SymmetricEigen};
 use serde::Serialize;
 
-use crate::assembly::{Assembly, Mat8, Vec8};
-use crate::vehicle::{DOF_NAMES, NDOF};
+use crate::model::assembly::{Assembly, Mat8, Vec8};
+use crate::model::vehicle::{DOF_NAMES, NDOF};
 
 /// One mode of the vehicle.
 #[derive(Debug, Clone, PartialEq, Serialize)]

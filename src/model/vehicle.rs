@@ -575,7 +575,7 @@ impl Vehicle {
     /// Static equilibrium under gravity: tyre loads (N, compression positive) in corner
     /// order fl, rl, fr, rr. Their sum is the total weight.
     pub fn static_tyre_loads(&self) -> [f64; 4] {
-        crate::assembly::Assembly::new(self).static_tyre_loads()
+        crate::model::assembly::Assembly::new(self).static_tyre_loads()
     }
 }
 

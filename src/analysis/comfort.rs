@@ -7,8 +7,8 @@
 //! the input is taken as zero before the first sample. Integrals are rectangle-rule sums
 //! over the samples.
 
+use crate::analysis::weighting::{Weighting, WeightingFilter};
 use crate::error::InputError;
-use crate::weighting::{Weighting, WeightingFilter};
 
 /// Integration time τ (s) of the running r.m.s. behind MTVV (ISO 2631-1 §6.3.1: 1 s).
 pub const MTVV_TAU_S: f64 = 1.0;

@@ -2,14 +2,14 @@
 
 use serde::Serialize;
 
-use crate::assembly::Assembly;
+use crate::analysis::modes::Modes;
 use crate::error::InputError;
-use crate::modes::Modes;
-use crate::response::{Response, RunSummary, Summary};
+use crate::model::assembly::Assembly;
+use crate::model::vehicle::Vehicle;
+use crate::pipeline::response::{Response, RunSummary, Summary};
+use crate::pipeline::scenario::{PAPER_SPEEDS_KMH, Scenario};
+use crate::pipeline::simulate::{Plan, run};
 use crate::road::{RoadKind, RoadSpec};
-use crate::scenario::{PAPER_SPEEDS_KMH, Scenario};
-use crate::simulate::{Plan, run};
-use crate::vehicle::Vehicle;
 
 /// Runs `scenario` keeping only the summary (peaks, comfort, warnings): memory O(1) in
 /// the number of steps.
@@ -71,7 +71,7 @@ pub fn run_study(vehicle: &Vehicle, scenarios: &[Scenario]) -> Result<Report, In
 }
 
 fn run_all(vehicle: &Vehicle, scenarios: &[Scenario]) -> Result<Vec<RunSummary>, InputError> {
-    crate::parallel::map(scenarios.len(), |i| summarize(vehicle, &scenarios[i]))
+    crate::pipeline::parallel::map(scenarios.len(), |i| summarize(vehicle, &scenarios[i]))
         .into_iter()
         .map(|r| r.unwrap_or_else(|| Err(InputError::new("study", "a run failed unexpectedly"))))
         .collect()

@@ -1,19 +1,19 @@
 //! One run: the vehicle driven over a road at constant speed, integrated by Newmark.
 //!
 //! The loop produces one row of [`COLUMNS`] per step and hands it to an [`Observer`]:
-//! a [`Response`](crate::response::Response) stores rows, a
-//! [`Summary`](crate::response::Summary) keeps peaks and comfort on the fly, so the
+//! a [`Response`](crate::pipeline::response::Response) stores rows, a
+//! [`Summary`](crate::pipeline::response::Summary) keeps peaks and comfort on the fly, so the
 //! paper's study need not store its 600 000 steps.
 
 use nalgebra::SMatrix;
 
-use crate::assembly::{Assembly, Vec8};
+use crate::analysis::modes::Modes;
 use crate::error::InputError;
-use crate::modes::Modes;
-use crate::newmark::{Newmark, State};
+use crate::model::assembly::{Assembly, Vec8};
+use crate::model::vehicle::Vehicle;
+use crate::pipeline::scenario::{MAX_STEPS, SETTLE_TIME_S, STEPS_PER_PERIOD, Scenario};
 use crate::road::Road;
-use crate::scenario::{MAX_STEPS, SETTLE_TIME_S, STEPS_PER_PERIOD, Scenario};
-use crate::vehicle::Vehicle;
+use crate::solver::newmark::{Newmark, State};
 
 /// Number of columns of a response row.
 pub const NCOL: usize = 42;
@@ -329,7 +329,7 @@ struct ElementForces {
 
 impl ElementForces {
     fn new(asm: &Assembly) -> Self {
-        use crate::assembly::ElementKind;
+        use crate::model::assembly::ElementKind;
         let mut out = Self {
             seat_k: [0.0; 4],
             seat_c: [0.0; 4],

@@ -5,13 +5,13 @@
 
 use serde::Serialize;
 
-use crate::comfort::{Comfort, ComfortMeter};
+use crate::analysis::comfort::{Comfort, ComfortMeter};
+use crate::analysis::weighting::Weighting;
 use crate::error::InputError;
-use crate::response::RunSummary;
-use crate::scenario::Scenario;
-use crate::simulate::{COL_A, COL_X, NCOL, Observer, Plan, run};
-use crate::vehicle::Vehicle;
-use crate::weighting::Weighting;
+use crate::model::vehicle::Vehicle;
+use crate::pipeline::response::RunSummary;
+use crate::pipeline::scenario::Scenario;
+use crate::pipeline::simulate::{COL_A, COL_X, NCOL, Observer, Plan, run};
 
 /// The seat figure the map shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -72,7 +72,7 @@ impl Metric {
 
 /// What a map cell needs of a run — the seat's comfort and its peak travel — without the
 /// full summary's 41 peaks and lift-off bookkeeping. The figures are those of
-/// [`Summary`](crate::response::Summary): the same meter on the same rows.
+/// [`Summary`](crate::pipeline::response::Summary): the same meter on the same rows.
 #[derive(Debug, Clone, Default)]
 struct SeatObserver {
     meter: Option<ComfortMeter>,
@@ -368,7 +368,7 @@ fn fill(job: &mut TuneJob) {
     let n = job.settings.grid;
     let (vehicle, scenarios, settings) = (&job.vehicle, &job.scenarios, &job.settings);
     let (ks, cs) = (&job.map.k_seat, &job.map.c_seat);
-    let rows = crate::parallel::map(n, |i| {
+    let rows = crate::pipeline::parallel::map(n, |i| {
         cs.iter()
             .map(|&c| cell(vehicle, scenarios, settings, ks[i], c).unwrap_or((f64::NAN, f64::NAN)))
             .collect::<Vec<_>>()

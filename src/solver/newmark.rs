@@ -35,7 +35,7 @@ impl<const N: usize> State<N> {
 ///
 /// ```
 /// use nalgebra::{SMatrix, SVector};
-/// use ridelab::newmark::{Newmark, State};
+/// use ridelab::solver::newmark::{Newmark, State};
 /// // A 1-DOF oscillator, m = 1 kg, k = 4π² N/m (1 Hz), released from 1 m.
 /// let m = SMatrix::<f64, 1, 1>::new(1.0);
 /// let c = SMatrix::<f64, 1, 1>::new(0.0);

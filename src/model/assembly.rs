@@ -11,7 +11,7 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use crate::vehicle::{CORNERS, GRAVITY, NDOF, Vehicle};
+use crate::model::vehicle::{CORNERS, GRAVITY, NDOF, Vehicle};
 
 /// An 8×8 matrix of the model.
 pub type Mat8 = SMatrix<f64, NDOF, NDOF>;

@@ -6,11 +6,11 @@ use std::io::{self, Write};
 use serde::Serialize;
 use serde::ser::SerializeMap;
 
-use crate::comfort::{Comfort, ComfortMeter};
+use crate::analysis::comfort::{Comfort, ComfortMeter};
+use crate::analysis::weighting::Weighting;
 use crate::error::InputError;
-use crate::simulate::{COL_A, COL_ELEMENT, COL_X, COLUMNS, NCOL, Observer, Plan};
-use crate::vehicle::CORNERS;
-use crate::weighting::Weighting;
+use crate::model::vehicle::CORNERS;
+use crate::pipeline::simulate::{COL_A, COL_ELEMENT, COL_X, COLUMNS, NCOL, Observer, Plan};
 
 /// Every row of a run, stored row-major; memory is `rows × 42 × 8` bytes, reserved once.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -58,7 +58,7 @@ impl Response {
 
     /// The values of the column named `name`, if it exists.
     pub fn column_by_name(&self, name: &str) -> Option<Vec<f64>> {
-        crate::simulate::column_index(name).map(|c| self.column(c).collect())
+        crate::pipeline::simulate::column_index(name).map(|c| self.column(c).collect())
     }
 
     /// Writes the CSV: the header of [`COLUMNS`], then one line per row (SI units, rad).
@@ -110,7 +110,7 @@ pub struct Peaks(pub [Peak; NCOL - 1]);
 impl Peaks {
     /// The peak of a column by name.
     pub fn get(&self, name: &str) -> Option<Peak> {
-        crate::simulate::column_index(name)
+        crate::pipeline::simulate::column_index(name)
             .filter(|&i| i > 0)
             .map(|i| self.0[i - 1])
     }

@@ -1,0 +1,5 @@
+//! What the car is: its parameters ([`vehicle`]) and the spring-damper elements they assemble
+//! into M, C, K and the road-input matrices ([`assembly`]).
+
+pub mod assembly;
+pub mod vehicle;
