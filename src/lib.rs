@@ -11,6 +11,7 @@
 //! | [`solver`] | the Newmark integrator |
 //! | [`pipeline`] | scenario, run loop, results, the paper's study |
 //! | [`analysis`] | ISO 2631-1 comfort, modes, frequency response, seat-tuning map |
+//! | [`settings`] | every setting by typed key: the one check, the `name=value&…` codec, parameter files |
 //! | [`error`] | the one input error type, naming the field |
 //! | `cli` | the `ridelab` command line (native only) |
 //! | `app` | the egui interface (feature `app`) |
@@ -21,6 +22,7 @@ pub mod error;
 pub mod model;
 pub mod pipeline;
 pub mod road;
+pub mod settings;
 pub mod solver;
 
 pub use error::InputError;

@@ -1,4 +1,4 @@
-//! The `ridelab` command line: simulate, report, comfort, modes, params.
+//! The `ridelab` command line: simulate, report, comfort, modes, params, tune, frf, completions.
 
 use std::io::Write;
 use std::process::ExitCode;
@@ -6,10 +6,9 @@ use std::process::ExitCode;
 use ridelab::cli;
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
     let stdout = std::io::stdout();
     let mut out = stdout.lock();
-    match cli::run(&args, &mut out) {
+    match cli::run(std::env::args_os(), &mut out) {
         Ok(()) => {
             let _ = out.flush();
             ExitCode::SUCCESS

@@ -6,11 +6,11 @@ mod common;
 
 use common::{M8, PAPER, PaperCar};
 use ridelab::model::assembly::Assembly;
-use ridelab::model::vehicle::Vehicle;
+use ridelab::model::vehicle::{Param, Vehicle};
 use ridelab::pipeline::scenario::Scenario;
 use ridelab::pipeline::simulate::{COL_ROAD, COL_X};
 use ridelab::pipeline::study::simulate;
-use ridelab::road::{RoadKind, RoadSpec};
+use ridelab::road::{RoadKind, RoadSpec, Side};
 
 const G: f64 = 9.80665;
 
@@ -32,9 +32,9 @@ fn m_c_k_are_symmetric_and_k_c_positive_definite() {
     for v in [
         Vehicle::paper(),
         Vehicle::paper()
-            .with("seat_from_left", 0.0)
-            .with("l_right", 0.9)
-            .with("m_wheel_rr", 70.0),
+            .with(Param::SeatFromLeft, 0.0)
+            .with(Param::LRight, 0.9)
+            .with_wheel_mass(3, 70.0),
     ] {
         let a = Assembly::new(&v);
         for (name, m) in [("M", &a.m), ("C", &a.c), ("K", &a.k)] {
@@ -103,22 +103,22 @@ fn k_of_the_paper_car_matches_the_printed_equations() {
 fn an_asymmetric_car_matches_the_printed_equations() {
     // Unequal corners and an off-centre seat exercise every term of eqs. (1)–(8).
     let v = Vehicle::paper()
-        .with("l_front", 1.3)
-        .with("l_rear", 1.6)
-        .with("l_left", 0.7)
-        .with("l_right", 0.85)
-        .with("seat_from_front", 0.9)
-        .with("seat_from_left", 0.35)
-        .with("k_seat", 9000.0)
-        .with("c_seat", 700.0)
-        .with("k_front", 33000.0)
-        .with("k_rear", 21000.0)
-        .with("c_front", 1500.0)
-        .with("c_rear", 900.0)
-        .with("k_tire_front", 160_000.0)
-        .with("k_tire_rear", 110_000.0)
-        .with("c_tire_front", 70.0)
-        .with("c_tire_rear", 40.0);
+        .with(Param::LFront, 1.3)
+        .with(Param::LRear, 1.6)
+        .with(Param::LLeft, 0.7)
+        .with(Param::LRight, 0.85)
+        .with(Param::SeatFromFront, 0.9)
+        .with(Param::SeatFromLeft, 0.35)
+        .with(Param::KSeat, 9000.0)
+        .with(Param::CSeat, 700.0)
+        .with(Param::KFront, 33000.0)
+        .with(Param::KRear, 21000.0)
+        .with(Param::CFront, 1500.0)
+        .with(Param::CRear, 900.0)
+        .with(Param::KTireFront, 160_000.0)
+        .with(Param::KTireRear, 110_000.0)
+        .with(Param::CTireFront, 70.0)
+        .with(Param::CTireRear, 40.0);
     let a = Assembly::new(&v);
     let car = PaperCar {
         k_seat: 9000.0,
@@ -170,7 +170,7 @@ fn lever_rule_loads(car: &PaperCar) -> [f64; 4] {
 
 #[test]
 fn static_loads_and_deflections_match_a_hand_calculation() {
-    let v = Vehicle::paper().with("seat_from_left", 0.75);
+    let v = Vehicle::paper().with(Param::SeatFromLeft, 0.75);
     let car = PaperCar {
         g: common::Geom {
             lpsl: 0.75,
@@ -247,7 +247,7 @@ fn column_max(resp: &ridelab::pipeline::response::Response, c: usize) -> f64 {
 
 #[test]
 fn centred_seat_on_a_symmetric_road_gives_zero_roll() {
-    let v = Vehicle::paper().with("seat_from_left", 0.75);
+    let v = Vehicle::paper().with(Param::SeatFromLeft, 0.75);
     for road in [RoadKind::Paper1, RoadKind::Paper2] {
         let (_, resp, _) = simulate(&v, &Scenario::new(RoadSpec::new(road), 60.0)).unwrap();
         let roll = column_max(&resp, COL_X + 3);
@@ -266,11 +266,16 @@ fn off_centre_seat_of_the_paper_gives_roll() {
 
 #[test]
 fn one_sided_bump_rolls_the_car_left_side_up() {
-    let v = Vehicle::paper().with("seat_from_left", 0.75);
+    let v = Vehicle::paper().with(Param::SeatFromLeft, 0.75);
     let mut roll = Vec::new();
-    for side in ["left", "right"] {
-        let mut sc = Scenario::new(RoadSpec::new(RoadKind::Bump), 60.0);
-        sc.set("side", side).unwrap();
+    for side in [Side::Left, Side::Right] {
+        let sc = Scenario::new(
+            RoadSpec {
+                side,
+                ..RoadSpec::new(RoadKind::Bump)
+            },
+            60.0,
+        );
         let (_, resp, _) = simulate(&v, &sc).unwrap();
         let mut on_bump = 0;
         for i in 0..resp.len() {
@@ -282,7 +287,7 @@ fn one_sided_bump_rolls_the_car_left_side_up() {
                 r[COL_ROAD + 3],
             );
             let phi = r[COL_X + 3];
-            if side == "left" {
+            if side == Side::Left {
                 assert_eq!(fr + rr, 0.0, "bump on the right track");
                 if fl > 0.05 || rl > 0.05 {
                     on_bump += 1;

@@ -3,7 +3,7 @@
 
 use ridelab::analysis::frf::frequency_response;
 use ridelab::analysis::tune::{Metric, TuneSettings, tune};
-use ridelab::model::vehicle::Vehicle;
+use ridelab::model::vehicle::{Param, Vehicle};
 use ridelab::pipeline::scenario::Scenario;
 use ridelab::pipeline::study::simulate;
 use ridelab::road::{RoadKind, RoadSpec};
@@ -28,11 +28,13 @@ fn frequency_response_matches_a_time_domain_sine_road() {
     let amp = 0.01;
     for f in [1.2, 3.0, 9.0] {
         let wavelength = speed / f;
-        let mut road = RoadSpec::new(RoadKind::Sine);
-        road.set("amplitude", &amp.to_string()).unwrap();
-        road.set("wavelength", &wavelength.to_string()).unwrap();
-        road.set("road_start", "5").unwrap();
-        road.set("road_length", "400").unwrap();
+        let road = RoadSpec {
+            amplitude: amp,
+            wavelength,
+            road_start: 5.0,
+            road_length: 400.0,
+            ..RoadSpec::new(RoadKind::Sine)
+        };
         // Fine enough that the integrator's own period error is far below 1 %.
         let dt = 1.0 / (f * 400.0);
         let sc = Scenario::new(road, speed_kmh)
@@ -115,7 +117,7 @@ fn tuning_map_best_cell_is_the_brute_force_minimum() {
     let mut excluded = 0;
     for (i, &k) in map.k_seat.iter().enumerate() {
         for (j, &c) in map.c_seat.iter().enumerate() {
-            let car = v.clone().with("k_seat", k).with("c_seat", c);
+            let car = v.clone().with(Param::KSeat, k).with(Param::CSeat, c);
             let r = ridelab::pipeline::study::summarize(&car, &sc).unwrap();
             assert_eq!(map.values[i][j], r.seat_comfort.aw_rms);
             assert_eq!(map.travel[i][j], r.seat_travel);

@@ -1,12 +1,41 @@
 //! Integration tests of the road profiles: shapes, placement, slopes, ISO 8608 statistics,
 //! CSV parsing and refusals, and the settings interface.
 
+use ridelab::InputError;
+use ridelab::pipeline::scenario::Scenario;
 use ridelab::road::{IsoClass, Road, RoadKind, RoadSpec, Side};
+use ridelab::settings::{Key, Settings};
+
+/// Settings holding `spec` as their road.
+fn settings_of(spec: &RoadSpec) -> Settings {
+    Settings {
+        scenario: Scenario::new(spec.clone(), 60.0),
+        ..Settings::default()
+    }
+}
+
+/// A road setting as text, read through the settings interface (the text edge).
+fn get(spec: &RoadSpec, name: &str) -> Option<String> {
+    Key::from_name(name).and_then(|k| settings_of(spec).get_text(k))
+}
+
+/// Sets a road setting from text through the settings interface; on error `spec` is unchanged.
+fn set(spec: &mut RoadSpec, name: &str, text: &str) -> Result<(), InputError> {
+    let mut s = settings_of(spec);
+    s.set_text(name, text)?;
+    *spec = s.scenario.road;
+    Ok(())
+}
+
+/// The names of a road's settings.
+fn names(spec: &RoadSpec) -> Vec<&'static str> {
+    spec.settings().iter().map(|p| p.name()).collect()
+}
 
 fn build(kind: RoadKind, settings: &[(&str, &str)]) -> Road {
     let mut spec = RoadSpec::new(kind);
     for (n, v) in settings {
-        spec.set(n, v).unwrap();
+        set(&mut spec, n, v).unwrap();
     }
     spec.build().unwrap()
 }
@@ -217,8 +246,8 @@ fn iso8608_variance_matches_class_psd() {
 fn iso8608_class_scaling_and_band_power() {
     let spec_a = |class: &str| {
         let mut s = RoadSpec::new(RoadKind::Random);
-        s.set("iso_class", class).unwrap();
-        s.set("seed", "99").unwrap();
+        set(&mut s, "iso_class", class).unwrap();
+        set(&mut s, "seed", "99").unwrap();
         s.build().unwrap()
     };
     let (a, b, d) = (spec_a("A"), spec_a("B"), spec_a("D"));
@@ -412,7 +441,7 @@ fn defaults_are_documented_values() {
         ("side", "both"),
     ];
     for (n, v) in want {
-        assert_eq!(p.get(n).as_deref(), Some(v), "{n}");
+        assert_eq!(get(&p, n).as_deref(), Some(v), "{n}");
     }
     let p = RoadSpec::new(RoadKind::Paper2);
     for (n, v) in [
@@ -423,18 +452,18 @@ fn defaults_are_documented_values() {
         ("bump2_width", "0.3"),
         ("bump_spacing", "3"),
     ] {
-        assert_eq!(p.get(n).as_deref(), Some(v), "{n}");
+        assert_eq!(get(&p, n).as_deref(), Some(v), "{n}");
     }
     let p = RoadSpec::new(RoadKind::Random);
-    assert_eq!(p.get("road_length").as_deref(), Some("100"));
-    assert_eq!(p.get("iso_class").as_deref(), Some("C"));
-    assert_eq!(p.get("seed").as_deref(), Some("1"));
-    assert_eq!(p.get("coherence").as_deref(), Some("independent"));
+    assert_eq!(get(&p, "road_length").as_deref(), Some("100"));
+    assert_eq!(get(&p, "iso_class").as_deref(), Some("C"));
+    assert_eq!(get(&p, "seed").as_deref(), Some("1"));
+    assert_eq!(get(&p, "coherence").as_deref(), Some("independent"));
     let p = RoadSpec::new(RoadKind::Sine);
-    assert_eq!(p.get("amplitude").as_deref(), Some("0.02"));
-    assert_eq!(p.get("wavelength").as_deref(), Some("5"));
-    assert_eq!(p.get("road_length").as_deref(), Some("100"));
-    assert_eq!(RoadSpec::new(RoadKind::Measured).setting_names().len(), 0);
+    assert_eq!(get(&p, "amplitude").as_deref(), Some("0.02"));
+    assert_eq!(get(&p, "wavelength").as_deref(), Some("5"));
+    assert_eq!(get(&p, "road_length").as_deref(), Some("100"));
+    assert_eq!(RoadSpec::new(RoadKind::Measured).settings().len(), 0);
 }
 
 #[test]
@@ -459,20 +488,25 @@ fn set_get_round_trip_every_setting() {
     };
     for kind in RoadKind::ALL {
         let mut spec = RoadSpec::new(kind);
-        for &name in spec.setting_names() {
+        for name in names(&spec) {
             let before = spec.clone();
             let v = values(name);
-            spec.set(name, v).unwrap();
-            assert_eq!(spec.get(name).as_deref(), Some(v), "{kind:?} {name}");
+            set(&mut spec, name, v).unwrap();
+            assert_eq!(get(&spec, name).as_deref(), Some(v), "{kind:?} {name}");
             // setting one thing changes nothing else
-            for &other in spec.setting_names() {
+            for other in names(&spec) {
                 if other != name {
-                    assert_eq!(spec.get(other), before.get(other), "{name} changed {other}");
+                    assert_eq!(
+                        get(&spec, other),
+                        get(&before, other),
+                        "{name} changed {other}"
+                    );
                 }
             }
             // writing back the text form leaves the spec identical
             let copy = spec.clone();
-            spec.set(name, &spec.get(name).unwrap()).unwrap();
+            let text = get(&spec, name).unwrap();
+            set(&mut spec, name, &text).unwrap();
             assert_eq!(spec, copy);
         }
         if kind != RoadKind::Measured {
@@ -488,8 +522,8 @@ fn set_get_round_trip_every_setting() {
     assert_eq!(back, spec);
     // case and spaces in enumerated values are forgiven
     let mut spec = RoadSpec::new(RoadKind::Random);
-    spec.set("iso_class", " b ").unwrap();
-    assert_eq!(spec.get("iso_class").as_deref(), Some("B"));
+    set(&mut spec, "iso_class", " b ").unwrap();
+    assert_eq!(get(&spec, "iso_class").as_deref(), Some("B"));
 }
 
 #[test]
@@ -527,7 +561,7 @@ fn bad_settings_are_refused_and_leave_spec_unchanged() {
     for &(kind, name, value) in cases {
         let mut spec = RoadSpec::new(kind);
         let before = spec.clone();
-        let e = spec.set(name, value).unwrap_err();
+        let e = set(&mut spec, name, value).unwrap_err();
         assert_eq!(e.field, name, "{kind:?} {name}={value}: {e}");
         assert_eq!(spec, before, "{name}={value} changed the spec");
     }
@@ -541,10 +575,10 @@ fn bad_settings_are_refused_and_leave_spec_unchanged() {
     ] {
         let mut spec = RoadSpec::new(kind);
         let before = spec.clone();
-        let e = spec.set(name, "1").unwrap_err();
+        let e = set(&mut spec, name, "1").unwrap_err();
         assert_eq!(e.field, name);
         assert_eq!(spec, before);
-        assert_eq!(spec.get(name), None);
+        assert_eq!(get(&spec, name), None);
     }
 }
 

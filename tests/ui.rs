@@ -7,11 +7,11 @@
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use proptest::prelude::*;
-use ridelab::app::{PlatformRequest, RideLabApp, Settings, View};
-use ridelab::model::vehicle::{PARAMETERS, Vehicle};
+use ridelab::app::{PlatformRequest, RideLabApp, Settings, UI_MAX_STEPS, View};
+use ridelab::model::vehicle::{PARAMETERS, Param, Vehicle};
 use ridelab::pipeline::scenario::Scenario;
 use ridelab::pipeline::study::summarize;
-use ridelab::road::{RoadKind, RoadSpec};
+use ridelab::road::{RoadKind, RoadSpec, Side};
 
 fn harness_with(app: RideLabApp) -> Harness<'static, RideLabApp> {
     Harness::builder()
@@ -348,11 +348,14 @@ fn handle_set_and_summary() {
     app.handle_set("k_seat", "9000").unwrap();
     app.handle_set("road", "bump").unwrap();
     app.handle_set("side", "left").unwrap();
-    let mut v = Vehicle::paper();
-    v.set("k_seat", 9000.0).unwrap();
-    let mut sc = Scenario::default();
-    sc.set("road", "bump").unwrap();
-    sc.set("side", "left").unwrap();
+    let v = Vehicle::paper().with(Param::KSeat, 9000.0);
+    let sc = Scenario::new(
+        RoadSpec {
+            side: Side::Left,
+            ..RoadSpec::new(RoadKind::Bump)
+        },
+        60.0,
+    );
     let expect = summarize(&v, &sc).unwrap();
     assert_eq!(
         app.handle_summary(),
@@ -443,8 +446,8 @@ proptest! {
         let kind = RoadKind::ALL[kind_i];
         let mut s = Settings::default();
         // The seat at the front-left corner while the geometry changes, then placed inside it.
-        s.set("seat_from_front", "0").unwrap();
-        s.set("seat_from_left", "0").unwrap();
+        s.set_text("seat_from_front", "0").unwrap();
+        s.set_text("seat_from_left", "0").unwrap();
         for (i, p) in PARAMETERS.iter().enumerate() {
             let (lo, hi) = p.range;
             let v = lo + us[i] * (hi - lo);
@@ -453,31 +456,38 @@ proptest! {
                 "seat_from_left" => us[i] * (s.vehicle.l_left + s.vehicle.l_right),
                 _ => v,
             };
-            prop_assert!(s.set(p.name, &v.to_string()).is_ok(), "{} = {}", p.name, v);
+            prop_assert!(s.set_text(p.name, &v.to_string()).is_ok(), "{} = {}", p.name, v);
         }
-        s.set("m_wheel_rr", &(20.0 + 60.0 * us[40]).to_string()).unwrap();
-        s.set("road", kind.name()).unwrap();
-        for (j, name) in RoadSpec::new(kind).setting_names().iter().enumerate() {
-            let v = road_value(kind, name, us[41 + j], ks[j]);
-            prop_assert!(s.set(name, &v).is_ok(), "{} = {}", name, v);
+        s.set_text("m_wheel_rr", &(20.0 + 60.0 * us[40]).to_string()).unwrap();
+        s.set_text("road", kind.name()).unwrap();
+        for (j, name) in RoadSpec::new(kind).settings().iter().enumerate() {
+            let v = road_value(kind, name.name(), us[41 + j], ks[j]);
+            prop_assert!(s.set_text(name.name(), &v).is_ok(), "{} = {}", name.name(), v);
         }
-        s.set("speed_kmh", &(10.0 + 190.0 * us[50]).to_string()).unwrap();
-        if !dt_auto { s.set("dt", &(1e-4 + 1e-3 * us[51]).to_string()).unwrap(); }
-        if !dur_auto { s.set("duration", &(0.5 + 3.0 * us[52]).to_string()).unwrap(); }
-        s.set("gamma", &(0.5 + 0.3 * us[53]).to_string()).unwrap();
-        s.set("beta", &(0.25 + 0.1 * us[54]).to_string()).unwrap();
+        s.set_text("speed_kmh", &(10.0 + 190.0 * us[50]).to_string()).unwrap();
+        if !dt_auto { s.set_text("dt", &(1e-4 + 1e-3 * us[51]).to_string()).unwrap(); }
+        if !dur_auto { s.set_text("duration", &(0.5 + 3.0 * us[52]).to_string()).unwrap(); }
+        s.set_text("gamma", &(0.5 + 0.3 * us[53]).to_string()).unwrap();
+        s.set_text("beta", &(0.25 + 0.1 * us[54]).to_string()).unwrap();
 
         let text = s.to_query();
         let mut fresh = Settings::default();
-        let errors = fresh.apply_query(&text);
-        prop_assert!(errors.is_empty(), "{:?} from {}", errors, text);
-        prop_assert_eq!(&fresh, &s, "{}", text);
+        let errors = fresh.apply_query(&text, UI_MAX_STEPS);
+        if s.check_run(UI_MAX_STEPS).is_ok() {
+            prop_assert!(errors.is_empty(), "{:?} from {}", errors, text);
+            prop_assert_eq!(&fresh, &s, "{}", text);
 
-        // Through the app's public boundary as well (no run needed to compare settings).
-        let mut app = RideLabApp::default();
-        app.apply_hash(&format!("#{text}"));
-        prop_assert_eq!(app.settings(), &s);
-        prop_assert_eq!(app.settings_string(), text);
+            // Through the app's public boundary as well.
+            let mut app = RideLabApp::default();
+            app.apply_hash(&format!("#{text}"));
+            prop_assert_eq!(app.settings(), &s);
+            prop_assert_eq!(app.settings_string(), text);
+        } else {
+            // A link to a run the page refuses: entries are left out, each named, and what
+            // is applied runs.
+            prop_assert!(!errors.is_empty(), "{}", text);
+            prop_assert!(fresh.check_run(UI_MAX_STEPS).is_ok(), "{}", text);
+        }
     }
 
     /// Garbage never panics, and every setting that changes was validly named.
@@ -491,12 +501,13 @@ proptest! {
             text.push_str(v);
         }
         let mut s = Settings::default();
-        let _ = s.apply_query(&text);
+        let _ = s.apply_query(&text, UI_MAX_STEPS);
         let decoded: String = text.split('&')
-            .map(|e| ridelab::app::state::decode(e).unwrap_or_default())
+            .map(|e| ridelab::settings::query::decode(e).unwrap_or_default())
             .collect::<Vec<_>>()
             .join("&");
-        for (name, value) in s.entries() {
+        for (key, value) in s.entries() {
+            let (name, value) = (key.name(), value.text(key));
             let named = decoded.split('&').any(|e| {
                 e.split_once('=').is_some_and(|(n, v)| n.trim() == name && (v == value || v.trim().parse::<f64>().ok() == value.parse::<f64>().ok()))
             });

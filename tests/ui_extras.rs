@@ -12,7 +12,7 @@ use ridelab::analysis::tune::TuneSettings;
 use ridelab::app::extras::{
     Extras, ExtrasAction, car::G_HEIGHT, car_pose, cell_at, cell_rect, estimate_speed,
 };
-use ridelab::model::vehicle::Vehicle;
+use ridelab::model::vehicle::{Param, Vehicle};
 use ridelab::pipeline::response::Response;
 use ridelab::pipeline::scenario::Scenario;
 use ridelab::pipeline::simulate::COL_X;
@@ -63,7 +63,7 @@ fn best_cell_agrees_with_brute_force() {
     let mut cells = Vec::new();
     for &k in &ks {
         for &c in &cs {
-            let v = vehicle.clone().with("k_seat", k).with("c_seat", c);
+            let v = vehicle.clone().with(Param::KSeat, k).with(Param::CSeat, c);
             let r = summarize(&v, &scenario).expect("run");
             cells.push((k, c, r.seat_comfort.vdv, r.seat_travel));
         }
@@ -168,11 +168,11 @@ fn clicking_a_cell_sets_its_k_and_c() {
             got,
             vec![
                 ExtrasAction::SetVehicle {
-                    name: "k_seat".into(),
+                    param: Param::KSeat,
                     value: ks[i]
                 },
                 ExtrasAction::SetVehicle {
-                    name: "c_seat".into(),
+                    param: Param::CSeat,
                     value: cs[j]
                 },
             ],
@@ -359,19 +359,19 @@ fn every_view_draws_without_panic() {
     // An extreme car: no damping anywhere, a very stiff seat, a light body, geometry at its
     // limits; with an empty response.
     let extreme = Vehicle::paper()
-        .with("k_seat", 100_000.0)
-        .with("c_seat", 0.0)
-        .with("c_front", 0.0)
-        .with("c_rear", 0.0)
-        .with("c_tire_front", 0.0)
-        .with("c_tire_rear", 0.0)
-        .with("m_body", 300.0)
-        .with("m_wheel", 200.0)
-        .with("l_front", 0.3)
-        .with("l_rear", 3.0)
-        .with("seat_from_front", 0.0)
-        .with("seat_from_left", 0.0)
-        .with("k_tire_front", 1_000_000.0);
+        .with(Param::KSeat, 100_000.0)
+        .with(Param::CSeat, 0.0)
+        .with(Param::CFront, 0.0)
+        .with(Param::CRear, 0.0)
+        .with(Param::CTireFront, 0.0)
+        .with(Param::CTireRear, 0.0)
+        .with(Param::MBody, 300.0)
+        .with(Param::MWheel, 200.0)
+        .with(Param::LFront, 0.3)
+        .with(Param::LRear, 3.0)
+        .with(Param::SeatFromFront, 0.0)
+        .with(Param::SeatFromLeft, 0.0)
+        .with(Param::KTireFront, 1_000_000.0);
     draw_everything(
         extreme.clone(),
         Scenario::new(RoadSpec::new(RoadKind::Paper2), 180.0),

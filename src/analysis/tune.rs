@@ -8,7 +8,7 @@ use serde::Serialize;
 use crate::analysis::comfort::{Comfort, ComfortMeter};
 use crate::analysis::weighting::Weighting;
 use crate::error::InputError;
-use crate::model::vehicle::Vehicle;
+use crate::model::vehicle::{Param, Vehicle};
 use crate::pipeline::response::RunSummary;
 use crate::pipeline::scenario::Scenario;
 use crate::pipeline::simulate::{COL_A, COL_X, NCOL, Observer, Plan, run};
@@ -184,6 +184,9 @@ pub struct Best {
     pub value: f64,
     /// Peak seat travel (m).
     pub travel: f64,
+    /// Whether the cell lies on the grid's edge: the optimum may then lie outside the ranges
+    /// searched (widen them to find it).
+    pub on_edge: bool,
 }
 
 /// A computed map, as `ridelab tune --json` prints it: `values[i][j]` at `k_seat[i]`,
@@ -207,22 +210,30 @@ pub struct TuneMap {
 }
 
 impl TuneMap {
-    fn find_best(&mut self) {
+    /// The lowest finite value among the cells computed so far whose travel is within
+    /// `limit` (m); `None` if no cell is allowed.
+    pub fn best_within(&self, limit: f64) -> Option<Best> {
+        let (n, m) = (self.k_seat.len(), self.c_seat.len());
         let mut best: Option<Best> = None;
         for (i, k) in self.k_seat.iter().enumerate() {
             for (j, c) in self.c_seat.iter().enumerate() {
                 let (v, t) = (self.values[i][j], self.travel[i][j]);
-                if v.is_finite() && t <= self.travel_limit && best.is_none_or(|b| v < b.value) {
+                if v.is_finite() && t <= limit && best.is_none_or(|b| v < b.value) {
                     best = Some(Best {
                         k_seat: *k,
                         c_seat: *c,
                         value: v,
                         travel: t,
+                        on_edge: i == 0 || j == 0 || i + 1 == n || j + 1 == m,
                     });
                 }
             }
         }
-        self.best = best;
+        best
+    }
+
+    fn find_best(&mut self) {
+        self.best = self.best_within(self.travel_limit);
     }
 }
 
@@ -245,8 +256,8 @@ pub fn cell(
     c: f64,
 ) -> Result<(f64, f64), InputError> {
     let mut v = vehicle.clone();
-    v.set("k_seat", k)?;
-    v.set("c_seat", c)?;
+    v.set(Param::KSeat, k)?;
+    v.set(Param::CSeat, c)?;
     let mut values = Vec::with_capacity(scenarios.len());
     let mut travel: f64 = 0.0;
     for s in scenarios {

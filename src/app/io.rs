@@ -1,27 +1,30 @@
 //! The platform boundary: settings string (localStorage), URL hash, outbox of requests,
 //! files opened and downloads. Plain Rust — the browser glue does the I/O.
 
-use super::state::Settings;
+use super::runs::{UI_MAX_STEPS, page_limit_note};
 use super::{PlatformRequest, RideLabApp};
 use crate::model::vehicle::Vehicle;
 use crate::road::RoadSpec;
+use crate::settings::Settings;
 
 impl RideLabApp {
     /// Restores a session from the persisted settings string (the `name=value&…` form of
-    /// [`RideLabApp::settings_string`]). Bad or unknown entries are ignored, each named in
-    /// a notice; never panics.
+    /// [`RideLabApp::settings_string`]): the paper's defaults plus every stored entry that
+    /// the engine accepts ([`Settings::apply`]). Each entry left out — not `name=value`, an
+    /// unknown name, a refused value, or a run the engine would refuse — is named in a notice,
+    /// and the cleaned settings are saved so that it does not come back. Never panics; the
+    /// page always has a run.
     pub fn from_settings(text: Option<&str>) -> Self {
         let mut app = Self::default();
         if let Some(text) = text {
             let mut s = Settings::default();
-            let errors = s.apply_query(text);
+            let errors = apply_text(&mut s, text);
             for e in &errors {
                 app.notice(format!("Saved settings: ignored {e}"));
             }
             app.settings = s;
             app.recompute();
             if !errors.is_empty() {
-                // Save the cleaned settings so the bad entries do not come back.
                 app.settings_dirty = true;
             }
         }
@@ -29,9 +32,10 @@ impl RideLabApp {
     }
 
     /// Applies a deep link (`#k_seat=9000&speed_kmh=90&road=paper2`) on top of the
-    /// defaults: the settings become the defaults plus the link's entries. An unknown name
-    /// or a bad value gets a notice naming it; the other entries are still applied. An
-    /// empty hash (`""` or `"#"`) changes nothing, so the glue may call this on every load.
+    /// defaults: the settings become the defaults plus the link's entries that the engine
+    /// accepts ([`Settings::apply`]). Every entry left out gets a notice naming it and saying
+    /// why, and the address is rewritten without it. An empty hash (`""` or `"#"`) changes
+    /// nothing, so the glue may call this on every load.
     pub fn apply_hash(&mut self, hash: &str) {
         let body = hash.trim().trim_start_matches('#');
         if body.trim().is_empty() {
@@ -45,11 +49,15 @@ impl RideLabApp {
                 s.scenario.road = road;
             }
         }
-        let errors = s.apply_query(body);
+        let errors = apply_text(&mut s, body);
         for e in &errors {
             self.notice(format!("Link: ignored {e}"));
         }
         self.replace_settings(s);
+        if !errors.is_empty() {
+            // Rewrite the address (and the stored settings) without the ignored entries.
+            self.settings_dirty = true;
+        }
     }
 
     fn measured_road(&self) -> Option<RoadSpec> {
@@ -90,11 +98,15 @@ impl RideLabApp {
     /// nothing changes.
     pub fn file_opened(&mut self, name: &str, contents: &str) {
         if name.to_ascii_lowercase().ends_with(".csv") {
-            match RoadSpec::with_csv(contents) {
-                Ok(road) => {
-                    let n = road.measured.as_ref().map_or(0, |m| m.x.len());
-                    let mut s = self.settings.clone();
-                    s.scenario.road = road;
+            let checked = RoadSpec::with_csv(contents).and_then(|road| {
+                let mut s = self.settings.clone();
+                s.scenario.road = road;
+                s.check_run(UI_MAX_STEPS).map_err(page_limit_note)?;
+                Ok(s)
+            });
+            match checked {
+                Ok(s) => {
+                    let n = s.scenario.road.measured.as_ref().map_or(0, |m| m.x.len());
                     self.replace_settings(s);
                     self.notice(format!(
                         "Road profile loaded from {name}: {n} points (road = measured). \
@@ -104,10 +116,14 @@ impl RideLabApp {
                 Err(e) => self.notice(format!("Could not open {name} as a road CSV: {e}")),
             }
         } else {
-            match Vehicle::from_json(contents) {
-                Ok(v) => {
-                    let mut s = self.settings.clone();
-                    s.vehicle = v;
+            let checked = Vehicle::from_json(contents).and_then(|v| {
+                let mut s = self.settings.clone();
+                s.vehicle = v;
+                s.check_run(UI_MAX_STEPS).map_err(page_limit_note)?;
+                Ok(s)
+            });
+            match checked {
+                Ok(s) => {
                     self.replace_settings(s);
                     self.field_errors.clear();
                     self.notice(format!("Parameters loaded from {name}."));
@@ -161,4 +177,12 @@ impl RideLabApp {
             contents: self.settings.vehicle.to_json(),
         });
     }
+}
+
+/// Applies a settings string with the page's step limit; every refusal, in order.
+fn apply_text(s: &mut Settings, text: &str) -> Vec<crate::InputError> {
+    s.apply_query(text, UI_MAX_STEPS)
+        .into_iter()
+        .map(page_limit_note)
+        .collect()
 }

@@ -8,8 +8,9 @@
 //! [`RideLabApp::file_opened`] and the JS handle (`handle_*`).
 //!
 //! Every change of a setting — slider, typed field, link, file, JS handle, extras view — goes
-//! through one path ([`RideLabApp::set_value`] → [`Settings::set`] → `Vehicle::set` /
-//! `Scenario::set`), which re-runs the engine at once and asks the platform to save.
+//! through one path ([`RideLabApp::set`] with a typed [`Key`] and [`Value`] → the engine's
+//! [`Settings::set`] and [`Settings::check_run`]), which re-runs the engine at once and asks the
+//! platform to save. Text is parsed only where it arrives ([`RideLabApp::set_value`]).
 
 pub mod decimate;
 pub mod extras;
@@ -19,20 +20,22 @@ mod panel;
 mod plots;
 mod readout;
 mod runs;
-pub mod state;
 mod tabs;
 mod theme;
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::HashMap;
 use std::sync::Arc;
 
-pub use state::Settings;
+pub use crate::settings::Settings;
 
 use crate::InputError;
+use crate::model::contact::Contact;
 use crate::model::vehicle::{Group, PARAMETERS, Vehicle};
 use crate::pipeline::response::RunSummary;
 use crate::pipeline::scenario::Scenario;
 use crate::road::RoadSpec;
+use crate::settings::{Key, Value};
+pub use runs::UI_MAX_STEPS;
 use runs::{Baseline, RunData, RunResult, Study};
 
 /// What the app asks of the platform (the browser glue), collected by
@@ -145,6 +148,8 @@ pub enum ResetScope {
     Vehicle(Group),
     /// The current road's settings (its defaults; the kind stays).
     Road,
+    /// Tyre contact and end stops (the paper's linear tyre, no stops).
+    Contact,
     /// The speed (60 km/h).
     Speed,
     /// dt, duration, γ, β (automatic, ½, ¼).
@@ -162,8 +167,8 @@ pub struct RideLabApp {
     tab: Tab,
     time_s: f64,
     notices: Vec<String>,
-    field_errors: BTreeMap<String, String>,
-    edits: HashMap<String, String>,
+    field_errors: HashMap<Key, String>,
+    edits: HashMap<Key, String>,
     outbox: Vec<PlatformRequest>,
     settings_dirty: bool,
     clock: Option<fn() -> f64>,
@@ -187,7 +192,7 @@ impl Default for RideLabApp {
             tab: Tab::TimeHistories,
             time_s: 0.0,
             notices: Vec::new(),
-            field_errors: BTreeMap::new(),
+            field_errors: HashMap::new(),
             edits: HashMap::new(),
             outbox: Vec::new(),
             settings_dirty: false,
@@ -309,51 +314,50 @@ impl RideLabApp {
 
     // ---- the one path for changes ------------------------------------------------------
 
-    /// Sets one setting by canonical name from text, exactly as the interface does: the
-    /// engine validates it; on success the run is redone at once and the settings saved
-    /// (a `SaveSettings` request); on error nothing changes and the message, naming the
-    /// field, is shown beside the input `name`.
-    pub fn set_value(&mut self, name: &str, value: &str) -> Result<(), InputError> {
-        let before = self.settings.clone();
-        let refuse = |app: &mut Self, e: &InputError| {
-            let kept = before
-                .get(name)
-                .map(|v| format!(" — kept {}", display_value(&v)))
-                .unwrap_or_default();
-            let msg = if e.field == name {
-                format!("{e}{kept}")
-            } else {
-                format!("{name} = {value} refused: {e}{kept}")
-            };
-            app.field_errors.insert(name.to_owned(), msg);
-        };
-        if let Err(e) = self.settings.set(name, value) {
-            refuse(self, &e);
+    /// Sets one setting, exactly as the interface does: the engine checks the value on its own
+    /// and the run it leads to ([`Settings::set`], [`Settings::check_run`] within the page's
+    /// step limit); on success the run is redone at once and the settings saved (a
+    /// `SaveSettings` request); on error nothing changes and the message, naming the field,
+    /// is shown beside the input of `key`.
+    pub fn set(&mut self, key: Key, value: Value) -> Result<(), InputError> {
+        let mut next = self.settings.clone();
+        let checked = next
+            .set(key, value)
+            .and_then(|()| next.check_run(UI_MAX_STEPS).map(drop))
+            .map_err(runs::page_limit_note);
+        if let Err(e) = checked {
+            self.refuse(key, &e);
             return Err(e);
         }
-        self.field_errors.remove(name);
-        if self.settings == before {
-            return Ok(());
+        self.field_errors.remove(&key);
+        if next != self.settings {
+            self.settings = next;
+            self.settings_changed();
         }
-        let was_ok = self.run.is_ok();
-        self.next_id += 1;
-        let new_run = runs::compute(self.next_id, &self.settings, self.clock);
-        if was_ok && let Err(e) = &new_run {
-            // The engine refuses the run (e.g. far too many steps): keep the previous setting.
-            let e = e.clone();
-            self.settings = before.clone();
-            refuse(self, &e);
-            return Err(e);
-        }
-        self.run = new_run;
-        self.clamp_time();
-        self.settings_dirty = true;
         Ok(())
     }
 
-    /// Sets a vehicle parameter to a number (sliders, extras).
-    pub fn set_number(&mut self, name: &str, value: f64) -> Result<(), InputError> {
-        self.set_value(name, &value.to_string())
+    /// Sets the setting called `name` from text (a typed field, the JS handle, a test): the
+    /// text is parsed here, then [`RideLabApp::set`]. Refusals name the field.
+    pub fn set_value(&mut self, name: &str, text: &str) -> Result<(), InputError> {
+        let key = Key::parse(name)?;
+        let value = key.value(text).inspect_err(|e| self.refuse(key, e))?;
+        self.set(key, value)
+    }
+
+    /// Shows refusal `e` of a change to `key` beside its input, with the value kept.
+    fn refuse(&mut self, key: Key, e: &InputError) {
+        let kept = self
+            .settings
+            .get(key)
+            .map(|v| format!(" — kept {}", display_value(v, key)))
+            .unwrap_or_default();
+        let msg = if e.field == key.name() {
+            format!("{e}{kept}")
+        } else {
+            format!("{} refused: {e}{kept}", key.name())
+        };
+        self.field_errors.insert(key, msg);
     }
 
     /// Restores everything to the paper's defaults (Table I, paper road 1 at 60 km/h).
@@ -366,50 +370,51 @@ impl RideLabApp {
         }
     }
 
-    /// Restores one group to its defaults.
+    /// Restores one group to its defaults (a refused result is shown as a notice and nothing
+    /// changes).
     pub fn reset(&mut self, scope: ResetScope) {
         let mut next = self.settings.clone();
+        let mut keys: Vec<Key> = Vec::new();
         match scope {
             ResetScope::Vehicle(group) => {
                 let paper = Vehicle::paper();
-                let names: Vec<&str> = PARAMETERS
-                    .iter()
-                    .filter(|p| p.group == group)
-                    .map(|p| p.name)
-                    .collect();
-                // Apply until nothing more changes: geometry fields constrain each other.
-                for _ in 0..names.len() {
-                    for n in &names {
-                        if let Some(v) = paper.get(n) {
-                            let _ = next.vehicle.set(n, v);
-                        }
-                    }
+                for info in PARAMETERS.iter().filter(|p| p.group == group) {
+                    next.vehicle.put(info.param, paper.param(info.param));
+                    keys.push(Key::Param(info.param));
                 }
                 if group == Group::Masses {
-                    next.vehicle.m_wheel_fl = None;
-                    next.vehicle.m_wheel_rl = None;
-                    next.vehicle.m_wheel_fr = None;
-                    next.vehicle.m_wheel_rr = None;
+                    for corner in 0..4 {
+                        *next.vehicle.wheel_mass_override_mut(corner) = None;
+                        keys.push(Key::WheelMass(corner));
+                    }
                 }
-                for n in names {
-                    self.field_errors.remove(n);
-                    self.edits.remove(n);
-                }
+            }
+            ResetScope::Contact => {
+                next.vehicle.contact = Contact::default();
+                keys.extend([
+                    Key::TyreContact,
+                    Key::SeatStroke,
+                    Key::KSeatStop,
+                    Key::SuspStroke,
+                    Key::KSuspStop,
+                ]);
             }
             ResetScope::Road => {
                 if next.scenario.road.measured.is_none() {
                     next.scenario.road = RoadSpec::new(next.scenario.road.kind);
                 }
-                for n in next.scenario.road.setting_names() {
-                    self.field_errors.remove(*n);
-                    self.edits.remove(*n);
-                }
-                self.field_errors.remove("road");
+                keys.extend(
+                    next.scenario
+                        .road
+                        .settings()
+                        .iter()
+                        .map(|p| Key::RoadParam(*p)),
+                );
+                keys.push(Key::Road);
             }
             ResetScope::Speed => {
                 next.scenario.speed_kmh = Scenario::default().speed_kmh;
-                self.field_errors.remove("speed_kmh");
-                self.edits.remove("speed_kmh");
+                keys.push(Key::SpeedKmh);
             }
             ResetScope::Advanced => {
                 let d = Scenario::default();
@@ -417,11 +422,16 @@ impl RideLabApp {
                 next.scenario.duration = d.duration;
                 next.scenario.gamma = d.gamma;
                 next.scenario.beta = d.beta;
-                for n in ["dt", "duration", "gamma", "beta"] {
-                    self.field_errors.remove(n);
-                    self.edits.remove(n);
-                }
+                keys.extend([Key::Dt, Key::Duration, Key::Gamma, Key::Beta]);
             }
+        }
+        if let Err(e) = next.check_run(UI_MAX_STEPS).map_err(runs::page_limit_note) {
+            self.notice(format!("Reset refused (nothing changed): {e}"));
+            return;
+        }
+        for k in keys {
+            self.field_errors.remove(&k);
+            self.edits.remove(&k);
         }
         if next != self.settings {
             self.settings = next;
@@ -499,7 +509,7 @@ impl RideLabApp {
                 entries
                     .iter()
                     .take(3)
-                    .map(|(n, v)| format!("{n}={}", display_value(v)))
+                    .map(|(k, v)| format!("{k}={}", display_value(*v, *k)))
                     .collect::<Vec<_>>()
                     .join(", ")
                     + if entries.len() > 3 { ", …" } else { "" }
@@ -553,9 +563,11 @@ impl RideLabApp {
         &self.notices
     }
 
-    /// The refusal shown beside input `name`, if any.
+    /// The refusal shown beside the input of the setting called `name`, if any.
     pub fn field_error(&self, name: &str) -> Option<&str> {
-        self.field_errors.get(name).map(String::as_str)
+        Key::from_name(name)
+            .and_then(|k| self.field_errors.get(&k))
+            .map(String::as_str)
     }
 
     /// The time (s) of the shared scrubber (VLine on the plots, the animation's time).
@@ -664,11 +676,11 @@ impl RideLabApp {
     }
 }
 
-/// A setting's text as shown to people: numbers to 6 significant digits.
-pub(crate) fn display_value(text: &str) -> String {
-    match text.parse::<f64>() {
-        Ok(v) if v.is_finite() => format_sig(v, 6),
-        _ => text.to_owned(),
+/// A setting's value as shown to people: numbers to 6 significant digits.
+pub(crate) fn display_value(v: Value, key: Key) -> String {
+    match v {
+        Value::Number(x) => format_sig(x, 6),
+        other => other.text(key),
     }
 }
 

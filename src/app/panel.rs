@@ -1,12 +1,15 @@
 //! The left panel: the inputs, grouped and collapsible, each with its unit, a slider and a
 //! typed field, a "Reset" per group and "Paper defaults" at the top. Every change goes
-//! through [`RideLabApp::set_value`]; a refusal is shown in red under its group.
+//! through [`RideLabApp::set`] with a typed key and value; a refusal is shown in red under its
+//! group.
 
 use egui::{CollapsingHeader, RichText, Slider, SliderClamping, TextEdit, Ui};
 
 use super::{ResetScope, RideLabApp, format_sig, theme};
+use crate::model::contact::TyreContact;
 use crate::model::vehicle::{Group, PARAMETERS};
-use crate::road::{Coherence, IsoClass, RoadKind, Side};
+use crate::road::{Coherence, IsoClass, RoadKind, RoadParam, Side};
+use crate::settings::{Key, Value};
 
 /// Width of the name column.
 const NAME_W: f32 = 140.0;
@@ -44,6 +47,10 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
                     .default_open(open)
                     .show(ui, |ui| vehicle_group(app, ui, group));
             }
+            CollapsingHeader::new(RichText::new("Tyre contact and end stops").strong())
+                .id_salt("contact")
+                .default_open(true)
+                .show(ui, |ui| contact_group(app, ui));
             CollapsingHeader::new(RichText::new("Road").strong())
                 .id_salt("road")
                 .default_open(true)
@@ -69,7 +76,7 @@ fn vehicle_group(app: &mut RideLabApp, ui: &mut Ui, group: Group) {
                 number_row(
                     app,
                     ui,
-                    info.name,
+                    Key::Param(info.param),
                     info.unit,
                     info.meaning,
                     Some((info.range, info.log)),
@@ -77,7 +84,7 @@ fn vehicle_group(app: &mut RideLabApp, ui: &mut Ui, group: Group) {
                 ui.end_row();
             }
         });
-    let names: Vec<&str> = infos.iter().map(|p| p.name).collect();
+    let names: Vec<Key> = infos.iter().map(|p| Key::Param(p.param)).collect();
     if group == Group::Geometry {
         let v = &app.settings.vehicle;
         ui.label(
@@ -110,16 +117,17 @@ fn group_title(g: Group) -> &'static str {
 fn number_row(
     app: &mut RideLabApp,
     ui: &mut Ui,
-    name: &str,
+    key: Key,
     unit: &str,
     meaning: &str,
     slider: Option<((f64, f64), bool)>,
 ) {
+    let name = key.name();
     let label = name_label(ui, name, meaning);
     let current: f64 = app
         .settings
-        .get(name)
-        .and_then(|t| t.parse().ok())
+        .get(key)
+        .and_then(Value::as_number)
         .unwrap_or(f64::NAN);
     match slider {
         Some(((lo, hi), log)) if current.is_finite() => {
@@ -135,14 +143,14 @@ fn number_row(
                 .on_hover_text(format!("{meaning} ({lo} … {hi} {unit})"));
             if r.changed() && v != current {
                 // Refusals are shown under the group.
-                let _ = app.set_number(name, v);
+                let _ = app.set(key, Value::Number(v));
             }
         }
         _ => {
             ui.label("");
         }
     }
-    text_field(app, ui, name, label.id, FIELD_W);
+    text_field(app, ui, key, label.id, FIELD_W);
     ui.label(RichText::new(unit).small());
 }
 
@@ -163,60 +171,65 @@ fn name_label(ui: &mut Ui, name: &str, meaning: &str) -> egui::Response {
 /// A typed field for setting `name`: shows the value; while focused holds the text being
 /// typed; commits on Enter or when focus leaves (or at once when an assistive technology
 /// sets the whole value).
-fn text_field(app: &mut RideLabApp, ui: &mut Ui, name: &str, label: egui::Id, width: f32) {
+fn text_field(app: &mut RideLabApp, ui: &mut Ui, key: Key, label: egui::Id, width: f32) {
     let shown = app
         .settings
-        .get(name)
-        .map(|t| super::display_value(&t))
+        .get(key)
+        .map(|v| super::display_value(v, key))
         .unwrap_or_default();
-    let mut text = app.edits.get(name).cloned().unwrap_or(shown);
+    let mut text = app.edits.get(&key).cloned().unwrap_or(shown);
     let r = ui
         .add_sized(
             [width, 22.0],
-            TextEdit::singleline(&mut text).id_salt(("field", name)),
+            TextEdit::singleline(&mut text).id_salt(("field", key.name())),
         )
         .labelled_by(label);
     if r.changed() {
-        app.edits.insert(name.to_owned(), text.clone());
+        app.edits.insert(key, text.clone());
     }
     let commit = r.lost_focus() || (r.changed() && !r.has_focus());
     if commit {
-        if let Some(t) = app.edits.remove(name) {
-            let _ = app.set_value(name, t.trim());
+        if let Some(t) = app.edits.remove(&key) {
+            // Text typed by the user: parsed here, at the edge.
+            let _ = key
+                .value(t.trim())
+                .map_err(|e| app.refuse(key, &e))
+                .and_then(|v| app.set(key, v).map_err(drop));
         }
     } else if !r.has_focus() {
-        app.edits.remove(name);
+        app.edits.remove(&key);
     }
 }
 
-/// The refusals of the inputs `names`, in red.
-fn errors_for(app: &RideLabApp, ui: &mut Ui, names: &[&str]) {
-    for n in names {
-        if let Some(msg) = app.field_errors.get(*n) {
+/// The refusals of the inputs `keys`, in red.
+fn errors_for(app: &RideLabApp, ui: &mut Ui, keys: &[Key]) {
+    for k in keys {
+        if let Some(msg) = app.field_errors.get(k) {
             ui.add(egui::Label::new(RichText::new(msg.as_str()).color(theme::ERROR)).wrap());
         }
     }
 }
 
-/// Slider range, log flag, unit and meaning of a numeric road setting (interface only; the
+/// Slider range, log flag and meaning of a numeric road setting (interface only; the
 /// engine's checks decide what is valid).
-fn road_setting_info(kind: RoadKind, name: &str) -> Option<((f64, f64), bool, &'static str)> {
-    Some(match name {
-        "road_start" => ((0.0, 50.0), false, "where the first feature begins"),
-        "bump_height" if kind == RoadKind::Pothole => ((0.0, 0.3), false, "pothole depth"),
-        "bump_height" if kind == RoadKind::Step => {
+fn road_setting_info(kind: RoadKind, p: RoadParam) -> Option<((f64, f64), bool, &'static str)> {
+    use RoadParam as R;
+    Some(match p {
+        R::RoadStart => ((0.0, 50.0), false, "where the first feature begins"),
+        R::BumpHeight if kind == RoadKind::Pothole => ((0.0, 0.3), false, "pothole depth"),
+        R::BumpHeight if kind == RoadKind::Step => {
             ((-0.3, 0.3), false, "step height (negative: step down)")
         }
-        "bump_height" => ((-0.3, 0.3), false, "first bump height (negative: a dip)"),
-        "bump_width" if kind == RoadKind::Step => ((0.01, 5.0), true, "length of the ramp"),
-        "bump_width" => ((0.05, 5.0), true, "first bump width"),
-        "bump2_height" => ((-0.3, 0.3), false, "second bump height (0: none)"),
-        "bump2_width" => ((0.05, 5.0), true, "second bump width"),
-        "bump_spacing" => ((0.0, 50.0), false, "gap from the end of the first bump"),
-        "amplitude" => ((0.0, 0.1), false, "sine amplitude"),
-        "wavelength" => ((0.1, 50.0), true, "sine wavelength"),
-        "road_length" => ((1.0, 1000.0), true, "length of the stretch"),
-        _ => return None,
+        R::BumpHeight => ((-0.3, 0.3), false, "first bump height (negative: a dip)"),
+        R::BumpWidth if kind == RoadKind::Step => ((0.01, 5.0), true, "length of the ramp"),
+        R::BumpWidth => ((0.05, 5.0), true, "first bump width"),
+        R::Bump2Height => ((-0.3, 0.3), false, "second bump height (0: none)"),
+        R::Bump2Width => ((0.05, 5.0), true, "second bump width"),
+        R::BumpSpacing => ((0.0, 50.0), false, "gap from the end of the first bump"),
+        R::Amplitude => ((0.0, 0.1), false, "sine amplitude"),
+        R::Wavelength => ((0.1, 50.0), true, "sine wavelength"),
+        R::RoadLength => ((1.0, 1000.0), true, "length of the stretch"),
+        R::Side | R::IsoClass | R::Seed | R::Coherence => return None,
     })
 }
 
@@ -246,20 +259,21 @@ fn road_group(app: &mut RideLabApp, ui: &mut Ui) {
         if let Some(k) = chosen
             && k != kind
         {
-            let _ = app.set_value("road", k.name());
+            let _ = app.set(Key::Road, Value::Road(k));
         }
     });
     ui.label(RichText::new(kind.description()).small().italics());
-    let names: Vec<&'static str> = app.settings.scenario.road.setting_names().to_vec();
+    let params: Vec<RoadParam> = app.settings.scenario.road.settings().to_vec();
     egui::Grid::new("road_grid")
         .num_columns(4)
         .spacing([8.0, 6.0])
         .show(ui, |ui| {
-            for name in &names {
-                if let Some((range, log, meaning)) = road_setting_info(kind, name) {
-                    number_row(app, ui, name, "m", meaning, Some((range, log)));
+            for p in &params {
+                let key = Key::RoadParam(*p);
+                if let Some((range, log, meaning)) = road_setting_info(kind, *p) {
+                    number_row(app, ui, key, "m", meaning, Some((range, log)));
                 } else {
-                    choice_row(app, ui, name);
+                    choice_row(app, ui, key);
                 }
                 ui.end_row();
             }
@@ -274,9 +288,9 @@ fn road_group(app: &mut RideLabApp, ui: &mut Ui) {
             .map_or(0, |m| m.x.len());
         ui.label(format!("Measured profile: {n} points."));
     }
-    let mut names_err = names.clone();
-    names_err.push("road");
-    errors_for(app, ui, &names_err);
+    let mut keys: Vec<Key> = params.iter().map(|p| Key::RoadParam(*p)).collect();
+    keys.push(Key::Road);
+    errors_for(app, ui, &keys);
     ui.horizontal(|ui| {
         if ui.button("Reset road").clicked() {
             app.reset(ResetScope::Road);
@@ -291,49 +305,177 @@ fn road_group(app: &mut RideLabApp, ui: &mut Ui) {
     });
 }
 
+/// The values of a setting with a fixed set of them (side, ISO class, coherence, tyre
+/// contact), with their labels; empty for a free value (the seed).
+fn options(key: Key) -> Vec<(Value, &'static str)> {
+    match key {
+        Key::RoadParam(RoadParam::Side) => Side::ALL
+            .iter()
+            .map(|s| (Value::Side(*s), s.name()))
+            .collect(),
+        Key::RoadParam(RoadParam::IsoClass) => IsoClass::ALL
+            .iter()
+            .map(|c| (Value::IsoClass(*c), c.name()))
+            .collect(),
+        Key::RoadParam(RoadParam::Coherence) => [Coherence::Coherent, Coherence::Independent]
+            .iter()
+            .map(|c| (Value::Coherence(*c), c.name()))
+            .collect(),
+        Key::TyreContact => vec![
+            (
+                Value::TyreContact(TyreContact::Linear),
+                "paper (linear: the tyre may pull)",
+            ),
+            (
+                Value::TyreContact(TyreContact::Liftoff),
+                "lift-off (the wheel may leave the road)",
+            ),
+        ],
+        _ => Vec::new(),
+    }
+}
+
 /// A row for a setting with a fixed set of values (side, ISO class, coherence) or a
 /// free text (seed).
-fn choice_row(app: &mut RideLabApp, ui: &mut Ui, name: &str) {
-    let options: Vec<&'static str> = match name {
-        "side" => Side::ALL.iter().map(|s| s.name()).collect(),
-        "iso_class" => IsoClass::ALL.iter().map(|c| c.name()).collect(),
-        "coherence" => vec![Coherence::Coherent.name(), Coherence::Independent.name()],
-        _ => Vec::new(),
-    };
-    let meaning = match name {
-        "side" => "which wheel track the feature lies on",
-        "iso_class" => "ISO 8608 roughness class, A (very good) to H (very poor)",
-        "coherence" => "same profile under both tracks, or independent",
-        "seed" => "random road seed (whole number)",
+fn choice_row(app: &mut RideLabApp, ui: &mut Ui, key: Key) {
+    let name = key.name();
+    let meaning = match key {
+        Key::RoadParam(RoadParam::Side) => "which wheel track the feature lies on",
+        Key::RoadParam(RoadParam::IsoClass) => {
+            "ISO 8608 roughness class, A (very good) to H (very poor)"
+        }
+        Key::RoadParam(RoadParam::Coherence) => "same profile under both tracks, or independent",
+        Key::RoadParam(RoadParam::Seed) => "random road seed (whole number)",
         _ => "",
     };
     let label = name_label(ui, name, meaning);
-    let current = app.settings.get(name).unwrap_or_default();
+    let current = app.settings.get(key);
+    let options = options(key);
     if options.is_empty() {
         ui.label("");
-        text_field(app, ui, name, label.id, FIELD_W);
+        text_field(app, ui, key, label.id, FIELD_W);
         ui.label("");
         return;
     }
+    let shown = current.map(|v| v.text(key)).unwrap_or_default();
     let mut chosen = None;
     egui::ComboBox::from_id_salt(("choice", name))
-        .selected_text(current.clone())
+        .selected_text(shown)
         .show_ui(ui, |ui| {
-            for o in &options {
-                if ui.selectable_label(*o == current, *o).clicked() {
-                    chosen = Some(*o);
+            for (v, text) in &options {
+                if ui.selectable_label(Some(*v) == current, *text).clicked() {
+                    chosen = Some(*v);
                 }
             }
         })
         .response
         .labelled_by(label.id);
-    if let Some(o) = chosen
-        && o != current
+    if let Some(v) = chosen
+        && Some(v) != current
     {
-        let _ = app.set_value(name, o);
+        let _ = app.set(key, v);
     }
     ui.label("");
     ui.label("");
+}
+
+/// Tyre contact (the paper's linear tyre or lift-off) and the seat and strut end stops.
+fn contact_group(app: &mut RideLabApp, ui: &mut Ui) {
+    let current = app.settings.vehicle.contact.tyre_contact;
+    ui.horizontal_wrapped(|ui| {
+        let label = ui.label(RichText::new("Tyre contact:").strong());
+        for (v, text) in options(Key::TyreContact) {
+            let on = v == Value::TyreContact(current);
+            if ui
+                .selectable_label(on, text)
+                .labelled_by(label.id)
+                .on_hover_text(
+                    "tyre_contact: linear is the paper's model (the tyre may pull the wheel \
+                     onto the road); liftoff lets a wheel leave the road and fly",
+                )
+                .clicked()
+                && !on
+            {
+                let _ = app.set(Key::TyreContact, v);
+            }
+        }
+    });
+    egui::Grid::new("contact_grid")
+        .num_columns(4)
+        .spacing([8.0, 6.0])
+        .show(ui, |ui| {
+            for (stroke, k_stop, what) in [
+                (Key::SeatStroke, Key::KSeatStop, "seat"),
+                (Key::SuspStroke, Key::KSuspStop, "each strut"),
+            ] {
+                optional_row(
+                    app,
+                    ui,
+                    stroke,
+                    "m",
+                    &format!("{what}: travel from static, each way, before the end stop"),
+                    "none",
+                    0.05,
+                );
+                ui.end_row();
+                number_row(
+                    app,
+                    ui,
+                    k_stop,
+                    "N/m",
+                    &format!("{what}: end-stop stiffness"),
+                    Some(((1e4, 1e7), true)),
+                );
+                ui.end_row();
+            }
+        });
+    errors_for(
+        app,
+        ui,
+        &[
+            Key::TyreContact,
+            Key::SeatStroke,
+            Key::KSeatStop,
+            Key::SuspStroke,
+            Key::KSuspStop,
+        ],
+    );
+    if ui.button("Reset tyre contact and stops").clicked() {
+        app.reset(ResetScope::Contact);
+    }
+}
+
+/// A row for a number that may be unset (`word`: "auto" for dt and duration, "none" for a
+/// stroke): a checkbox for the word, the typed field and the unit. Unticking starts from
+/// `start` (or what the run used, for dt and duration).
+fn optional_row(
+    app: &mut RideLabApp,
+    ui: &mut Ui,
+    key: Key,
+    unit: &str,
+    meaning: &str,
+    word: &str,
+    start: f64,
+) {
+    let label = name_label(ui, key.name(), meaning);
+    let unset = app.settings.get(key) == Some(Value::Unset);
+    let mut ticked = unset;
+    if ui.checkbox(&mut ticked, word).changed() {
+        let value = if ticked {
+            Value::Unset
+        } else {
+            // Start from the value the automatic choice used.
+            let used = app.current().map(|run| match key {
+                Key::Dt => run.plan.dt,
+                Key::Duration => run.plan.duration,
+                _ => start,
+            });
+            Value::Number(used.unwrap_or(start))
+        };
+        let _ = app.set(key, value);
+    }
+    text_field(app, ui, key, label.id, FIELD_W);
+    ui.label(RichText::new(unit).small());
 }
 
 fn speed_group(app: &mut RideLabApp, ui: &mut Ui) {
@@ -344,14 +486,14 @@ fn speed_group(app: &mut RideLabApp, ui: &mut Ui) {
             number_row(
                 app,
                 ui,
-                "speed_kmh",
+                Key::SpeedKmh,
                 "km/h",
                 "vehicle speed, constant",
                 Some(((10.0, 200.0), false)),
             );
             ui.end_row();
         });
-    errors_for(app, ui, &["speed_kmh"]);
+    errors_for(app, ui, &[Key::SpeedKmh]);
     if ui.button("Reset speed").clicked() {
         app.reset(ResetScope::Speed);
     }
@@ -362,47 +504,23 @@ fn advanced_group(app: &mut RideLabApp, ui: &mut Ui) {
         .num_columns(4)
         .spacing([8.0, 6.0])
         .show(ui, |ui| {
-            for (name, unit, meaning) in [
+            for (key, meaning) in [
                 (
-                    "dt",
-                    "s",
+                    Key::Dt,
                     "time step: auto (50 steps per shortest period and road feature) or a value",
                 ),
                 (
-                    "duration",
-                    "s",
+                    Key::Duration,
                     "simulated time: auto (rear axle clears the road + 3 s) or a value",
                 ),
             ] {
-                let label = name_label(ui, name, meaning);
-                let is_auto = app.settings.get(name).as_deref() == Some("auto");
-                let mut auto = is_auto;
-                let r = ui.checkbox(&mut auto, "auto");
-                if r.changed() {
-                    let value = if auto {
-                        "auto".to_owned()
-                    } else {
-                        // Start from the value the automatic choice used.
-                        app.current()
-                            .map(|run| {
-                                if name == "dt" {
-                                    run.plan.dt
-                                } else {
-                                    run.plan.duration
-                                }
-                            })
-                            .map_or_else(|| "0.001".to_owned(), |v| format_sig(v, 4))
-                    };
-                    let _ = app.set_value(name, &value);
-                }
-                text_field(app, ui, name, label.id, FIELD_W);
-                ui.label(RichText::new(unit).small());
+                optional_row(app, ui, key, "s", meaning, "auto", 1e-3);
                 ui.end_row();
             }
             number_row(
                 app,
                 ui,
-                "gamma",
+                Key::Gamma,
                 "",
                 "Newmark γ (½: average acceleration; > ½ adds numerical damping)",
                 Some(((0.5, 1.0), false)),
@@ -411,7 +529,7 @@ fn advanced_group(app: &mut RideLabApp, ui: &mut Ui) {
             number_row(
                 app,
                 ui,
-                "beta",
+                Key::Beta,
                 "",
                 "Newmark β (¼: average acceleration, unconditionally stable)",
                 Some(((0.01, 0.5), false)),
@@ -430,7 +548,7 @@ fn advanced_group(app: &mut RideLabApp, ui: &mut Ui) {
             .small(),
         );
     }
-    errors_for(app, ui, &["dt", "duration", "gamma", "beta"]);
+    errors_for(app, ui, &[Key::Dt, Key::Duration, Key::Gamma, Key::Beta]);
     if ui.button("Reset integrator").clicked() {
         app.reset(ResetScope::Advanced);
     }

@@ -4,7 +4,6 @@
 
 use std::sync::Arc;
 
-use super::state::Settings;
 use crate::InputError;
 use crate::analysis::modes::Modes;
 use crate::model::assembly::Assembly;
@@ -12,6 +11,7 @@ use crate::pipeline::response::{Response, RunSummary};
 use crate::pipeline::scenario::PAPER_SPEEDS_KMH;
 use crate::pipeline::simulate::Plan;
 use crate::pipeline::study::simulate;
+use crate::settings::Settings;
 
 /// One finished run and what the interface shows of it.
 #[derive(Debug, Clone)]
@@ -60,24 +60,31 @@ pub fn compute(id: u64, settings: &Settings, clock: Option<fn() -> f64>) -> RunR
 /// The command line has no such limit.
 pub const UI_MAX_STEPS: u64 = 250_000;
 
-/// Refuses, before running, a run that would store more than [`UI_MAX_STEPS`] rows.
+/// Refuses, before running, a run the engine refuses or that would store more than
+/// [`UI_MAX_STEPS`] rows.
 fn check_size(settings: &Settings) -> Result<(), InputError> {
-    let (v, sc) = (&settings.vehicle, &settings.scenario);
-    v.validate()?;
-    let road = sc.road.build()?;
-    let asm = Assembly::new(v);
-    let p = crate::pipeline::simulate::plan(v, sc, &asm, &road)?;
-    if p.steps > UI_MAX_STEPS {
-        return Err(InputError::new(
-            if sc.dt.is_some() { "dt" } else { "duration" },
+    settings
+        .check_run(UI_MAX_STEPS)
+        .map(drop)
+        .map_err(page_limit_note)
+}
+
+/// Adds to a refusal for the step count that the limit is the page's (the command line
+/// allows more).
+pub fn page_limit_note(e: InputError) -> InputError {
+    let limit = format!("limit of {UI_MAX_STEPS}");
+    if e.message.contains(&limit) {
+        InputError::new(
+            e.field,
             format!(
-                "the run would take {} steps of {:.3e} s; the interface keeps at most {UI_MAX_STEPS}: \
-                 raise dt, shorten the duration or raise the speed (the command line has no such limit)",
-                p.steps, p.dt
+                "{} (the page keeps at most {UI_MAX_STEPS} steps per run; the command line allows {})",
+                e.message,
+                crate::pipeline::scenario::MAX_STEPS
             ),
-        ));
+        )
+    } else {
+        e
     }
-    Ok(())
 }
 
 /// The paper's five speeds on the current road, filled in one run per frame.

@@ -20,8 +20,9 @@ pub(super) fn show(app: &mut RideLabApp, tab: Tab, ui: &mut Ui) {
             let actions = app.tabs.tune_ui(ui, &vehicle, &scenario);
             for a in actions {
                 match a {
-                    ExtrasAction::SetVehicle { name, value } => {
-                        if let Err(e) = app.set_number(&name, value) {
+                    ExtrasAction::SetVehicle { param, value } => {
+                        let key = crate::settings::Key::Param(param);
+                        if let Err(e) = app.set(key, crate::settings::Value::Number(value)) {
                             app.notice(format!("Tuning map: {e}"));
                         }
                     }

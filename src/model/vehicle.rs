@@ -1,8 +1,7 @@
 //! The vehicle: every parameter of the 8-DOF model, with the paper's Table I as default.
 
-use serde::{Deserialize, Serialize};
-
-use crate::error::{InputError, require_non_negative, require_positive};
+use crate::error::InputError;
+use crate::model::contact::Contact;
 
 /// Number of degrees of freedom of the full-vehicle model.
 pub const NDOF: usize = 8;
@@ -22,8 +21,10 @@ pub const GRAVITY: f64 = 9.80665;
 ///
 /// Sign conventions (MODEL.md): heights up, pitch θ positive when the front goes down,
 /// roll φ positive when the left goes up.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+///
+/// As a parameter file (JSON) it reads and writes flat `name: value` pairs by the canonical
+/// names of [`crate::settings::Key`]; reading one validates it.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Vehicle {
     /// Passenger and seat mass (kg). Default 80.
     pub m_seat: f64,
@@ -32,16 +33,12 @@ pub struct Vehicle {
     /// Mass of each wheel (kg), unless a corner override is set. Default 50.
     pub m_wheel: f64,
     /// Front-left wheel mass override (kg). Default: none (uses `m_wheel`).
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub m_wheel_fl: Option<f64>,
     /// Rear-left wheel mass override (kg). Default: none.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub m_wheel_rl: Option<f64>,
     /// Front-right wheel mass override (kg). Default: none.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub m_wheel_fr: Option<f64>,
     /// Rear-right wheel mass override (kg). Default: none.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub m_wheel_rr: Option<f64>,
     /// Body inertia about the lateral axis, pitch (kg·m²); the paper's "x axis". Default 1680.
     pub i_pitch: f64,
@@ -79,6 +76,9 @@ pub struct Vehicle {
     pub seat_from_front: f64,
     /// Seat position right of the left wheels, L_psl (m). Default 0.4.
     pub seat_from_left: f64,
+    /// Tyre contact and end stops (beyond the paper). Default: the paper's linear tyres, no
+    /// end stops.
+    pub contact: Contact,
 }
 
 impl Default for Vehicle {
@@ -88,7 +88,7 @@ impl Default for Vehicle {
 }
 
 /// Which group of the interface a parameter belongs to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Group {
     /// Seat cushion stiffness and damping, seat mass.
     Seat,
@@ -104,9 +104,11 @@ pub enum Group {
     Geometry,
 }
 
-/// Description of one named vehicle parameter (for the CLI, JSON files, URL hash and UI).
+/// Description of one scalar vehicle parameter (for the CLI, JSON files, URL hash and UI).
 #[derive(Debug, Clone, Copy)]
 pub struct ParamInfo {
+    /// The parameter.
+    pub param: Param,
     /// Canonical name (MODEL.md).
     pub name: &'static str,
     /// Unit, as shown to the user.
@@ -119,275 +121,155 @@ pub struct ParamInfo {
     pub range: (f64, f64),
     /// Whether a slider should be logarithmic (stiffness, damping).
     pub log: bool,
-    /// Whether zero is an allowed value (damping); otherwise the value must be > 0
-    /// (positions of the seat may be 0).
+    /// Whether zero is an allowed value (damping, seat position); otherwise the value must
+    /// be > 0.
     pub zero_ok: bool,
+    /// Largest accepted value, in the parameter's unit: beyond it the number describes no
+    /// car (and would only make the run fail or overflow). The valid range is
+    /// (0 or [0 if `zero_ok`], `max`].
+    pub max: f64,
 }
 
-const fn p(
-    name: &'static str,
-    unit: &'static str,
-    meaning: &'static str,
-    group: Group,
-    range: (f64, f64),
-    log: bool,
-    zero_ok: bool,
-) -> ParamInfo {
-    ParamInfo {
-        name,
-        unit,
-        meaning,
-        group,
-        range,
-        log,
-        zero_ok,
+impl ParamInfo {
+    /// Checks `value` against this parameter's own range; the error names the parameter.
+    pub fn check(&self, value: f64) -> Result<f64, InputError> {
+        let (name, unit) = (self.name, self.unit);
+        if !value.is_finite() {
+            return Err(InputError::new(
+                name,
+                format!("{value} is not a finite number"),
+            ));
+        }
+        if self.zero_ok && value < 0.0 {
+            return Err(InputError::new(
+                name,
+                format!("must not be negative (got {value})"),
+            ));
+        }
+        if !self.zero_ok && value <= 0.0 {
+            return Err(InputError::new(
+                name,
+                format!("must be greater than 0 (got {value})"),
+            ));
+        }
+        if value > self.max {
+            return Err(InputError::new(
+                name,
+                format!("must be at most {} {unit} (got {value})", self.max),
+            ));
+        }
+        Ok(value)
     }
 }
 
-/// Every vehicle parameter, in interface order. Corner overrides of the wheel mass
-/// (`m_wheel_fl` …) are accepted by [`Vehicle::set`] but are not listed here.
-pub const PARAMETERS: &[ParamInfo] = &[
-    p(
-        "k_seat",
-        "N/m",
-        "seat cushion stiffness",
-        Group::Seat,
-        (1000.0, 100_000.0),
-        true,
-        false,
-    ),
-    p(
-        "c_seat",
-        "N·s/m",
-        "seat cushion damping",
-        Group::Seat,
-        (10.0, 10_000.0),
-        true,
-        true,
-    ),
-    p(
-        "m_seat",
-        "kg",
-        "passenger and seat mass",
-        Group::Seat,
-        (20.0, 200.0),
-        false,
-        false,
-    ),
-    p(
-        "k_front",
-        "N/m",
-        "each front suspension stiffness",
-        Group::Front,
-        (5000.0, 200_000.0),
-        true,
-        false,
-    ),
-    p(
-        "c_front",
-        "N·s/m",
-        "each front suspension damping",
-        Group::Front,
-        (50.0, 20_000.0),
-        true,
-        true,
-    ),
-    p(
-        "k_rear",
-        "N/m",
-        "each rear suspension stiffness",
-        Group::Rear,
-        (5000.0, 200_000.0),
-        true,
-        false,
-    ),
-    p(
-        "c_rear",
-        "N·s/m",
-        "each rear suspension damping",
-        Group::Rear,
-        (50.0, 20_000.0),
-        true,
-        true,
-    ),
-    p(
-        "k_tire_front",
-        "N/m",
-        "each front tyre stiffness",
-        Group::Tyres,
-        (20_000.0, 1_000_000.0),
-        true,
-        false,
-    ),
-    p(
-        "c_tire_front",
-        "N·s/m",
-        "each front tyre damping",
-        Group::Tyres,
-        (1.0, 5000.0),
-        true,
-        true,
-    ),
-    p(
-        "k_tire_rear",
-        "N/m",
-        "each rear tyre stiffness",
-        Group::Tyres,
-        (20_000.0, 1_000_000.0),
-        true,
-        false,
-    ),
-    p(
-        "c_tire_rear",
-        "N·s/m",
-        "each rear tyre damping",
-        Group::Tyres,
-        (1.0, 5000.0),
-        true,
-        true,
-    ),
-    p(
-        "m_body",
-        "kg",
-        "sprung body mass",
-        Group::Masses,
-        (300.0, 5000.0),
-        false,
-        false,
-    ),
-    p(
-        "m_wheel",
-        "kg",
-        "mass of each wheel",
-        Group::Masses,
-        (10.0, 200.0),
-        false,
-        false,
-    ),
-    p(
-        "i_pitch",
-        "kg·m²",
-        "body pitch inertia",
-        Group::Masses,
-        (200.0, 10_000.0),
-        false,
-        false,
-    ),
-    p(
-        "i_roll",
-        "kg·m²",
-        "body roll inertia",
-        Group::Masses,
-        (200.0, 10_000.0),
-        false,
-        false,
-    ),
-    p(
-        "l_front",
-        "m",
-        "centre of gravity to front axle",
-        Group::Geometry,
-        (0.3, 3.0),
-        false,
-        false,
-    ),
-    p(
-        "l_rear",
-        "m",
-        "centre of gravity to rear axle",
-        Group::Geometry,
-        (0.3, 3.0),
-        false,
-        false,
-    ),
-    p(
-        "l_left",
-        "m",
-        "centre of gravity to left wheels",
-        Group::Geometry,
-        (0.3, 1.5),
-        false,
-        false,
-    ),
-    p(
-        "l_right",
-        "m",
-        "centre of gravity to right wheels",
-        Group::Geometry,
-        (0.3, 1.5),
-        false,
-        false,
-    ),
-    p(
-        "seat_from_front",
-        "m",
-        "seat behind the front axle",
-        Group::Geometry,
-        (0.0, 3.0),
-        false,
-        true,
-    ),
-    p(
-        "seat_from_left",
-        "m",
-        "seat right of the left wheels",
-        Group::Geometry,
-        (0.0, 1.5),
-        false,
-        true,
-    ),
-];
+/// The scalar parameters, written once: the [`Param`] enum, the [`PARAMETERS`] table (in
+/// interface order) and the field each one reads and writes.
+macro_rules! parameters {
+    ($($variant:ident => $field:ident, $unit:literal, $meaning:literal, $group:ident,
+       ($lo:expr, $hi:expr), log: $log:literal, zero_ok: $zero:literal, max: $max:expr;)*) => {
+        /// A scalar vehicle parameter (a field of [`Vehicle`]), in interface order.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+        pub enum Param {
+            $(
+                #[doc = concat!("`", stringify!($field), "` (", $unit, "): ", $meaning, ".")]
+                $variant,
+            )*
+        }
 
-/// Corner overrides of the wheel mass, in corner order.
-pub const WHEEL_MASS_OVERRIDES: [&str; 4] =
-    ["m_wheel_fl", "m_wheel_rl", "m_wheel_fr", "m_wheel_rr"];
+        /// Every scalar vehicle parameter, in interface order (the order of [`Param`]).
+        pub const PARAMETERS: &[ParamInfo] = &[
+            $(ParamInfo {
+                param: Param::$variant,
+                name: stringify!($field),
+                unit: $unit,
+                meaning: $meaning,
+                group: Group::$group,
+                range: ($lo, $hi),
+                log: $log,
+                zero_ok: $zero,
+                max: $max,
+            },)*
+        ];
 
-/// The name → field table of the scalar parameters, written once for reading and writing.
-macro_rules! scalar_fields {
-    ($($field:ident),* $(,)?) => {
         impl Vehicle {
-            /// The scalar field called `name`.
-            fn scalar(&self, name: &str) -> Option<f64> {
-                match name {
-                    $(stringify!($field) => Some(self.$field),)*
-                    _ => None,
+            /// The value of parameter `p`.
+            pub fn param(&self, p: Param) -> f64 {
+                match p {
+                    $(Param::$variant => self.$field,)*
                 }
             }
 
-            /// The scalar field called `name`, to write.
-            fn scalar_mut(&mut self, name: &str) -> Option<&mut f64> {
-                match name {
-                    $(stringify!($field) => Some(&mut self.$field),)*
-                    _ => None,
+            /// The field of parameter `p`, to write.
+            fn param_mut(&mut self, p: Param) -> &mut f64 {
+                match p {
+                    $(Param::$variant => &mut self.$field,)*
                 }
             }
         }
     };
 }
 
-scalar_fields!(
-    m_seat,
-    m_body,
-    m_wheel,
-    i_pitch,
-    i_roll,
-    k_seat,
-    c_seat,
-    k_front,
-    c_front,
-    k_rear,
-    c_rear,
-    k_tire_front,
-    c_tire_front,
-    k_tire_rear,
-    c_tire_rear,
-    l_front,
-    l_rear,
-    l_left,
-    l_right,
-    seat_from_front,
-    seat_from_left,
-);
+parameters! {
+    KSeat => k_seat, "N/m", "seat cushion stiffness", Seat, (1000.0, 100_000.0),
+        log: true, zero_ok: false, max: 1e7;
+    CSeat => c_seat, "N·s/m", "seat cushion damping", Seat, (10.0, 10_000.0),
+        log: true, zero_ok: true, max: 1e6;
+    MSeat => m_seat, "kg", "passenger and seat mass", Seat, (20.0, 200.0),
+        log: false, zero_ok: false, max: 2000.0;
+    KFront => k_front, "N/m", "each front suspension stiffness", Front, (5000.0, 200_000.0),
+        log: true, zero_ok: false, max: 1e7;
+    CFront => c_front, "N·s/m", "each front suspension damping", Front, (50.0, 20_000.0),
+        log: true, zero_ok: true, max: 1e6;
+    KRear => k_rear, "N/m", "each rear suspension stiffness", Rear, (5000.0, 200_000.0),
+        log: true, zero_ok: false, max: 1e7;
+    CRear => c_rear, "N·s/m", "each rear suspension damping", Rear, (50.0, 20_000.0),
+        log: true, zero_ok: true, max: 1e6;
+    KTireFront => k_tire_front, "N/m", "each front tyre stiffness", Tyres, (20_000.0, 1_000_000.0),
+        log: true, zero_ok: false, max: 1e8;
+    CTireFront => c_tire_front, "N·s/m", "each front tyre damping", Tyres, (1.0, 5000.0),
+        log: true, zero_ok: true, max: 1e6;
+    KTireRear => k_tire_rear, "N/m", "each rear tyre stiffness", Tyres, (20_000.0, 1_000_000.0),
+        log: true, zero_ok: false, max: 1e8;
+    CTireRear => c_tire_rear, "N·s/m", "each rear tyre damping", Tyres, (1.0, 5000.0),
+        log: true, zero_ok: true, max: 1e6;
+    MBody => m_body, "kg", "sprung body mass", Masses, (300.0, 5000.0),
+        log: false, zero_ok: false, max: 1e5;
+    MWheel => m_wheel, "kg", "mass of each wheel", Masses, (10.0, 200.0),
+        log: false, zero_ok: false, max: 5000.0;
+    IPitch => i_pitch, "kg·m²", "body pitch inertia", Masses, (200.0, 10_000.0),
+        log: false, zero_ok: false, max: 1e6;
+    IRoll => i_roll, "kg·m²", "body roll inertia", Masses, (200.0, 10_000.0),
+        log: false, zero_ok: false, max: 1e6;
+    LFront => l_front, "m", "centre of gravity to front axle", Geometry, (0.3, 3.0),
+        log: false, zero_ok: false, max: 10.0;
+    LRear => l_rear, "m", "centre of gravity to rear axle", Geometry, (0.3, 3.0),
+        log: false, zero_ok: false, max: 10.0;
+    LLeft => l_left, "m", "centre of gravity to left wheels", Geometry, (0.3, 1.5),
+        log: false, zero_ok: false, max: 10.0;
+    LRight => l_right, "m", "centre of gravity to right wheels", Geometry, (0.3, 1.5),
+        log: false, zero_ok: false, max: 10.0;
+    SeatFromFront => seat_from_front, "m", "seat behind the front axle", Geometry, (0.0, 3.0),
+        log: false, zero_ok: true, max: 10.0;
+    SeatFromLeft => seat_from_left, "m", "seat right of the left wheels", Geometry, (0.0, 1.5),
+        log: false, zero_ok: true, max: 10.0;
+}
+
+impl Param {
+    /// This parameter's description (name, unit, range).
+    pub fn info(self) -> &'static ParamInfo {
+        &PARAMETERS[self as usize]
+    }
+
+    /// The canonical name, e.g. `k_seat`.
+    pub fn name(self) -> &'static str {
+        self.info().name
+    }
+}
+
+/// The range of a wheel-mass override: that of `m_wheel`.
+pub fn wheel_mass_info() -> &'static ParamInfo {
+    Param::MWheel.info()
+}
 
 impl Vehicle {
     /// The paper's Table I.
@@ -418,17 +300,45 @@ impl Vehicle {
             l_right: 0.75,
             seat_from_front: 1.0,
             seat_from_left: 0.4,
+            contact: Contact::default(),
         }
     }
 
-    /// Builder: sets a parameter by name, panicking on a bad name or value.
-    /// Meant for tests and examples with literal values; use [`Vehicle::set`] for user input.
+    /// Builder: sets parameter `p`, panicking on a refused value. Meant for tests and
+    /// examples with literal values; user input goes through [`crate::settings::Settings`].
     #[must_use]
-    pub fn with(mut self, name: &str, value: f64) -> Self {
-        if let Err(e) = self.set(name, value) {
+    pub fn with(mut self, p: Param, value: f64) -> Self {
+        if let Err(e) = self.set(p, value) {
             panic!("Vehicle::with: {e}");
         }
         self
+    }
+
+    /// Builder: sets the mass override of wheel `corner` (0 = fl, 1 = rl, 2 = fr, 3 = rr),
+    /// panicking on a refused value (tests and examples).
+    #[must_use]
+    pub fn with_wheel_mass(mut self, corner: usize, kg: f64) -> Self {
+        if let Err(e) = wheel_mass_info().check(kg) {
+            panic!("Vehicle::with_wheel_mass: {e}");
+        }
+        *self.wheel_mass_override_mut(corner) = Some(kg);
+        self
+    }
+
+    /// Sets parameter `p` after checking its own range, then the whole vehicle; on error
+    /// nothing changes and the error names the field.
+    pub fn set(&mut self, p: Param, value: f64) -> Result<(), InputError> {
+        let mut next = self.clone();
+        *next.param_mut(p) = p.info().check(value)?;
+        next.validate()?;
+        *self = next;
+        Ok(())
+    }
+
+    /// Writes parameter `p` without any check (callers validate the whole vehicle after a
+    /// batch of writes, see [`crate::settings::Settings::set_many`]).
+    pub fn put(&mut self, p: Param, value: f64) {
+        *self.param_mut(p) = value;
     }
 
     /// Wheelbase L_f + L_R (m).
@@ -436,90 +346,43 @@ impl Vehicle {
         self.l_front + self.l_rear
     }
 
-    /// Mass of wheel `corner` (0 = fl, 1 = rl, 2 = fr, 3 = rr), in kg.
-    pub fn wheel_mass(&self, corner: usize) -> f64 {
-        let o = [
+    /// The mass overrides, corner order fl, rl, fr, rr (kg; `None` = `m_wheel`).
+    pub fn wheel_mass_overrides(&self) -> [Option<f64>; 4] {
+        [
             self.m_wheel_fl,
             self.m_wheel_rl,
             self.m_wheel_fr,
             self.m_wheel_rr,
-        ];
-        o[corner].unwrap_or(self.m_wheel)
+        ]
     }
 
-    /// The value of a parameter by canonical name, or `None` for an unknown name.
-    pub fn get(&self, name: &str) -> Option<f64> {
-        if let Some(i) = WHEEL_MASS_OVERRIDES.iter().position(|n| *n == name) {
-            return Some(self.wheel_mass(i));
+    /// The mass override of wheel `corner` (0 = fl … 3 = rr), to write.
+    pub fn wheel_mass_override_mut(&mut self, corner: usize) -> &mut Option<f64> {
+        match corner {
+            0 => &mut self.m_wheel_fl,
+            1 => &mut self.m_wheel_rl,
+            2 => &mut self.m_wheel_fr,
+            _ => &mut self.m_wheel_rr,
         }
-        self.scalar(name)
     }
 
-    /// Whether `name` is a vehicle parameter.
-    pub fn is_parameter(name: &str) -> bool {
-        Self::paper().get(name).is_some()
+    /// Mass of wheel `corner` (0 = fl, 1 = rl, 2 = fr, 3 = rr), in kg.
+    pub fn wheel_mass(&self, corner: usize) -> f64 {
+        self.wheel_mass_overrides()[corner].unwrap_or(self.m_wheel)
     }
 
-    /// Sets a parameter by canonical name. Refuses an unknown name or a value out of its
-    /// physical domain (a non-finite number, a mass, inertia, stiffness or length ≤ 0, a
-    /// negative damping, a seat off the body) with an error naming the field; on error
-    /// nothing changes.
-    pub fn set(&mut self, name: &str, value: f64) -> Result<(), InputError> {
-        let mut next = self.clone();
-        next.set_field(name, value)?;
-        next.validate()?;
-        *self = next;
-        Ok(())
-    }
-
-    /// Sets one field after checking its own domain, without the cross-field checks of
-    /// [`Vehicle::validate`].
-    fn set_field(&mut self, name: &str, value: f64) -> Result<(), InputError> {
-        let next = self;
-        if let Some(i) = WHEEL_MASS_OVERRIDES.iter().position(|n| *n == name) {
-            require_positive(name, value)?;
-            let slot = match i {
-                0 => &mut next.m_wheel_fl,
-                1 => &mut next.m_wheel_rl,
-                2 => &mut next.m_wheel_fr,
-                _ => &mut next.m_wheel_rr,
-            };
-            *slot = Some(value);
-        } else {
-            let info = PARAMETERS.iter().find(|p| p.name == name).ok_or_else(|| {
-                InputError::new(
-                    name,
-                    format!(
-                        "unknown parameter (known: {}, m_wheel_fl, m_wheel_rl, m_wheel_fr, m_wheel_rr)",
-                        PARAMETERS.iter().map(|p| p.name).collect::<Vec<_>>().join(", ")
-                    ),
-                )
-            })?;
-            if info.zero_ok {
-                require_non_negative(name, value)?;
-            } else {
-                require_positive(name, value)?;
-            }
-            let slot = next.scalar_mut(name).ok_or_else(|| {
-                InputError::new(name, "listed in PARAMETERS but not a field of Vehicle")
-            })?;
-            *slot = value;
-        }
-        Ok(())
-    }
-
-    /// Checks every field; the first offending field is named in the error.
+    /// Checks every field against its own range, then the geometry (the seat between the
+    /// axles and the wheels) and the contact settings; the first offending field is named.
     pub fn validate(&self) -> Result<(), InputError> {
         for info in PARAMETERS {
-            let v = self.get(info.name).unwrap_or(f64::NAN);
-            if info.zero_ok {
-                require_non_negative(info.name, v)?;
-            } else {
-                require_positive(info.name, v)?;
-            }
+            info.check(self.param(info.param))?;
         }
-        for (i, name) in WHEEL_MASS_OVERRIDES.iter().enumerate() {
-            require_positive(name, self.wheel_mass(i))?;
+        for (corner, o) in self.wheel_mass_overrides().iter().enumerate() {
+            if let Some(m) = o {
+                wheel_mass_info().check(*m).map_err(|e| {
+                    InputError::new(format!("m_wheel_{}", CORNERS[corner]), e.message)
+                })?;
+            }
         }
         if self.seat_from_front > self.wheelbase() {
             return Err(InputError::new(
@@ -541,35 +404,7 @@ impl Vehicle {
                 ),
             ));
         }
-        Ok(())
-    }
-
-    /// Reads a parameter file (the JSON that `ridelab params` prints). Unknown fields,
-    /// wrong types and out-of-domain values are refused naming the field. Fields left out
-    /// keep the paper's values.
-    pub fn from_json(text: &str) -> Result<Self, InputError> {
-        let value: serde_json::Value = serde_json::from_str(text)
-            .map_err(|e| InputError::new("parameters", format!("not valid JSON ({e})")))?;
-        let obj = value.as_object().ok_or_else(|| {
-            InputError::new("parameters", "expected a JSON object of name: number")
-        })?;
-        let mut v = Self::paper();
-        for (name, val) in obj {
-            if !Self::is_parameter(name) {
-                return Err(InputError::new(name.as_str(), "unknown parameter"));
-            }
-            let x = val.as_f64().ok_or_else(|| {
-                InputError::new(name.as_str(), format!("expected a number, got {val}"))
-            })?;
-            v.set_field(name, x)?;
-        }
-        v.validate()?;
-        Ok(v)
-    }
-
-    /// The parameters as pretty JSON (read back by [`Vehicle::from_json`]).
-    pub fn to_json(&self) -> String {
-        serde_json::to_string_pretty(self).unwrap_or_default()
+        self.contact.validate()
     }
 
     /// Static equilibrium under gravity: tyre loads (N, compression positive) in corner
@@ -584,18 +419,47 @@ mod tests {
     use super::*;
 
     #[test]
-    fn every_listed_parameter_is_a_field() {
-        for p in PARAMETERS {
+    fn the_table_and_the_enum_agree() {
+        for (i, info) in PARAMETERS.iter().enumerate() {
+            assert_eq!(info.param as usize, i, "{}", info.name);
+            assert_eq!(info.param.name(), info.name);
+            assert!(
+                info.range.0 < info.range.1 && info.range.1 <= info.max,
+                "{}",
+                info.name
+            );
+        }
+    }
+
+    #[test]
+    fn every_parameter_writes_its_own_field() {
+        for info in PARAMETERS {
             let mut v = Vehicle::paper();
-            let x = v.get(p.name).expect("listed parameters can be read");
-            let y = x * 1.01 + if p.zero_ok { 0.0 } else { 1e-3 };
-            // Geometry may refuse a larger value (seat outside the body); any refusal is
-            // about that, never an unknown field.
-            match v.set(p.name, y) {
-                Ok(()) => assert_eq!(v.get(p.name), Some(y), "{}", p.name),
-                Err(e) => assert!(e.message.contains("seat"), "{}: {e}", p.name),
+            let x = v.param(info.param);
+            let y = x * 1.01 + if info.zero_ok { 0.0 } else { 1e-3 };
+            v.put(info.param, y);
+            assert_eq!(v.param(info.param), y, "{}", info.name);
+            for other in PARAMETERS.iter().filter(|o| o.param != info.param) {
+                assert_eq!(
+                    v.param(other.param),
+                    Vehicle::paper().param(other.param),
+                    "writing {} changed {}",
+                    info.name,
+                    other.name
+                );
             }
         }
-        assert_eq!(Vehicle::paper().get("nonsense"), None);
+    }
+
+    #[test]
+    fn values_beyond_the_range_are_refused_naming_the_field() {
+        let mut v = Vehicle::paper();
+        let e = v.set(Param::KSeat, 1e308).unwrap_err();
+        assert_eq!(e.field, "k_seat");
+        assert!(e.message.contains("at most"), "{e}");
+        assert_eq!(v, Vehicle::paper());
+        assert_eq!(v.set(Param::CSeat, -1.0).unwrap_err().field, "c_seat");
+        assert!(v.set(Param::CSeat, 0.0).is_ok());
+        assert_eq!(v.set(Param::MBody, 0.0).unwrap_err().field, "m_body");
     }
 }

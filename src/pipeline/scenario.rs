@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{InputError, parse_number, require_positive};
+use crate::error::{InputError, require_positive};
 use crate::road::RoadSpec;
 
 /// The paper's five speeds (km/h).
@@ -49,16 +49,14 @@ impl Default for Scenario {
     }
 }
 
-/// The scenario settings that are not road settings.
-pub const SCENARIO_NAMES: [&str; 6] = ["road", "speed_kmh", "dt", "duration", "gamma", "beta"];
+/// Highest speed accepted (km/h).
+pub const MAX_SPEED_KMH: f64 = 1000.0;
 
-fn parse_auto(field: &str, text: &str) -> Result<Option<f64>, InputError> {
-    if text.trim().eq_ignore_ascii_case("auto") {
-        Ok(None)
-    } else {
-        Ok(Some(require_positive(field, parse_number(field, text)?)?))
-    }
-}
+/// Largest time step accepted (s).
+pub const MAX_DT_S: f64 = 1.0;
+
+/// Longest simulated time accepted (s): one day.
+pub const MAX_DURATION_S: f64 = 86_400.0;
 
 impl Scenario {
     /// Builder: a scenario on `road` at `speed_kmh`.
@@ -97,66 +95,43 @@ impl Scenario {
         self.speed_kmh / 3.6
     }
 
-    /// Whether `name` is a scenario or road setting of this scenario.
-    pub fn is_setting(&self, name: &str) -> bool {
-        SCENARIO_NAMES.contains(&name) || self.road.setting_names().contains(&name)
-    }
-
-    /// The value of a setting as text (`dt` and `duration` may be `auto`).
-    pub fn get(&self, name: &str) -> Option<String> {
-        let auto = |v: Option<f64>| v.map_or_else(|| "auto".to_owned(), |x| x.to_string());
-        match name {
-            "road" => Some(self.road.name().to_owned()),
-            "speed_kmh" => Some(self.speed_kmh.to_string()),
-            "dt" => Some(auto(self.dt)),
-            "duration" => Some(auto(self.duration)),
-            "gamma" => Some(self.gamma.to_string()),
-            "beta" => Some(self.beta.to_string()),
-            _ => self.road.get(name),
-        }
-    }
-
-    /// Sets a scenario or road setting from text. Unknown names and bad values are refused
-    /// naming the field; on error nothing changes. Setting `road` to another profile
-    /// starts that profile from its own defaults.
-    pub fn set(&mut self, name: &str, value: &str) -> Result<(), InputError> {
-        match name {
-            "road" => {
-                if value.trim() != self.road.name() {
-                    self.road = RoadSpec::from_name(value.trim())?;
-                }
-            }
-            "speed_kmh" => {
-                self.speed_kmh = require_positive(name, parse_number(name, value)?)?;
-            }
-            "dt" => self.dt = parse_auto(name, value)?,
-            "duration" => self.duration = parse_auto(name, value)?,
-            "gamma" => {
-                let g = parse_number(name, value)?;
-                check_newmark(g, self.beta)?;
-                self.gamma = g;
-            }
-            "beta" => {
-                let b = parse_number(name, value)?;
-                check_newmark(self.gamma, b)?;
-                self.beta = b;
-            }
-            _ => self.road.set(name, value)?,
-        }
-        Ok(())
-    }
-
     /// Checks the settings that do not depend on the vehicle.
     pub fn validate(&self) -> Result<(), InputError> {
-        require_positive("speed_kmh", self.speed_kmh)?;
+        check_speed(self.speed_kmh)?;
         if let Some(dt) = self.dt {
-            require_positive("dt", dt)?;
+            check_dt(dt)?;
         }
         if let Some(d) = self.duration {
-            require_positive("duration", d)?;
+            check_duration(d)?;
         }
         check_newmark(self.gamma, self.beta)
     }
+}
+
+fn at_most(field: &str, value: f64, max: f64, unit: &str) -> Result<f64, InputError> {
+    require_positive(field, value)?;
+    if value > max {
+        return Err(InputError::new(
+            field,
+            format!("must be at most {max} {unit} (got {value})"),
+        ));
+    }
+    Ok(value)
+}
+
+/// Checks a speed (km/h): finite, in (0, [`MAX_SPEED_KMH`]].
+pub fn check_speed(kmh: f64) -> Result<f64, InputError> {
+    at_most("speed_kmh", kmh, MAX_SPEED_KMH, "km/h")
+}
+
+/// Checks a fixed time step (s): finite, in (0, [`MAX_DT_S`]].
+pub fn check_dt(dt: f64) -> Result<f64, InputError> {
+    at_most("dt", dt, MAX_DT_S, "s")
+}
+
+/// Checks a fixed duration (s): finite, in (0, [`MAX_DURATION_S`]].
+pub fn check_duration(d: f64) -> Result<f64, InputError> {
+    at_most("duration", d, MAX_DURATION_S, "s")
 }
 
 /// Refuses Newmark parameters that are not finite, γ < ½ (which amplifies errors) or

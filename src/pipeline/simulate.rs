@@ -11,7 +11,9 @@ use crate::analysis::modes::Modes;
 use crate::error::InputError;
 use crate::model::assembly::{Assembly, Vec8};
 use crate::model::vehicle::Vehicle;
-use crate::pipeline::scenario::{MAX_STEPS, SETTLE_TIME_S, STEPS_PER_PERIOD, Scenario};
+use crate::pipeline::scenario::{
+    MAX_DURATION_S, MAX_STEPS, SETTLE_TIME_S, STEPS_PER_PERIOD, Scenario,
+};
 use crate::road::Road;
 use crate::solver::newmark::{Newmark, State};
 
@@ -134,34 +136,47 @@ pub fn automatic_duration(vehicle: &Vehicle, road: &Road, speed: f64) -> f64 {
     (end.max(0.0) + vehicle.wheelbase()) / speed + SETTLE_TIME_S
 }
 
-/// Resolves dt and the duration and checks them (step count, Newmark stability).
+/// Resolves dt and the duration and checks them (step count within [`MAX_STEPS`], Newmark
+/// stability).
 pub fn plan(
     vehicle: &Vehicle,
     scenario: &Scenario,
     asm: &Assembly,
     road: &Road,
 ) -> Result<Plan, InputError> {
+    plan_with_limit(vehicle, scenario, asm, road, MAX_STEPS)
+}
+
+/// As [`plan`], with at most `max_steps` steps. A run that would need more is refused naming
+/// the setting that makes it long, and the way to change it: a fixed `dt` that is too small
+/// (raise it), a fixed `duration` that is too long (shorten it), a speed so high that the
+/// automatic step follows the road's narrowest feature (lower it) or so low that the car
+/// takes too long to cross the road (raise it).
+pub fn plan_with_limit(
+    vehicle: &Vehicle,
+    scenario: &Scenario,
+    asm: &Assembly,
+    road: &Road,
+    max_steps: u64,
+) -> Result<Plan, InputError> {
     scenario.validate()?;
     let speed = scenario.speed_m_s();
     let modes = Modes::of(asm);
+    let dt_modes = modes.shortest_period() / STEPS_PER_PERIOD;
     let dt = match scenario.dt {
         Some(dt) => dt,
         None => automatic_dt(&modes, road, speed),
     };
-    let duration = scenario
-        .duration
-        .unwrap_or_else(|| automatic_duration(vehicle, road, speed));
+    let auto_duration = automatic_duration(vehicle, road, speed);
+    let duration = scenario.duration.unwrap_or(auto_duration);
     if !(dt.is_finite() && dt > 0.0) {
         return Err(InputError::new("dt", format!("must be > 0 (got {dt})")));
     }
     // A hair below the next whole step is the same step (duration/dt rounding).
     let steps_f = (duration / dt * (1.0 - 1e-12)).ceil();
-    if !steps_f.is_finite() || steps_f > MAX_STEPS as f64 {
-        return Err(InputError::new(
-            "dt",
-            format!(
-                "the run would need {steps_f:.4e} steps of {dt:e} s for {duration:e} s, more than the limit of {MAX_STEPS}: raise dt, shorten the duration or raise the speed"
-            ),
+    if !steps_f.is_finite() || steps_f > max_steps as f64 {
+        return Err(too_long(
+            scenario, steps_f, dt, duration, dt_modes, max_steps,
         ));
     }
     let steps = (steps_f as u64).max(1);
@@ -188,6 +203,70 @@ pub fn plan(
         static_tyre_loads: asm.static_tyre_loads(),
         seat_stretch: asm.elements[0].b.into(),
     })
+}
+
+/// The refusal of a run of `steps` steps of `dt` over `duration` (more than `max_steps`),
+/// naming the setting to change (see [`plan_with_limit`]).
+fn too_long(
+    scenario: &Scenario,
+    steps: f64,
+    dt: f64,
+    duration: f64,
+    dt_modes: f64,
+    max_steps: u64,
+) -> InputError {
+    let need = format!(
+        "the run would need {steps:.4e} steps of {dt:.3e} s for {duration:.4e} s, more than the limit of {max_steps}"
+    );
+    let longest = max_steps as f64 * dt;
+    let kmh = scenario.speed_kmh;
+    let raise_dt = || {
+        InputError::new(
+            "dt",
+            format!(
+                "{need}: raise dt (at least {:.3e} s for this duration)",
+                duration / max_steps as f64
+            ),
+        )
+    };
+    let shorten = || {
+        InputError::new(
+            "duration",
+            format!("{need}: shorten the duration (at most {longest:.4e} s at this dt)"),
+        )
+    };
+    let slow = || {
+        InputError::new(
+            "speed_kmh",
+            format!(
+                "{need}: at {kmh} km/h the car takes {duration:.4e} s to cross the road; raise the speed (or set a duration)"
+            ),
+        )
+    };
+    let fast = || {
+        InputError::new(
+            "speed_kmh",
+            format!(
+                "{need}: at {kmh} km/h the automatic step follows the road's narrowest feature; lower the speed (or widen the feature, or set dt)"
+            ),
+        )
+    };
+    let slow_crossing = scenario.duration.is_none() && duration > MAX_DURATION_S;
+    match (scenario.dt, scenario.duration) {
+        (Some(_), Some(_)) if dt >= dt_modes => shorten(),
+        (Some(_), _) if slow_crossing => slow(),
+        (Some(_), _) => raise_dt(),
+        (None, _) if dt < dt_modes => fast(),
+        (None, Some(_)) => shorten(),
+        (None, None) if slow_crossing => slow(),
+        (None, None) => InputError::new(
+            "dt",
+            format!(
+                "{need}: the vehicle's fastest mode sets the automatic step; set a larger dt (at least {:.3e} s)",
+                duration / max_steps as f64
+            ),
+        ),
+    }
 }
 
 /// Wheel inputs at time t: heights (m) and rates (m/s), corner order fl, rl, fr, rr.

@@ -1,8 +1,7 @@
 //! Road profiles under the left and right wheel tracks: the paper's two bump roads, a single
 //! or one-sided bump, a pothole, a step, a sine, an ISO 8608 random road and a measured profile.
 //!
-//! A [`RoadSpec`] holds a road's kind and settings (by canonical name, as text, for the CLI,
-//! the URL hash and the UI); [`RoadSpec::build`] validates them and gives a [`Road`] that the
+//! A [`RoadSpec`] holds a road's kind and typed settings ([`RoadParam`]); [`RoadSpec::build`] validates them and gives a [`Road`] that the
 //! simulator samples each step: height r (m) and slope r′ = dr/dx (m/m) of each wheel track at
 //! a distance x (m) along the road. The tyre input is then z_g = r and ż_g = v·r′.
 //!
@@ -15,7 +14,7 @@ mod spec;
 
 pub use measured::MeasuredProfile;
 pub use random::{ISO_COMPONENTS, ISO_N_MAX, ISO_N_MIN, ISO_N0};
-pub use spec::{Coherence, IsoClass, RoadKind, RoadSpec};
+pub use spec::{Coherence, IsoClass, MAX_HEIGHT, MAX_LENGTH, RoadKind, RoadParam, RoadSpec};
 
 use crate::error::InputError;
 use serde::{Deserialize, Serialize};

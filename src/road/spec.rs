@@ -4,7 +4,7 @@
 use super::measured::{MeasuredProfile, Table};
 use super::random::{CosineSum, Xoshiro256};
 use super::{Feature, Road, Side, Track};
-use crate::error::{InputError, parse_number, require_non_negative, require_positive};
+use crate::error::{InputError, require_non_negative, require_positive};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
@@ -13,6 +13,9 @@ const MIN_WIDTH: f64 = 1e-3;
 
 /// Largest road height, depth or amplitude accepted (m).
 pub const MAX_HEIGHT: f64 = 1.0;
+
+/// Longest road length, start, width or spacing accepted (m): 100 km.
+pub const MAX_LENGTH: f64 = 100_000.0;
 
 /// The kind of road.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -104,37 +107,103 @@ impl RoadKind {
             })
     }
 
-    /// The canonical names of this kind's settings.
-    pub fn setting_names(self) -> &'static [&'static str] {
+    /// This kind's settings, in the order the interface lists them.
+    pub fn settings(self) -> &'static [RoadParam] {
+        use RoadParam::*;
         match self {
             RoadKind::Paper1 | RoadKind::Paper2 => &[
-                "road_start",
-                "bump_height",
-                "bump_width",
-                "bump2_height",
-                "bump2_width",
-                "bump_spacing",
-                "side",
+                RoadStart,
+                BumpHeight,
+                BumpWidth,
+                Bump2Height,
+                Bump2Width,
+                BumpSpacing,
+                Side,
             ],
             RoadKind::Bump | RoadKind::Pothole | RoadKind::Step => {
-                &["road_start", "bump_height", "bump_width", "side"]
+                &[RoadStart, BumpHeight, BumpWidth, Side]
             }
-            RoadKind::Sine => &[
-                "road_start",
-                "amplitude",
-                "wavelength",
-                "road_length",
-                "side",
-            ],
-            RoadKind::Random => &[
-                "road_start",
-                "road_length",
-                "iso_class",
-                "seed",
-                "coherence",
-            ],
+            RoadKind::Sine => &[RoadStart, Amplitude, Wavelength, RoadLength, Side],
+            RoadKind::Random => &[RoadStart, RoadLength, IsoClass, Seed, Coherence],
             RoadKind::Measured => &[],
         }
+    }
+}
+
+/// A road setting: a field of [`RoadSpec`]. Which ones a road uses: [`RoadKind::settings`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum RoadParam {
+    /// `road_start` (m, ≥ 0): where the first feature begins.
+    RoadStart,
+    /// `bump_height` (m, within ±1): first bump's height, pothole depth, step height.
+    BumpHeight,
+    /// `bump_width` (m, ≥ 0.001): first bump's width, pothole width, step ramp.
+    BumpWidth,
+    /// `bump2_height` (m, within ±1): second bump's height (0 = none).
+    Bump2Height,
+    /// `bump2_width` (m, ≥ 0.001): second bump's width.
+    Bump2Width,
+    /// `bump_spacing` (m, ≥ 0): gap between the bumps.
+    BumpSpacing,
+    /// `side`: which track the features lie on (both, left, right).
+    Side,
+    /// `amplitude` (m, 0 … 1): sine amplitude.
+    Amplitude,
+    /// `wavelength` (m, ≥ 0.001): sine wavelength.
+    Wavelength,
+    /// `road_length` (m, > 0): length of the sine or random stretch.
+    RoadLength,
+    /// `iso_class`: ISO 8608 class A … H.
+    IsoClass,
+    /// `seed`: random road seed (unsigned integer).
+    Seed,
+    /// `coherence`: coherent or independent random tracks.
+    Coherence,
+}
+
+impl RoadParam {
+    /// Every road setting.
+    pub const ALL: [RoadParam; 13] = [
+        RoadParam::RoadStart,
+        RoadParam::BumpHeight,
+        RoadParam::BumpWidth,
+        RoadParam::Bump2Height,
+        RoadParam::Bump2Width,
+        RoadParam::BumpSpacing,
+        RoadParam::Side,
+        RoadParam::Amplitude,
+        RoadParam::Wavelength,
+        RoadParam::RoadLength,
+        RoadParam::IsoClass,
+        RoadParam::Seed,
+        RoadParam::Coherence,
+    ];
+
+    /// The canonical name, e.g. `bump_height`.
+    pub fn name(self) -> &'static str {
+        match self {
+            RoadParam::RoadStart => "road_start",
+            RoadParam::BumpHeight => "bump_height",
+            RoadParam::BumpWidth => "bump_width",
+            RoadParam::Bump2Height => "bump2_height",
+            RoadParam::Bump2Width => "bump2_width",
+            RoadParam::BumpSpacing => "bump_spacing",
+            RoadParam::Side => "side",
+            RoadParam::Amplitude => "amplitude",
+            RoadParam::Wavelength => "wavelength",
+            RoadParam::RoadLength => "road_length",
+            RoadParam::IsoClass => "iso_class",
+            RoadParam::Seed => "seed",
+            RoadParam::Coherence => "coherence",
+        }
+    }
+
+    /// Whether the setting is a length in metres (the others are choices or the seed).
+    pub fn is_number(self) -> bool {
+        !matches!(
+            self,
+            RoadParam::Side | RoadParam::IsoClass | RoadParam::Seed | RoadParam::Coherence
+        )
     }
 }
 
@@ -232,7 +301,7 @@ impl Coherence {
 }
 
 /// A road's kind and all its settings. Settings that the kind does not use keep neutral
-/// values and are ignored; [`RoadSpec::setting_names`] lists the ones that apply.
+/// values and are ignored; [`RoadSpec::settings`] lists the ones that apply.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RoadSpec {
     /// The kind of road.
@@ -353,82 +422,72 @@ impl RoadSpec {
         self.kind.name()
     }
 
-    /// The canonical names of this road's settings (for the CLI `--set`, the URL hash, the UI).
-    pub fn setting_names(&self) -> &'static [&'static str] {
-        self.kind.setting_names()
+    /// This road's settings (see [`RoadKind::settings`]).
+    pub fn settings(&self) -> &'static [RoadParam] {
+        self.kind.settings()
     }
 
-    /// A setting's value as text (numbers in Rust's shortest round-trip form), or `None` if
-    /// this road has no such setting.
-    pub fn get(&self, name: &str) -> Option<String> {
-        if !self.setting_names().contains(&name) {
-            return None;
-        }
-        Some(match name {
-            "road_start" => self.road_start.to_string(),
-            "bump_height" => self.bump_height.to_string(),
-            "bump_width" => self.bump_width.to_string(),
-            "bump2_height" => self.bump2_height.to_string(),
-            "bump2_width" => self.bump2_width.to_string(),
-            "bump_spacing" => self.bump_spacing.to_string(),
-            "side" => self.side.name().to_string(),
-            "amplitude" => self.amplitude.to_string(),
-            "wavelength" => self.wavelength.to_string(),
-            "road_length" => self.road_length.to_string(),
-            "iso_class" => self.iso_class.name().to_string(),
-            "seed" => self.seed.to_string(),
-            "coherence" => self.coherence.name().to_string(),
-            _ => return None,
+    /// Whether this road uses setting `p`.
+    pub fn has(&self, p: RoadParam) -> bool {
+        self.settings().contains(&p)
+    }
+
+    /// The value (m) of a length setting, or `None` for a choice or the seed.
+    pub fn number(&self, p: RoadParam) -> Option<f64> {
+        Some(match p {
+            RoadParam::RoadStart => self.road_start,
+            RoadParam::BumpHeight => self.bump_height,
+            RoadParam::BumpWidth => self.bump_width,
+            RoadParam::Bump2Height => self.bump2_height,
+            RoadParam::Bump2Width => self.bump2_width,
+            RoadParam::BumpSpacing => self.bump_spacing,
+            RoadParam::Amplitude => self.amplitude,
+            RoadParam::Wavelength => self.wavelength,
+            RoadParam::RoadLength => self.road_length,
+            RoadParam::Side | RoadParam::IsoClass | RoadParam::Seed | RoadParam::Coherence => {
+                return None;
+            }
         })
     }
 
-    /// Sets a road setting by canonical name from text. A name this road does not have, or a
-    /// bad value, is refused with an [`InputError`] whose field is the name; the spec is then
-    /// unchanged. Other settings are never changed.
-    pub fn set(&mut self, name: &str, value: &str) -> Result<(), InputError> {
-        if !self.setting_names().contains(&name) {
-            let list = self.setting_names().join(", ");
-            let list = if list.is_empty() { "none" } else { &list };
-            return Err(InputError::new(
-                name,
-                format!(
-                    "not a setting of the {} road (its settings: {list})",
-                    self.name()
-                ),
-            ));
-        }
-        let mut next = self.clone();
-        let num = || parse_number(name, value);
-        match name {
-            "road_start" => next.road_start = num()?,
-            "bump_height" => next.bump_height = num()?,
-            "bump_width" => next.bump_width = num()?,
-            "bump2_height" => next.bump2_height = num()?,
-            "bump2_width" => next.bump2_width = num()?,
-            "bump_spacing" => next.bump_spacing = num()?,
-            "side" => next.side = Side::from_name(value)?,
-            "amplitude" => next.amplitude = num()?,
-            "wavelength" => next.wavelength = num()?,
-            "road_length" => next.road_length = num()?,
-            "iso_class" => next.iso_class = IsoClass::from_name(value)?,
-            "seed" => {
-                next.seed = value.trim().parse().map_err(|_| {
-                    InputError::new(
-                        "seed",
-                        format!("'{value}' is not a whole number from 0 to {}", u64::MAX),
-                    )
-                })?
+    /// The field of a length setting, to write (no check: see [`RoadSpec::check`]).
+    pub fn number_mut(&mut self, p: RoadParam) -> Option<&mut f64> {
+        Some(match p {
+            RoadParam::RoadStart => &mut self.road_start,
+            RoadParam::BumpHeight => &mut self.bump_height,
+            RoadParam::BumpWidth => &mut self.bump_width,
+            RoadParam::Bump2Height => &mut self.bump2_height,
+            RoadParam::Bump2Width => &mut self.bump2_width,
+            RoadParam::BumpSpacing => &mut self.bump_spacing,
+            RoadParam::Amplitude => &mut self.amplitude,
+            RoadParam::Wavelength => &mut self.wavelength,
+            RoadParam::RoadLength => &mut self.road_length,
+            RoadParam::Side | RoadParam::IsoClass | RoadParam::Seed | RoadParam::Coherence => {
+                return None;
             }
-            "coherence" => next.coherence = Coherence::from_name(value)?,
-            _ => unreachable!("setting_names lists only handled names"),
-        }
-        next.check(name)?;
-        *self = next;
-        Ok(())
+        })
     }
 
-    /// Checks one setting's current value.
-    fn check(&self, name: &str) -> Result<(), InputError> {
+    /// The refusal for a setting this road does not have.
+    pub fn not_a_setting(&self, p: RoadParam) -> InputError {
+        let list: Vec<&str> = self.settings().iter().map(|s| s.name()).collect();
+        let list = if list.is_empty() {
+            "none".to_owned()
+        } else {
+            list.join(", ")
+        };
+        InputError::new(
+            p.name(),
+            format!(
+                "not a setting of the {} road (its settings: {list})",
+                self.name()
+            ),
+        )
+    }
+
+    /// Checks one setting's current value against its own range; the error names it.
+    pub fn check(&self, p: RoadParam) -> Result<(), InputError> {
+        let name = p.name();
         let width = |v: f64| {
             require_positive(name, v)?;
             if v < MIN_WIDTH {
@@ -440,7 +499,7 @@ impl RoadSpec {
             Ok(())
         };
         // Heights: finite, and no taller than MAX_HEIGHT — beyond it a "bump" is a wall the
-        // linear tyre model cannot describe, and the numbers would overflow long before.
+        // tyre models cannot describe, and the numbers would overflow long before.
         let finite = |v: f64| {
             if !v.is_finite() {
                 Err(InputError::new(name, format!("{v} is not a finite number")))
@@ -453,30 +512,46 @@ impl RoadSpec {
                 Ok(())
             }
         };
-        match name {
-            "road_start" => require_non_negative(name, self.road_start).map(drop),
-            "bump_height" if self.kind == RoadKind::Pothole => {
+        let length = |v: f64| {
+            if v > MAX_LENGTH {
+                Err(InputError::new(
+                    name,
+                    format!("must be at most {MAX_LENGTH} m (got {v} m)"),
+                ))
+            } else {
+                Ok(())
+            }
+        };
+        match p {
+            RoadParam::RoadStart => require_non_negative(name, self.road_start).and_then(length),
+            RoadParam::BumpHeight if self.kind == RoadKind::Pothole => {
                 require_non_negative(name, self.bump_height)
                     .and_then(finite)
                     .map_err(|e| InputError::new(name, format!("pothole depth {}", e.message)))
             }
-            "bump_height" => finite(self.bump_height),
-            "bump_width" => width(self.bump_width),
-            "bump2_height" => finite(self.bump2_height),
-            "bump2_width" => width(self.bump2_width),
-            "bump_spacing" => require_non_negative(name, self.bump_spacing).map(drop),
-            "amplitude" => require_non_negative(name, self.amplitude).and_then(finite),
-            "wavelength" => width(self.wavelength),
-            "road_length" => require_positive(name, self.road_length).map(drop),
-            _ => Ok(()),
+            RoadParam::BumpHeight => finite(self.bump_height),
+            RoadParam::BumpWidth => width(self.bump_width).and_then(|()| length(self.bump_width)),
+            RoadParam::Bump2Height => finite(self.bump2_height),
+            RoadParam::Bump2Width => {
+                width(self.bump2_width).and_then(|()| length(self.bump2_width))
+            }
+            RoadParam::BumpSpacing => {
+                require_non_negative(name, self.bump_spacing).and_then(length)
+            }
+            RoadParam::Amplitude => require_non_negative(name, self.amplitude).and_then(finite),
+            RoadParam::Wavelength => width(self.wavelength).and_then(|()| length(self.wavelength)),
+            RoadParam::RoadLength => require_positive(name, self.road_length).and_then(length),
+            RoadParam::Side | RoadParam::IsoClass | RoadParam::Seed | RoadParam::Coherence => {
+                Ok(())
+            }
         }
     }
 
     /// Validates the settings and builds the road. A refusal names the offending setting
     /// (or `csv` for a missing or bad measured profile).
     pub fn build(&self) -> Result<Road, InputError> {
-        for name in self.setting_names() {
-            self.check(name)?;
+        for p in self.settings() {
+            self.check(*p)?;
         }
         let mut left = Track::default();
         let mut right = Track::default();

@@ -25,10 +25,10 @@ use crate::pipeline::scenario::Scenario;
 /// A change the extras views ask the core interface to make.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ExtrasAction {
-    /// Set the vehicle parameter `name` (a [`crate::model::vehicle::PARAMETERS`] name) to `value`.
+    /// Set the vehicle parameter `param` to `value`.
     SetVehicle {
-        /// Canonical parameter name.
-        name: String,
+        /// The parameter.
+        param: crate::model::vehicle::Param,
         /// New value, in the parameter's unit.
         value: f64,
     },

@@ -6,7 +6,7 @@ use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Shape, Stroke, StrokeKind
 
 use super::{ExtrasAction, colour_scale, log_ticks, short_number};
 use crate::analysis::tune::{Best, Combine, Metric, TuneJob, TuneMap, TuneSettings};
-use crate::model::vehicle::Vehicle;
+use crate::model::vehicle::{Param, Vehicle};
 use crate::pipeline::scenario::{PAPER_SPEEDS_KMH, Scenario};
 
 /// Most cells computed in one frame.
@@ -35,25 +35,6 @@ pub fn cell_at(map_rect: Rect, grid: usize, pos: Pos2) -> Option<(usize, usize)>
     let i = ((pos.x - map_rect.left()) / map_rect.width() * n).floor() as usize;
     let j = ((map_rect.bottom() - pos.y) / map_rect.height() * n).floor() as usize;
     Some((i.min(grid - 1), j.min(grid - 1)))
-}
-
-/// The lowest finite value among cells whose travel is within `limit` (m).
-pub fn best_within(map: &TuneMap, limit: f64) -> Option<Best> {
-    let mut best: Option<Best> = None;
-    for (i, &k) in map.k_seat.iter().enumerate() {
-        for (j, &c) in map.c_seat.iter().enumerate() {
-            let (v, t) = (map.values[i][j], map.travel[i][j]);
-            if v.is_finite() && t <= limit && best.is_none_or(|b| v < b.value) {
-                best = Some(Best {
-                    k_seat: k,
-                    c_seat: c,
-                    value: v,
-                    travel: t,
-                });
-            }
-        }
-    }
-    best
 }
 
 /// What the map was computed from; a change restarts the map.
@@ -142,7 +123,7 @@ impl TuneView {
     /// The best cell within the travel limit, once the map is complete.
     pub fn best(&self) -> Option<Best> {
         let job = self.job.as_ref().filter(|j| j.is_done())?;
-        best_within(job.map(), self.settings.travel_limit)
+        job.map().best_within(self.settings.travel_limit)
     }
 
     /// The error that stopped the map, if any.
@@ -641,11 +622,11 @@ impl TuneView {
             && let Some((i, j)) = cell_at(map_rect, n, pos)
         {
             actions.push(ExtrasAction::SetVehicle {
-                name: "k_seat".to_owned(),
+                param: Param::KSeat,
                 value: map.k_seat[i],
             });
             actions.push(ExtrasAction::SetVehicle {
-                name: "c_seat".to_owned(),
+                param: Param::CSeat,
                 value: map.c_seat[j],
             });
         }

@@ -1,0 +1,174 @@
+//! `ridelab report`: the paper's study (both bump roads at the five speeds) as a table, JSON or
+//! Markdown.
+
+use std::fmt::Write as _;
+use std::io::Write;
+
+use crate::error::InputError;
+use crate::pipeline::response::RunSummary;
+use crate::pipeline::study::{Report, paper_study};
+use crate::settings::{Key, Value};
+
+use super::output::write_out;
+use super::setup::VehicleArgs;
+
+/// How the report is printed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// Aligned text columns.
+    Table,
+    /// `{natural_frequencies_hz, runs: [...]}`, one entry per road and speed.
+    Json,
+    /// A Markdown table.
+    Markdown,
+}
+
+fn parse_dt(text: &str) -> Result<Value, String> {
+    Key::Dt.value(text).map_err(|e| e.to_string())
+}
+
+/// Options of `report`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct Args {
+    /// Output format.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: Format,
+    /// Time step in s, or auto (the automatic step of each run).
+    #[arg(long, allow_negative_numbers = true, value_name = "S|auto", value_parser = parse_dt)]
+    pub dt: Option<Value>,
+    /// The vehicle.
+    #[command(flatten)]
+    pub vehicle: VehicleArgs,
+}
+
+/// Runs the study with the vehicle and prints it.
+pub fn run<W: Write>(a: &Args, out: &mut W) -> Result<(), InputError> {
+    let s = a
+        .vehicle
+        .vehicle_only("the paper's study fixes the roads and the speeds (use --dt for the step)")?;
+    let dt = match a.dt {
+        None | Some(Value::Unset) => None,
+        Some(v) => {
+            let mut probe = s.clone();
+            probe.set(Key::Dt, v)?;
+            probe.scenario.dt
+        }
+    };
+    let report = paper_study(&s.vehicle, dt)?;
+    let text = match a.format {
+        Format::Json => serde_json::to_string_pretty(&report)
+            .map_err(|e| InputError::new("report", e.to_string()))?,
+        Format::Markdown => report_table(&report, true),
+        Format::Table => report_table(&report, false),
+    };
+    write_out(out, &text)?;
+    write_out(out, "\n")
+}
+
+/// The report as a text or Markdown table, one line per road and speed.
+pub fn report_table(report: &Report, markdown: bool) -> String {
+    let cols: [(&str, &str); 15] = [
+        ("road", ""),
+        ("km/h", ""),
+        ("seat mm", "x_seat"),
+        ("body mm", "x_body"),
+        ("pitch °", "x_pitch"),
+        ("roll °", "x_roll"),
+        ("a_seat m/s²", "a_seat"),
+        ("a_body m/s²", "a_body"),
+        ("f_seat N", "f_seat"),
+        ("f_body N", "f_body"),
+        ("m_pitch N·m", "m_pitch"),
+        ("a_w m/s²", ""),
+        ("VDV m/s^1.75", ""),
+        ("class (a_w)", ""),
+        ("paper's peak class", ""),
+    ];
+    let mut rows: Vec<Vec<String>> = Vec::new();
+    for r in &report.runs {
+        let pk = |n: &str| r.peaks.get(n).map_or(f64::NAN, |p| p.value);
+        let c = &r.seat_comfort;
+        rows.push(vec![
+            r.road.clone(),
+            format!("{:.0}", r.speed_kmh),
+            format!("{:.2}", pk("x_seat") * 1e3),
+            format!("{:.2}", pk("x_body") * 1e3),
+            format!("{:.3}", pk("x_pitch").to_degrees()),
+            format!("{:.4}", pk("x_roll").to_degrees()),
+            format!("{:.3}", pk("a_seat")),
+            format!("{:.3}", pk("a_body")),
+            format!("{:.1}", pk("f_seat")),
+            format!("{:.1}", pk("f_body")),
+            format!("{:.1}", pk("m_pitch")),
+            format!("{:.3}", c.aw_rms),
+            format!("{:.3}", c.vdv),
+            c.class.label().to_owned(),
+            c.peak_class.label().to_owned(),
+        ]);
+    }
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "RideLab — the paper's study (peak |value| of each quantity; seat comfort per ISO 2631-1)"
+    );
+    let _ = writeln!(
+        s,
+        "natural frequencies (Hz): {}",
+        report
+            .natural_frequencies_hz
+            .iter()
+            .map(|f| format!("{f:.3}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let _ = writeln!(s);
+    if markdown {
+        let _ = writeln!(
+            s,
+            "| {} |",
+            cols.iter().map(|c| c.0).collect::<Vec<_>>().join(" | ")
+        );
+        let _ = writeln!(s, "|{}", "---|".repeat(cols.len()));
+        for r in &rows {
+            let _ = writeln!(s, "| {} |", r.join(" | "));
+        }
+    } else {
+        let widths: Vec<usize> = (0..cols.len())
+            .map(|i| {
+                rows.iter()
+                    .map(|r| r[i].chars().count())
+                    .chain([cols[i].0.chars().count()])
+                    .max()
+                    .unwrap_or(0)
+            })
+            .collect();
+        let line = |cells: Vec<&str>| {
+            cells
+                .iter()
+                .zip(&widths)
+                .map(|(c, w)| format!("{c:>w$}", w = *w))
+                .collect::<Vec<_>>()
+                .join("  ")
+        };
+        let _ = writeln!(s, "{}", line(cols.iter().map(|c| c.0).collect()));
+        for r in &rows {
+            let _ = writeln!(s, "{}", line(r.iter().map(|c| c.as_str()).collect()));
+        }
+    }
+    let warnings: Vec<String> = report
+        .runs
+        .iter()
+        .flat_map(|r: &RunSummary| {
+            r.warnings
+                .iter()
+                .map(move |w| format!("{} {:.0} km/h: {w}", r.road, r.speed_kmh))
+        })
+        .collect();
+    if !warnings.is_empty() {
+        let _ = writeln!(s, "\nwarnings:");
+        for w in warnings {
+            let _ = writeln!(s, "  {w}");
+        }
+    }
+    s
+}

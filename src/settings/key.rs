@@ -1,0 +1,233 @@
+//! Every setting's name, written once: the [`Key`] enum and its canonical names (MODEL.md),
+//! and how each key's text is parsed into a typed [`Value`] at the edge.
+
+use crate::error::{InputError, parse_number};
+use crate::model::contact::TyreContact;
+use crate::model::vehicle::{PARAMETERS, Param};
+use crate::road::{Coherence, IsoClass, RoadKind, RoadParam, Side};
+use crate::settings::Value;
+
+/// Wheel corners in DOF order, for the wheel-mass overrides `m_wheel_fl` … `m_wheel_rr`.
+const WHEEL_MASS_NAMES: [&str; 4] = ["m_wheel_fl", "m_wheel_rl", "m_wheel_fr", "m_wheel_rr"];
+
+/// A setting a user can name: a vehicle parameter, a contact setting, a scenario setting or
+/// a road setting. Parsed from text only where text arrives (URL hash, CLI, JS, files).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Key {
+    /// A scalar vehicle parameter (`k_seat`, `l_front`, …).
+    Param(Param),
+    /// The mass override of one wheel (`m_wheel_fl`, …; corner 0 = fl, 1 = rl, 2 = fr, 3 = rr).
+    WheelMass(usize),
+    /// `tyre_contact`: `linear` or `liftoff`.
+    TyreContact,
+    /// `seat_stroke` (m, or `none`).
+    SeatStroke,
+    /// `k_seat_stop` (N/m).
+    KSeatStop,
+    /// `susp_stroke` (m, or `none`).
+    SuspStroke,
+    /// `k_susp_stop` (N/m).
+    KSuspStop,
+    /// `road`: the road kind.
+    Road,
+    /// `speed_kmh` (km/h).
+    SpeedKmh,
+    /// `dt` (s, or `auto`).
+    Dt,
+    /// `duration` (s, or `auto`).
+    Duration,
+    /// `gamma`: Newmark γ.
+    Gamma,
+    /// `beta`: Newmark β.
+    Beta,
+    /// A road setting (`bump_height`, `side`, …); it applies only to the roads that have it.
+    RoadParam(RoadParam),
+}
+
+/// What a key's value is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// A finite number.
+    Number,
+    /// A number, or the word given (`auto` for dt and duration, `none` for the strokes).
+    NumberOr(&'static str),
+    /// A road kind.
+    Road,
+    /// A side.
+    Side,
+    /// An ISO 8608 class.
+    IsoClass,
+    /// A coherence.
+    Coherence,
+    /// A tyre contact model.
+    TyreContact,
+    /// An unsigned integer (the seed).
+    Seed,
+}
+
+impl Key {
+    /// Every key, in the order settings are listed (vehicle, wheel masses, contact,
+    /// scenario, road).
+    pub fn all() -> impl Iterator<Item = Key> {
+        PARAMETERS
+            .iter()
+            .map(|p| Key::Param(p.param))
+            .chain((0..4).map(Key::WheelMass))
+            .chain([
+                Key::TyreContact,
+                Key::SeatStroke,
+                Key::KSeatStop,
+                Key::SuspStroke,
+                Key::KSuspStop,
+                Key::Road,
+                Key::SpeedKmh,
+                Key::Dt,
+                Key::Duration,
+                Key::Gamma,
+                Key::Beta,
+            ])
+            .chain(RoadParam::ALL.into_iter().map(Key::RoadParam))
+    }
+
+    /// The canonical name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Key::Param(p) => p.name(),
+            Key::WheelMass(c) => WHEEL_MASS_NAMES[c.min(3)],
+            Key::TyreContact => "tyre_contact",
+            Key::SeatStroke => "seat_stroke",
+            Key::KSeatStop => "k_seat_stop",
+            Key::SuspStroke => "susp_stroke",
+            Key::KSuspStop => "k_susp_stop",
+            Key::Road => "road",
+            Key::SpeedKmh => "speed_kmh",
+            Key::Dt => "dt",
+            Key::Duration => "duration",
+            Key::Gamma => "gamma",
+            Key::Beta => "beta",
+            Key::RoadParam(p) => p.name(),
+        }
+    }
+
+    /// The key called `name` (exact, after trimming), or `None`.
+    pub fn from_name(name: &str) -> Option<Key> {
+        let name = name.trim();
+        Key::all().find(|k| k.name() == name)
+    }
+
+    /// The key called `name`, or an error naming it and listing the known names.
+    pub fn parse(name: &str) -> Result<Key, InputError> {
+        Key::from_name(name).ok_or_else(|| {
+            let shown = if name.trim().is_empty() {
+                "(empty name)"
+            } else {
+                name.trim()
+            };
+            InputError::new(
+                shown,
+                format!(
+                    "unknown setting (known: {})",
+                    Key::all().map(Key::name).collect::<Vec<_>>().join(", ")
+                ),
+            )
+        })
+    }
+
+    /// Whether the key belongs to the vehicle (parameter file), not to the scenario.
+    pub fn is_vehicle(self) -> bool {
+        matches!(
+            self,
+            Key::Param(_)
+                | Key::WheelMass(_)
+                | Key::TyreContact
+                | Key::SeatStroke
+                | Key::KSeatStop
+                | Key::SuspStroke
+                | Key::KSuspStop
+        )
+    }
+
+    /// What the key's value is.
+    pub fn kind(self) -> Kind {
+        match self {
+            Key::Dt | Key::Duration => Kind::NumberOr("auto"),
+            Key::SeatStroke | Key::SuspStroke => Kind::NumberOr("none"),
+            Key::TyreContact => Kind::TyreContact,
+            Key::Road => Kind::Road,
+            Key::RoadParam(RoadParam::Side) => Kind::Side,
+            Key::RoadParam(RoadParam::IsoClass) => Kind::IsoClass,
+            Key::RoadParam(RoadParam::Coherence) => Kind::Coherence,
+            Key::RoadParam(RoadParam::Seed) => Kind::Seed,
+            _ => Kind::Number,
+        }
+    }
+
+    /// Parses `text` into this key's value: a finite number, `auto`/`none` where allowed, or
+    /// one of the key's words (case-insensitive). The error names the key.
+    pub fn value(self, text: &str) -> Result<Value, InputError> {
+        let name = self.name();
+        let t = text.trim();
+        match self.kind() {
+            Kind::Number => parse_number(name, t).map(Value::Number),
+            Kind::NumberOr(word) if t.eq_ignore_ascii_case(word) => Ok(Value::Unset),
+            Kind::NumberOr(word) => parse_number(name, t)
+                .map(Value::Number)
+                .map_err(|e| InputError::new(name, format!("{} (or '{word}')", e.message))),
+            Kind::Road => RoadKind::from_name(t).map(Value::Road),
+            Kind::Side => Side::from_name(t).map(Value::Side),
+            Kind::IsoClass => IsoClass::from_name(t).map(Value::IsoClass),
+            Kind::Coherence => Coherence::from_name(t).map(Value::Coherence),
+            Kind::TyreContact => TyreContact::from_name(t).map(Value::TyreContact),
+            Kind::Seed => t.parse().map(Value::Seed).map_err(|_| {
+                InputError::new(
+                    name,
+                    format!("'{text}' is not a whole number from 0 to {}", u64::MAX),
+                )
+            }),
+        }
+    }
+}
+
+impl std::fmt::Display for Key {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_are_unique_and_round_trip() {
+        let keys: Vec<Key> = Key::all().collect();
+        for (i, k) in keys.iter().enumerate() {
+            assert_eq!(Key::from_name(k.name()), Some(*k), "{k}");
+            for other in &keys[i + 1..] {
+                assert_ne!(k.name(), other.name());
+            }
+        }
+        assert_eq!(Key::from_name("k_sat"), None);
+        assert_eq!(Key::parse("").unwrap_err().field, "(empty name)");
+    }
+
+    #[test]
+    fn values_parse_by_kind() {
+        assert_eq!(Key::Dt.value("AUTO").unwrap(), Value::Unset);
+        assert_eq!(Key::SeatStroke.value("none").unwrap(), Value::Unset);
+        assert_eq!(Key::SeatStroke.value("0.01").unwrap(), Value::Number(0.01));
+        assert_eq!(Key::Dt.value("auto-ish").unwrap_err().field, "dt");
+        assert_eq!(
+            Key::TyreContact.value("Liftoff").unwrap(),
+            Value::TyreContact(TyreContact::Liftoff)
+        );
+        assert_eq!(Key::SpeedKmh.value("inf").unwrap_err().field, "speed_kmh");
+        assert_eq!(
+            Key::RoadParam(RoadParam::Seed)
+                .value("-1")
+                .unwrap_err()
+                .field,
+            "seed"
+        );
+    }
+}

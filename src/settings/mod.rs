@@ -1,0 +1,338 @@
+//! Everything a user can set — the vehicle and the scenario — by typed key ([`Key`]) and typed
+//! value ([`Value`]): the one check every edge goes through (CLI `--set`, parameter files, the
+//! URL hash, stored settings, `window.ridelab.set`), and the `name=value&…` codec ([`query`]).
+//!
+//! A value is accepted only if it is valid on its own (its documented range: [`Settings::write`])
+//! and, with the other settings, leads to a run the engine accepts ([`Settings::check_run`]).
+//! [`Settings::set_many`] applies a batch at once and validates once; [`Settings::apply`] is the
+//! lenient form for links and stored settings: it drops what is refused, naming each entry.
+
+mod file;
+mod key;
+pub mod query;
+mod value;
+
+pub use key::{Key, Kind};
+pub use value::Value;
+
+use crate::error::InputError;
+use crate::model::assembly::Assembly;
+use crate::model::vehicle::{Vehicle, wheel_mass_info};
+use crate::pipeline::scenario::{Scenario, check_dt, check_duration, check_speed};
+use crate::pipeline::simulate::{Plan, plan_with_limit};
+use crate::road::{RoadKind, RoadSpec};
+
+/// Longest end-stop stroke accepted (m).
+pub const MAX_STROKE_M: f64 = 1.0;
+/// Stiffest end stop accepted (N/m).
+pub const MAX_STOP_STIFFNESS: f64 = 1e9;
+
+/// Everything a user can set: the vehicle and the scenario (road, speed, integrator).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Settings {
+    /// The vehicle parameters (Table I by default), with tyre contact and end stops.
+    pub vehicle: Vehicle,
+    /// Road, speed, dt, duration, γ, β.
+    pub scenario: Scenario,
+}
+
+fn bounded(key: Key, x: f64, zero_ok: bool, max: f64, unit: &str) -> Result<f64, InputError> {
+    let name = key.name();
+    if !x.is_finite() {
+        return Err(InputError::new(name, format!("{x} is not a finite number")));
+    }
+    if x < 0.0 || (x == 0.0 && !zero_ok) {
+        let bound = if zero_ok {
+            "not be negative"
+        } else {
+            "be greater than 0"
+        };
+        return Err(InputError::new(name, format!("must {bound} (got {x})")));
+    }
+    if x > max {
+        return Err(InputError::new(
+            name,
+            format!("must be at most {max} {unit} (got {x})"),
+        ));
+    }
+    Ok(x)
+}
+
+impl Settings {
+    /// The value of `key`, or `None` for a road setting the current road does not have.
+    /// A wheel-mass key gives the wheel's mass (its override or `m_wheel`).
+    pub fn get(&self, key: Key) -> Option<Value> {
+        let v = &self.vehicle;
+        let c = &v.contact;
+        let sc = &self.scenario;
+        let road = &sc.road;
+        Some(match key {
+            Key::Param(p) => Value::Number(v.param(p)),
+            Key::WheelMass(corner) => Value::Number(v.wheel_mass(corner.min(3))),
+            Key::TyreContact => Value::TyreContact(c.tyre_contact),
+            Key::SeatStroke => Value::optional(c.seat_stroke),
+            Key::KSeatStop => Value::Number(c.k_seat_stop),
+            Key::SuspStroke => Value::optional(c.susp_stroke),
+            Key::KSuspStop => Value::Number(c.k_susp_stop),
+            Key::Road => Value::Road(road.kind),
+            Key::SpeedKmh => Value::Number(sc.speed_kmh),
+            Key::Dt => Value::optional(sc.dt),
+            Key::Duration => Value::optional(sc.duration),
+            Key::Gamma => Value::Number(sc.gamma),
+            Key::Beta => Value::Number(sc.beta),
+            Key::RoadParam(p) if !road.has(p) => return None,
+            Key::RoadParam(p) => {
+                use crate::road::RoadParam as R;
+                match p {
+                    R::Side => Value::Side(road.side),
+                    R::IsoClass => Value::IsoClass(road.iso_class),
+                    R::Coherence => Value::Coherence(road.coherence),
+                    R::Seed => Value::Seed(road.seed),
+                    _ => Value::Number(road.number(p)?),
+                }
+            }
+        })
+    }
+
+    /// The value of `key` as text (see [`Value::text`]).
+    pub fn get_text(&self, key: Key) -> Option<String> {
+        self.get(key).map(|v| v.text(key))
+    }
+
+    /// Writes one value after checking it on its own — its type and its documented range —
+    /// without the checks that involve other settings (see [`Settings::validate`]). On error
+    /// nothing changes and the error names the key.
+    ///
+    /// Choosing another road starts it from its own defaults; `road = measured` is refused
+    /// unless a measured profile is loaded (it comes from a CSV file, not from text).
+    pub fn write(&mut self, key: Key, value: Value) -> Result<(), InputError> {
+        let name = key.name();
+        if !value.fits(key) {
+            return Err(InputError::new(
+                name,
+                format!("'{}' is not a value of this setting", value.text(key)),
+            ));
+        }
+        let number = value.as_number();
+        let v = &mut self.vehicle;
+        let sc = &mut self.scenario;
+        match (key, value) {
+            (Key::Param(p), Value::Number(x)) => v.put(p, p.info().check(x)?),
+            (Key::WheelMass(corner), Value::Number(x)) => {
+                let kg = wheel_mass_info()
+                    .check(x)
+                    .map_err(|e| InputError::new(name, e.message))?;
+                *v.wheel_mass_override_mut(corner.min(3)) = Some(kg);
+            }
+            (Key::TyreContact, Value::TyreContact(t)) => v.contact.tyre_contact = t,
+            (Key::SeatStroke, _) => {
+                v.contact.seat_stroke = number
+                    .map(|x| bounded(key, x, false, MAX_STROKE_M, "m"))
+                    .transpose()?;
+            }
+            (Key::SuspStroke, _) => {
+                v.contact.susp_stroke = number
+                    .map(|x| bounded(key, x, false, MAX_STROKE_M, "m"))
+                    .transpose()?;
+            }
+            (Key::KSeatStop, Value::Number(x)) => {
+                v.contact.k_seat_stop = bounded(key, x, false, MAX_STOP_STIFFNESS, "N/m")?;
+            }
+            (Key::KSuspStop, Value::Number(x)) => {
+                v.contact.k_susp_stop = bounded(key, x, false, MAX_STOP_STIFFNESS, "N/m")?;
+            }
+            (Key::Road, Value::Road(kind)) if kind == sc.road.kind => {}
+            (Key::Road, Value::Road(RoadKind::Measured)) => {
+                return Err(InputError::new(
+                    "road",
+                    "a measured road comes from a CSV file (x,z_left[,z_right]): open one \
+                     with \"Open road CSV…\" in the page or --road-file on the command line",
+                ));
+            }
+            (Key::Road, Value::Road(kind)) => sc.road = RoadSpec::new(kind),
+            (Key::SpeedKmh, Value::Number(x)) => sc.speed_kmh = check_speed(x)?,
+            (Key::Dt, _) => sc.dt = number.map(check_dt).transpose()?,
+            (Key::Duration, _) => sc.duration = number.map(check_duration).transpose()?,
+            (Key::Gamma, Value::Number(x)) => {
+                if !(0.5..=1.0).contains(&x) {
+                    return Err(InputError::new(
+                        name,
+                        format!(
+                            "must be a number from 0.5 to 1 (got {x}); below 0.5 Newmark amplifies errors"
+                        ),
+                    ));
+                }
+                sc.gamma = x;
+            }
+            (Key::Beta, Value::Number(x)) => sc.beta = bounded(key, x, false, 1.0, "")?,
+            (Key::RoadParam(p), _) => {
+                use crate::road::RoadParam as R;
+                if !sc.road.has(p) {
+                    return Err(sc.road.not_a_setting(p));
+                }
+                let mut next = sc.road.clone();
+                match (p, value) {
+                    (R::Side, Value::Side(s)) => next.side = s,
+                    (R::IsoClass, Value::IsoClass(c)) => next.iso_class = c,
+                    (R::Coherence, Value::Coherence(c)) => next.coherence = c,
+                    (R::Seed, Value::Seed(s)) => next.seed = s,
+                    (_, Value::Number(x)) => {
+                        if let Some(slot) = next.number_mut(p) {
+                            *slot = x;
+                        }
+                    }
+                    _ => {}
+                }
+                next.check(p)?;
+                sc.road = next;
+            }
+            // `fits` has matched every key with its value type above.
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// The checks that involve several settings: the vehicle (the seat between the axles and
+    /// the wheels), the scenario (Newmark γ and β together) and the road (every setting).
+    pub fn validate(&self) -> Result<(), InputError> {
+        self.vehicle.validate()?;
+        self.scenario.validate()?;
+        self.scenario.road.build().map(drop)
+    }
+
+    /// Checks that the engine accepts the run these settings lead to, with at most
+    /// `max_steps` steps (the command line allows [`crate::pipeline::scenario::MAX_STEPS`],
+    /// the page fewer), and gives its plan. The error names the setting to change and says
+    /// which way (a high speed: lower it; a tiny dt: raise it; a long duration: shorten it).
+    pub fn check_run(&self, max_steps: u64) -> Result<Plan, InputError> {
+        self.validate()?;
+        let road = self.scenario.road.build()?;
+        let asm = Assembly::new(&self.vehicle);
+        plan_with_limit(&self.vehicle, &self.scenario, &asm, &road, max_steps)
+    }
+
+    /// Sets one value: [`Settings::write`], then [`Settings::validate`]. On error nothing
+    /// changes and the error names the field.
+    pub fn set(&mut self, key: Key, value: Value) -> Result<(), InputError> {
+        self.set_many(&[(key, value)])
+    }
+
+    /// Parses `text` for the setting called `name` and sets it (text arriving at an edge: a
+    /// test, a typed field). Errors name the setting.
+    pub fn set_text(&mut self, name: &str, text: &str) -> Result<(), InputError> {
+        let key = Key::parse(name)?;
+        self.set(key, key.value(text)?)
+    }
+
+    /// Applies a batch at once — `road` entries first (a new road starts from its defaults),
+    /// then the others in order — and validates once, so entries that constrain each other
+    /// (moving both axles and the seat) need no particular order. All or nothing: on error
+    /// nothing changes and the error names the first refused entry or field.
+    pub fn set_many(&mut self, entries: &[(Key, Value)]) -> Result<(), InputError> {
+        let mut next = self.clone();
+        let roads = entries.iter().filter(|(k, _)| *k == Key::Road);
+        let rest = entries.iter().filter(|(k, _)| *k != Key::Road);
+        for (k, v) in roads.chain(rest) {
+            next.write(*k, *v)?;
+        }
+        next.validate()?;
+        *self = next;
+        Ok(())
+    }
+
+    /// The lenient form of [`Settings::set_many`] for links and stored settings: every entry
+    /// that is refused — on its own, or because the run it leads to would be refused (at most
+    /// `max_steps` steps) — is left out, and its error returned; the others are applied. The
+    /// result always passes [`Settings::check_run`] if `self` did.
+    pub fn apply(&mut self, entries: &[(Key, Value)], max_steps: u64) -> Vec<InputError> {
+        let mut errors = Vec::new();
+        // Each entry on its own (road first, as set_many applies them).
+        let mut probe = self.clone();
+        let mut kept: Vec<(Key, Value)> = Vec::new();
+        let roads = entries.iter().filter(|(k, _)| *k == Key::Road);
+        let rest = entries.iter().filter(|(k, _)| *k != Key::Road);
+        for (k, v) in roads.chain(rest) {
+            match probe.write(*k, *v) {
+                Ok(()) => kept.push((*k, *v)),
+                Err(e) => errors.push(e),
+            }
+        }
+        // Together: drop the entry the refusal names (else the last one) until the run is
+        // accepted. Each round drops one entry, so this ends.
+        loop {
+            let mut next = self.clone();
+            let result = next
+                .set_many(&kept)
+                .and_then(|()| next.check_run(max_steps).map(drop));
+            match result {
+                Ok(()) => {
+                    *self = next;
+                    return errors;
+                }
+                Err(e) => {
+                    let Some(i) = kept
+                        .iter()
+                        .rposition(|(k, _)| k.name() == e.field)
+                        .or_else(|| kept.len().checked_sub(1))
+                    else {
+                        // Nothing left to drop: `self` itself is refused; keep it as it is.
+                        errors.push(e);
+                        return errors;
+                    };
+                    let (k, v) = kept.remove(i);
+                    errors.push(if k.name() == e.field {
+                        e
+                    } else {
+                        InputError::new(k.name(), format!("{} refused: {e}", v.text(k)))
+                    });
+                }
+            }
+        }
+    }
+
+    /// Parses a settings string (`name=value&…`, see [`query::parse`]) and applies what the
+    /// engine accepts ([`Settings::apply`], runs of at most `max_steps` steps); returns every
+    /// refusal, from the parse and from the check, in order.
+    pub fn apply_query(&mut self, text: &str, max_steps: u64) -> Vec<InputError> {
+        let (entries, mut errors) = query::parse(text);
+        errors.extend(self.apply(&entries, max_steps));
+        errors
+    }
+
+    /// Every setting that differs from the defaults, as (key, value) in [`Key::all`] order:
+    /// vehicle parameters, wheel-mass overrides, contact, then `road`, `speed_kmh`, `dt`,
+    /// `duration`, `gamma`, `beta`, then the road's own settings that differ from that
+    /// road's defaults. A measured road is not listed (its profile is a file).
+    pub fn entries(&self) -> Vec<(Key, Value)> {
+        let defaults = Settings {
+            scenario: Scenario {
+                road: RoadSpec::new(self.scenario.road.kind),
+                ..Scenario::default()
+            },
+            ..Settings::default()
+        };
+        let overrides = self.vehicle.wheel_mass_overrides();
+        Key::all()
+            .filter_map(|k| {
+                let v = match k {
+                    Key::WheelMass(c) => Value::Number(overrides[c]?),
+                    Key::Road if self.scenario.road.kind == RoadKind::Measured => return None,
+                    Key::Road => {
+                        let v = self.get(k)?;
+                        return (v != Value::Road(Scenario::default().road.kind)).then_some((k, v));
+                    }
+                    Key::RoadParam(_) if self.scenario.road.kind == RoadKind::Measured => {
+                        return None;
+                    }
+                    _ => self.get(k)?,
+                };
+                (matches!(k, Key::WheelMass(_)) || defaults.get(k) != Some(v)).then_some((k, v))
+            })
+            .collect()
+    }
+
+    /// The non-default settings as `name=value&…` (percent-encoded), or `""` for all defaults.
+    pub fn to_query(&self) -> String {
+        query::to_query(&self.entries())
+    }
+}
