@@ -54,7 +54,7 @@ pub fn require_positive(field: &str, value: f64) -> Result<f64, InputError> {
     } else if value <= 0.0 {
         Err(InputError::new(
             field,
-            format!("must be greater than 0 (got {value})"),
+            format!("must be greater than 0 (got {value:?})"),
         ))
     } else {
         Ok(value)
@@ -71,7 +71,7 @@ pub fn require_non_negative(field: &str, value: f64) -> Result<f64, InputError> 
     } else if value < 0.0 {
         Err(InputError::new(
             field,
-            format!("must not be negative (got {value})"),
+            format!("must not be negative (got {value:?})"),
         ))
     } else {
         Ok(value)

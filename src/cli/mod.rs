@@ -89,6 +89,10 @@ where
     }
 }
 
+/// The commands, for refusals.
+const COMMANDS: &str =
+    "simulate, report, comfort, modes, params, tune, frf, completions; see 'ridelab --help'";
+
 /// A clap error: help and version go to `out`; a usage error becomes one line naming the
 /// option (clap's message without its usage block and tips).
 fn usage<W: Write>(e: clap::Error, out: &mut W) -> Result<(), InputError> {
@@ -97,14 +101,12 @@ fn usage<W: Write>(e: clap::Error, out: &mut W) -> Result<(), InputError> {
         ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
             output::write_out(out, &e.render().to_string())
         }
-        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
-        | ErrorKind::MissingSubcommand
-        | ErrorKind::InvalidSubcommand => Err(InputError::new(
+        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand | ErrorKind::MissingSubcommand => {
+            Err(InputError::new("command", format!("missing ({COMMANDS})")))
+        }
+        ErrorKind::InvalidSubcommand => Err(InputError::new(
             "command",
-            format!(
-                "{} (simulate, report, comfort, modes, params, tune, frf, completions; see 'ridelab --help')",
-                one_line(&e)
-            ),
+            format!("{} ({COMMANDS})", one_line(&e)),
         )),
         _ => {
             let text = one_line(&e);

@@ -143,19 +143,19 @@ impl ParamInfo {
         if self.zero_ok && value < 0.0 {
             return Err(InputError::new(
                 name,
-                format!("must not be negative (got {value})"),
+                format!("must not be negative (got {value:?})"),
             ));
         }
         if !self.zero_ok && value <= 0.0 {
             return Err(InputError::new(
                 name,
-                format!("must be greater than 0 (got {value})"),
+                format!("must be greater than 0 (got {value:?})"),
             ));
         }
         if value > self.max {
             return Err(InputError::new(
                 name,
-                format!("must be at most {} {unit} (got {value})", self.max),
+                format!("must be at most {} {unit} (got {value:?})", self.max),
             ));
         }
         Ok(value)

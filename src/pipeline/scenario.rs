@@ -113,7 +113,7 @@ fn at_most(field: &str, value: f64, max: f64, unit: &str) -> Result<f64, InputEr
     if value > max {
         return Err(InputError::new(
             field,
-            format!("must be at most {max} {unit} (got {value})"),
+            format!("must be at most {max} {unit} (got {value:?})"),
         ));
     }
     Ok(value)

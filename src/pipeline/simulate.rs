@@ -11,9 +11,7 @@ use crate::analysis::modes::Modes;
 use crate::error::InputError;
 use crate::model::assembly::{Assembly, Vec8};
 use crate::model::vehicle::Vehicle;
-use crate::pipeline::scenario::{
-    MAX_DURATION_S, MAX_STEPS, SETTLE_TIME_S, STEPS_PER_PERIOD, Scenario,
-};
+use crate::pipeline::scenario::{MAX_STEPS, SETTLE_TIME_S, STEPS_PER_PERIOD, Scenario};
 use crate::road::Road;
 use crate::solver::newmark::{Newmark, State};
 
@@ -239,7 +237,7 @@ fn too_long(
         InputError::new(
             "speed_kmh",
             format!(
-                "{need}: at {kmh} km/h the car takes {duration:.4e} s to cross the road; raise the speed (or set a duration)"
+                "{need}: at {kmh} km/h the car takes {duration:.4e} s to cross the road; raise the speed (or shorten the road, or set a duration)"
             ),
         )
     };
@@ -251,12 +249,14 @@ fn too_long(
             ),
         )
     };
-    let slow_crossing = scenario.duration.is_none() && duration > MAX_DURATION_S;
+    // Would the run fit at the vehicle's own automatic step (50 per shortest period)?
+    let fits_at_modes = duration / dt_modes <= max_steps as f64;
+    let slow_crossing = scenario.duration.is_none() && !fits_at_modes;
     match (scenario.dt, scenario.duration) {
-        (Some(_), Some(_)) if dt >= dt_modes => shorten(),
+        (Some(_), Some(_)) if !fits_at_modes => shorten(),
         (Some(_), _) if slow_crossing => slow(),
         (Some(_), _) => raise_dt(),
-        (None, _) if dt < dt_modes => fast(),
+        (None, _) if dt < dt_modes && fits_at_modes => fast(),
         (None, Some(_)) => shorten(),
         (None, None) if slow_crossing => slow(),
         (None, None) => InputError::new(

@@ -493,7 +493,7 @@ impl RoadSpec {
             if v < MIN_WIDTH {
                 return Err(InputError::new(
                     name,
-                    format!("must be at least {MIN_WIDTH} m (got {v})"),
+                    format!("must be at least {MIN_WIDTH} m (got {v:?})"),
                 ));
             }
             Ok(())
@@ -506,7 +506,7 @@ impl RoadSpec {
             } else if v.abs() > MAX_HEIGHT {
                 Err(InputError::new(
                     name,
-                    format!("must be within ±{MAX_HEIGHT} m (got {v} m)"),
+                    format!("must be within ±{MAX_HEIGHT} m (got {v:?} m)"),
                 ))
             } else {
                 Ok(())
@@ -516,7 +516,7 @@ impl RoadSpec {
             if v > MAX_LENGTH {
                 Err(InputError::new(
                     name,
-                    format!("must be at most {MAX_LENGTH} m (got {v} m)"),
+                    format!("must be at most {MAX_LENGTH} m (got {v:?} m)"),
                 ))
             } else {
                 Ok(())

@@ -47,12 +47,12 @@ fn bounded(key: Key, x: f64, zero_ok: bool, max: f64, unit: &str) -> Result<f64,
         } else {
             "be greater than 0"
         };
-        return Err(InputError::new(name, format!("must {bound} (got {x})")));
+        return Err(InputError::new(name, format!("must {bound} (got {x:?})")));
     }
     if x > max {
         return Err(InputError::new(
             name,
-            format!("must be at most {max} {unit} (got {x})"),
+            format!("must be at most {max} {unit} (got {x:?})"),
         ));
     }
     Ok(x)
@@ -158,7 +158,7 @@ impl Settings {
                     return Err(InputError::new(
                         name,
                         format!(
-                            "must be a number from 0.5 to 1 (got {x}); below 0.5 Newmark amplifies errors"
+                            "must be a number from 0.5 to 1 (got {x:?}); below 0.5 Newmark amplifies errors"
                         ),
                     ));
                 }
