@@ -476,6 +476,8 @@ fn put_fn<F: ?Sized + wasm_bindgen::closure::WasmClosure>(
 }
 
 /// Builds `window.ridelab`.
+// Replaced by the typed `#[wasm_bindgen]` handle of the web-glue split.
+#[allow(clippy::too_many_lines)]
 fn install_handle(shared: &SharedRc) -> Result<(), String> {
     let w = window().ok_or("no window")?;
     let h = js_sys::Object::new();

@@ -133,27 +133,76 @@ fn body(app: &mut RideLabApp, ui: &mut Ui) {
         return;
     };
     let s = &run.summary;
-    let sc = &run.settings.scenario;
-    ui.label(
-        RichText::new(format!(
-            "{} at {} km/h · dt {} ms{} · {} steps{}",
-            sc.road.name(),
-            format_sig(sc.speed_kmh, 4),
-            format_sig(run.plan.dt * 1000.0, 3),
-            if run.plan.auto_dt { " (auto)" } else { "" },
-            run.plan.steps,
-            if run.ms > 0.0 {
-                format!(" · {} ms", format_sig(run.ms, 2))
-            } else {
-                String::new()
+    ui.label(RichText::new(run_line(&run)).small());
+    ui.add_space(6.0);
+    comfort_frame(ui, &s.seat_comfort);
+    ui.add_space(6.0);
+    ui.horizontal(|ui| {
+        if app.baseline.is_some() {
+            if ui.button("Unpin baseline").clicked() {
+                app.unpin_baseline();
             }
-        ))
-        .small(),
+        } else if ui.button("Pin as baseline").clicked() {
+            app.pin_baseline();
+        }
+    });
+    let base = app
+        .baseline
+        .as_ref()
+        .map(|b| (b.label.clone(), b.run.summary.clone()));
+    if let Some((label, _)) = &base {
+        ui.label(RichText::new(format!("Baseline: {label} (dashed)")).small());
+    }
+    let base = base.map(|(_, b)| b);
+    ui.add_space(4.0);
+    ui.label(RichText::new("Peaks").strong());
+    figure_grid(ui, "peaks_grid", "peak |value|", FIGURES, s, base.as_ref());
+    ui.add_space(6.0);
+    ui.label(RichText::new("Seat comfort figures").strong());
+    figure_grid(
+        ui,
+        "comfort_grid",
+        "seat, whole run",
+        COMFORT,
+        s,
+        base.as_ref(),
     );
     ui.add_space(6.0);
+    ui.label(RichText::new("Natural frequencies (undamped)").strong());
+    for m in &run.modes.modes {
+        ui.label(
+            RichText::new(format!("{} Hz {}", format_sig(m.frequency_hz, 3), m.label)).monospace(),
+        );
+    }
+    if !s.warnings.is_empty() {
+        ui.add_space(6.0);
+        ui.label(RichText::new("Warnings").strong().color(theme::WARN));
+        for w in &s.warnings {
+            ui.add(egui::Label::new(RichText::new(w.as_str()).color(theme::WARN)).wrap());
+        }
+    }
+}
 
-    // Comfort class, colour-coded.
-    let c = &s.seat_comfort;
+/// "paper1 at 60 km/h · dt 2.09 ms (auto) · 1650 steps · 1.2 ms".
+fn run_line(run: &super::runs::RunData) -> String {
+    let sc = &run.settings.scenario;
+    format!(
+        "{} at {} km/h · dt {} ms{} · {} steps{}",
+        sc.road.name(),
+        format_sig(sc.speed_kmh, 4),
+        format_sig(run.plan.dt * 1000.0, 3),
+        if run.plan.auto_dt { " (auto)" } else { "" },
+        run.plan.steps,
+        if run.ms > 0.0 {
+            format!(" · {} ms", format_sig(run.ms, 2))
+        } else {
+            String::new()
+        }
+    )
+}
+
+/// The comfort class, colour-coded, with the paper's peak reading beside it.
+fn comfort_frame(ui: &mut Ui, c: &crate::analysis::comfort::Comfort) {
     egui::Frame::new()
         .stroke(egui::Stroke::new(2.0, theme::class_color(c.class)))
         .inner_margin(8.0)
@@ -183,74 +232,38 @@ fn body(app: &mut RideLabApp, ui: &mut Ui) {
                  ISO 2631-1 classes the weighted r.m.s. a_w (above).",
             );
         });
-    ui.add_space(6.0);
+}
 
-    ui.horizontal(|ui| {
-        if app.baseline.is_some() {
-            if ui.button("Unpin baseline").clicked() {
-                app.unpin_baseline();
+/// A striped grid of figures of `s`, with the change against `base` when one is pinned.
+fn figure_grid(
+    ui: &mut Ui,
+    id: &str,
+    header: &str,
+    figs: &[Figure],
+    s: &RunSummary,
+    base: Option<&RunSummary>,
+) {
+    egui::Grid::new(id)
+        .num_columns(if base.is_some() { 3 } else { 2 })
+        .striped(true)
+        .spacing([10.0, 4.0])
+        .show(ui, |ui| {
+            ui.label(RichText::new(header).small());
+            ui.label("");
+            if base.is_some() {
+                ui.label(RichText::new("Δ vs baseline").small());
             }
-        } else if ui.button("Pin as baseline").clicked() {
-            app.pin_baseline();
-        }
-    });
-    let base = app
-        .baseline
-        .as_ref()
-        .map(|b| (b.label.clone(), b.run.summary.clone()));
-    if let Some((label, _)) = &base {
-        ui.label(RichText::new(format!("Baseline: {label} (dashed)")).small());
-    }
-
-    let grid = |ui: &mut Ui, id: &str, header: &str, figs: &[Figure]| {
-        egui::Grid::new(id)
-            .num_columns(if base.is_some() { 3 } else { 2 })
-            .striped(true)
-            .spacing([10.0, 4.0])
-            .show(ui, |ui| {
-                ui.label(RichText::new(header).small());
-                ui.label("");
-                if base.is_some() {
-                    ui.label(RichText::new("Δ vs baseline").small());
+            ui.end_row();
+            for f in figs {
+                let v = (f.get)(s);
+                ui.label(f.label);
+                ui.label(RichText::new(format!("{} {}", format_sig(v, 4), f.unit)).monospace());
+                if let Some(b) = base {
+                    ui.label(RichText::new(delta(v, (f.get)(b))).monospace());
                 }
                 ui.end_row();
-                for f in figs {
-                    let v = (f.get)(s);
-                    ui.label(f.label);
-                    ui.label(RichText::new(format!("{} {}", format_sig(v, 4), f.unit)).monospace());
-                    if let Some((_, b)) = &base {
-                        ui.label(RichText::new(delta(v, (f.get)(b))).monospace());
-                    }
-                    ui.end_row();
-                }
-            });
-    };
-    ui.add_space(4.0);
-    ui.label(RichText::new("Peaks").strong());
-    grid(ui, "peaks_grid", "peak |value|", FIGURES);
-    ui.add_space(6.0);
-    ui.label(RichText::new("Seat comfort figures").strong());
-    grid(ui, "comfort_grid", "seat, whole run", COMFORT);
-
-    ui.add_space(6.0);
-    ui.label(RichText::new("Natural frequencies (undamped)").strong());
-    let freqs: Vec<String> = run
-        .modes
-        .modes
-        .iter()
-        .map(|m| format!("{} Hz {}", format_sig(m.frequency_hz, 3), m.label))
-        .collect();
-    for f in freqs {
-        ui.label(RichText::new(f).monospace());
-    }
-
-    if !s.warnings.is_empty() {
-        ui.add_space(6.0);
-        ui.label(RichText::new("Warnings").strong().color(theme::WARN));
-        for w in &s.warnings {
-            ui.add(egui::Label::new(RichText::new(w.as_str()).color(theme::WARN)).wrap());
-        }
-    }
+            }
+        });
 }
 
 /// "Δ +1.23 (+4.5 %)".

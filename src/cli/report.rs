@@ -65,47 +65,10 @@ pub fn run<W: Write>(a: &Args, out: &mut W) -> Result<(), InputError> {
     write_out(out, "\n")
 }
 
-/// The report as a text or Markdown table, one line per road and speed.
+/// The report as a text or Markdown table, one line per road and speed, with the natural
+/// frequencies above and the runs' warnings below.
 pub fn report_table(report: &Report, markdown: bool) -> String {
-    let cols: [(&str, &str); 15] = [
-        ("road", ""),
-        ("km/h", ""),
-        ("seat mm", "x_seat"),
-        ("body mm", "x_body"),
-        ("pitch °", "x_pitch"),
-        ("roll °", "x_roll"),
-        ("a_seat m/s²", "a_seat"),
-        ("a_body m/s²", "a_body"),
-        ("f_seat N", "f_seat"),
-        ("f_body N", "f_body"),
-        ("m_pitch N·m", "m_pitch"),
-        ("a_w m/s²", ""),
-        ("VDV m/s^1.75", ""),
-        ("class (a_w)", ""),
-        ("paper's peak class", ""),
-    ];
-    let mut rows: Vec<Vec<String>> = Vec::new();
-    for r in &report.runs {
-        let pk = |n: &str| r.peaks.get(n).map_or(f64::NAN, |p| p.value);
-        let c = &r.seat_comfort;
-        rows.push(vec![
-            r.road.clone(),
-            format!("{:.0}", r.speed_kmh),
-            format!("{:.2}", pk("x_seat") * 1e3),
-            format!("{:.2}", pk("x_body") * 1e3),
-            format!("{:.3}", pk("x_pitch").to_degrees()),
-            format!("{:.4}", pk("x_roll").to_degrees()),
-            format!("{:.3}", pk("a_seat")),
-            format!("{:.3}", pk("a_body")),
-            format!("{:.1}", pk("f_seat")),
-            format!("{:.1}", pk("f_body")),
-            format!("{:.1}", pk("m_pitch")),
-            format!("{:.3}", c.aw_rms),
-            format!("{:.3}", c.vdv),
-            c.class.label().to_owned(),
-            c.peak_class.label().to_owned(),
-        ]);
-    }
+    let (headers, rows) = study_rows(report);
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -122,43 +85,99 @@ pub fn report_table(report: &Report, markdown: bool) -> String {
             .join(", ")
     );
     let _ = writeln!(s);
-    if markdown {
-        let _ = writeln!(
-            s,
-            "| {} |",
-            cols.iter().map(|c| c.0).collect::<Vec<_>>().join(" | ")
-        );
-        let _ = writeln!(s, "|{}", "---|".repeat(cols.len()));
-        for r in &rows {
-            let _ = writeln!(s, "| {} |", r.join(" | "));
-        }
-    } else {
-        let widths: Vec<usize> = (0..cols.len())
-            .map(|i| {
-                rows.iter()
-                    .map(|r| r[i].chars().count())
-                    .chain([cols[i].0.chars().count()])
-                    .max()
-                    .unwrap_or(0)
-            })
-            .collect();
-        let line = |cells: Vec<&str>| {
-            cells
-                .iter()
-                .zip(&widths)
-                .map(|(c, w)| format!("{c:>w$}", w = *w))
-                .collect::<Vec<_>>()
-                .join("  ")
-        };
-        let _ = writeln!(s, "{}", line(cols.iter().map(|c| c.0).collect()));
-        for r in &rows {
-            let _ = writeln!(s, "{}", line(r.iter().map(|c| c.as_str()).collect()));
-        }
-    }
-    let warnings: Vec<String> = report
+    s.push_str(&render(&headers, &rows, markdown));
+    s.push_str(&warnings_block(&report.runs));
+    s
+}
+
+/// The column headers and one row of cells per run.
+fn study_rows(report: &Report) -> (Vec<&'static str>, Vec<Vec<String>>) {
+    let headers = vec![
+        "road",
+        "km/h",
+        "seat mm",
+        "body mm",
+        "pitch °",
+        "roll °",
+        "a_seat m/s²",
+        "a_body m/s²",
+        "f_seat N",
+        "f_body N",
+        "m_pitch N·m",
+        "a_w m/s²",
+        "VDV m/s^1.75",
+        "class (a_w)",
+        "paper's peak class",
+    ];
+    let rows = report
         .runs
         .iter()
-        .flat_map(|r: &RunSummary| {
+        .map(|r| {
+            let pk = |n: &str| r.peaks.get(n).map_or(f64::NAN, |p| p.value);
+            let c = &r.seat_comfort;
+            vec![
+                r.road.clone(),
+                format!("{:.0}", r.speed_kmh),
+                format!("{:.2}", pk("x_seat") * 1e3),
+                format!("{:.2}", pk("x_body") * 1e3),
+                format!("{:.3}", pk("x_pitch").to_degrees()),
+                format!("{:.4}", pk("x_roll").to_degrees()),
+                format!("{:.3}", pk("a_seat")),
+                format!("{:.3}", pk("a_body")),
+                format!("{:.1}", pk("f_seat")),
+                format!("{:.1}", pk("f_body")),
+                format!("{:.1}", pk("m_pitch")),
+                format!("{:.3}", c.aw_rms),
+                format!("{:.3}", c.vdv),
+                c.class.label().to_owned(),
+                c.peak_class.label().to_owned(),
+            ]
+        })
+        .collect();
+    (headers, rows)
+}
+
+/// A table of `rows` under `headers`: Markdown, or text columns right-aligned.
+fn render(headers: &[&str], rows: &[Vec<String>], markdown: bool) -> String {
+    let mut s = String::new();
+    if markdown {
+        let _ = writeln!(s, "| {} |", headers.join(" | "));
+        let _ = writeln!(s, "|{}", "---|".repeat(headers.len()));
+        for r in rows {
+            let _ = writeln!(s, "| {} |", r.join(" | "));
+        }
+        return s;
+    }
+    let widths: Vec<usize> = (0..headers.len())
+        .map(|i| {
+            rows.iter()
+                .map(|r| r[i].chars().count())
+                .chain([headers[i].chars().count()])
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let line = |cells: Vec<&str>| {
+        cells
+            .iter()
+            .zip(&widths)
+            .map(|(c, w)| format!("{c:>w$}", w = *w))
+            .collect::<Vec<_>>()
+            .join("  ")
+    };
+    let _ = writeln!(s, "{}", line(headers.to_vec()));
+    for r in rows {
+        let _ = writeln!(s, "{}", line(r.iter().map(String::as_str).collect()));
+    }
+    s
+}
+
+/// The runs' warnings, each prefixed with its road and speed; empty without warnings.
+fn warnings_block(runs: &[RunSummary]) -> String {
+    let mut s = String::new();
+    let warnings: Vec<String> = runs
+        .iter()
+        .flat_map(|r| {
             r.warnings
                 .iter()
                 .map(move |w| format!("{} {:.0} km/h: {w}", r.road, r.speed_kmh))

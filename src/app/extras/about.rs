@@ -71,15 +71,22 @@ fn turn(painter: &egui::Painter, c: Pos2, r: f32, a0: f32, a1: f32, label: &str,
     );
 }
 
+/// Colours of the sketch.
+struct Pens {
+    line: Color32,
+    accent: Color32,
+}
+
 /// The sketch of the 8 DOF: a side view (seat, body, pitch, front-left and rear-left wheels)
 /// and a rear view (roll, rear wheels).
 fn sketch(ui: &mut egui::Ui) {
     let width = ui.available_width().clamp(320.0, 900.0);
     let (resp, painter) = ui.allocate_painter(vec2(width, 250.0), Sense::hover());
     let rect = resp.rect;
-    let line = ui.visuals().strong_text_color();
-    let accent = Color32::from_rgb(220, 90, 60);
-    let st = Stroke::new(1.5, line);
+    let pens = Pens {
+        line: ui.visuals().strong_text_color(),
+        accent: Color32::from_rgb(220, 90, 60),
+    };
     painter.rect_filled(rect, 4.0, ui.visuals().extreme_bg_color);
     let side = Rect::from_min_max(
         rect.min,
@@ -89,31 +96,66 @@ fn sketch(ui: &mut egui::Ui) {
         pos2(rect.left() + rect.width() * 0.64, rect.top()),
         rect.max,
     );
+    side_view(&painter, side, &pens);
+    rear_view(&painter, rear, &pens);
+    painter.text(
+        rect.right_top() + vec2(-6.0, 4.0),
+        Align2::RIGHT_TOP,
+        "front wheels z_flw, z_frw likewise",
+        FontId::proportional(11.0),
+        pens.line,
+    );
+}
 
-    // Side view.
-    let w = side.width();
-    let x = |f: f32| side.left() + w * f;
-    let y = |f: f32| side.top() + side.height() * f;
+/// A body outline with G marked, in `area` (fractions of it: x 0.12–0.88, y 0.3–0.62).
+fn body_with_g(painter: &egui::Painter, area: Rect, g_at: f32, pens: &Pens) -> (Rect, Pos2) {
+    let x = |f: f32| area.left() + area.width() * f;
+    let y = |f: f32| area.top() + area.height() * f;
     let body = Rect::from_min_max(pos2(x(0.12), y(0.3)), pos2(x(0.88), y(0.62)));
-    painter.rect_stroke(body, 4.0, Stroke::new(2.0, line), StrokeKind::Middle);
-    let g = pos2(x(0.52), y(0.5));
-    painter.circle_filled(g, 4.0, line);
+    painter.rect_stroke(body, 4.0, Stroke::new(2.0, pens.line), StrokeKind::Middle);
+    let g = pos2(x(g_at), y(0.5));
+    painter.circle_filled(g, 4.0, pens.line);
     painter.text(
         g + vec2(6.0, 6.0),
         Align2::LEFT_TOP,
         "G",
         FontId::proportional(13.0),
-        line,
+        pens.line,
     );
-    arrow(&painter, g, g - vec2(0.0, 55.0), "z_f", accent);
-    turn(&painter, g, 20.0, 3.6, 5.4, "θ (front down +)", accent);
+    (body, g)
+}
+
+/// The ground line at height `y` across `area`, and the view's caption.
+fn ground_and_caption(painter: &egui::Painter, area: Rect, y: f32, caption: &str, pens: &Pens) {
+    painter.line_segment(
+        [pos2(area.left() + 8.0, y), pos2(area.right() - 8.0, y)],
+        Stroke::new(2.0, pens.line),
+    );
+    painter.text(
+        pos2(area.center().x, area.top() + area.height() * 0.98),
+        Align2::CENTER_BOTTOM,
+        caption,
+        FontId::proportional(11.0),
+        pens.line,
+    );
+}
+
+/// The side view: body, G, bounce and pitch, the seat ahead of G, the left wheels.
+fn side_view(painter: &egui::Painter, side: Rect, pens: &Pens) {
+    let (line, accent) = (pens.line, pens.accent);
+    let st = Stroke::new(1.5, line);
+    let x = |f: f32| side.left() + side.width() * f;
+    let y = |f: f32| side.top() + side.height() * f;
+    let (body, g) = body_with_g(painter, side, 0.52, pens);
+    arrow(painter, g, g - vec2(0.0, 55.0), "z_f", accent);
+    turn(painter, g, 20.0, 3.6, 5.4, "θ (front down +)", accent);
     // Seat, ahead of G.
     let seat_base = pos2(x(0.66), body.top());
     let seat = Rect::from_center_size(seat_base - vec2(0.0, 38.0), vec2(36.0, 14.0));
     painter.line_segment([seat_base, seat.center_bottom()], st);
     painter.rect_filled(seat, 2.0, Color32::from_rgb(170, 80, 160));
     arrow(
-        &painter,
+        painter,
         seat.right_center(),
         seat.right_center() - vec2(-10.0, 30.0),
         "z_p (seat)",
@@ -126,7 +168,6 @@ fn sketch(ui: &mut egui::Ui) {
         FontId::proportional(11.0),
         line,
     );
-    // Wheels.
     for (fx, name, sus) in [
         (0.8f32, "z_flw", "k_front, c_front"),
         (0.22, "z_rlw", "k_rear, c_rear"),
@@ -142,7 +183,7 @@ fn sketch(ui: &mut egui::Ui) {
             line,
         );
         arrow(
-            &painter,
+            painter,
             c + vec2(24.0, 0.0),
             c + vec2(24.0, -24.0),
             name,
@@ -157,74 +198,45 @@ fn sketch(ui: &mut egui::Ui) {
             line,
         );
     }
-    painter.line_segment(
-        [
-            pos2(side.left() + 8.0, y(0.8) + 32.0),
-            pos2(side.right() - 8.0, y(0.8) + 32.0),
-        ],
-        Stroke::new(2.0, line),
-    );
-    painter.text(
-        pos2(x(0.5), y(0.98)),
-        Align2::CENTER_BOTTOM,
+    ground_and_caption(
+        painter,
+        side,
+        y(0.8) + 32.0,
         "side view (front to the right): L_f ahead of G, L_R behind",
-        FontId::proportional(11.0),
-        line,
+        pens,
     );
+}
 
-    // Rear view.
-    let rw = rear.width();
-    let rx = |f: f32| rear.left() + rw * f;
+/// The rear view: body, G, roll, the rear wheels.
+fn rear_view(painter: &egui::Painter, rear: Rect, pens: &Pens) {
+    let st = Stroke::new(1.5, pens.line);
+    let rx = |f: f32| rear.left() + rear.width() * f;
     let ry = |f: f32| rear.top() + rear.height() * f;
-    let rbody = Rect::from_min_max(pos2(rx(0.12), ry(0.3)), pos2(rx(0.88), ry(0.62)));
-    painter.rect_stroke(rbody, 4.0, Stroke::new(2.0, line), StrokeKind::Middle);
-    let rg = pos2(rx(0.5), ry(0.5));
-    painter.circle_filled(rg, 4.0, line);
-    painter.text(
-        rg + vec2(6.0, 6.0),
-        Align2::LEFT_TOP,
-        "G",
-        FontId::proportional(13.0),
-        line,
-    );
-    turn(&painter, rg, 20.0, 5.8, 3.7, "φ (left up +)", accent);
+    let (rbody, rg) = body_with_g(painter, rear, 0.5, pens);
+    turn(painter, rg, 20.0, 5.8, 3.7, "φ (left up +)", pens.accent);
     for (fx, name) in [(0.2f32, "z_rlw"), (0.8, "z_rrw")] {
         let c = pos2(rx(fx), ry(0.8));
         painter.line_segment([pos2(c.x, rbody.bottom()), c], st);
         painter.rect_stroke(
             Rect::from_center_size(c, vec2(14.0, 40.0)),
             3.0,
-            Stroke::new(2.5, line),
+            Stroke::new(2.5, pens.line),
             StrokeKind::Middle,
         );
         arrow(
-            &painter,
+            painter,
             c + vec2(12.0, 0.0),
             c + vec2(12.0, -24.0),
             name,
-            accent,
+            pens.accent,
         );
     }
-    painter.line_segment(
-        [
-            pos2(rear.left() + 8.0, ry(0.8) + 20.0),
-            pos2(rear.right() - 8.0, ry(0.8) + 20.0),
-        ],
-        Stroke::new(2.0, line),
-    );
-    painter.text(
-        pos2(rx(0.5), ry(0.98)),
-        Align2::CENTER_BOTTOM,
+    ground_and_caption(
+        painter,
+        rear,
+        ry(0.8) + 20.0,
         "rear view: left on the left; L_l, L_r to the wheels",
-        FontId::proportional(11.0),
-        line,
-    );
-    painter.text(
-        rect.right_top() + vec2(-6.0, 4.0),
-        Align2::RIGHT_TOP,
-        "front wheels z_flw, z_frw likewise",
-        FontId::proportional(11.0),
-        line,
+        pens,
     );
 }
 

@@ -115,6 +115,14 @@ impl FrfView {
             ));
             ui.checkbox(&mut self.show_wk, "overlay |Wk|");
         });
+        if !vehicle.contact.is_linear() {
+            ui.colored_label(
+                ui.visuals().warn_fg_color,
+                "The frequency response is that of the linear model (the paper's tyres, no end \
+                 stops): lift-off and end stops are not linear, so it leaves them out. The time \
+                 histories include them.",
+            );
+        }
         let (fr, modes) = match &self.data {
             Some(Ok(d)) => (&d.0, &d.1),
             Some(Err(e)) => {
@@ -123,112 +131,138 @@ impl FrfView {
             }
             None => return,
         };
-        let lx: Vec<f64> = fr.freq_hz.iter().map(|f| f.log10()).collect();
-        let series =
-            |ys: &[f64]| -> Vec<[f64; 2]> { lx.iter().zip(ys).map(|(&x, &y)| [x, y]).collect() };
-        let top = fr
-            .seat
-            .iter()
-            .chain(&fr.body)
-            .chain(&fr.pitch_rad_per_m)
-            .copied()
-            .filter(|v| v.is_finite())
-            .fold(1.0f64, f64::max);
-        let peak_w = fr
-            .seat_weighted_accel
-            .iter()
-            .copied()
-            .filter(|v| v.is_finite())
-            .fold(0.0f64, f64::max);
-        let h = (ui.available_height() * 0.5 - 30.0).clamp(180.0, 360.0);
         let marks: Vec<(f64, String)> = modes
             .modes
             .iter()
             .filter(|m| m.frequency_hz >= F_MIN && m.frequency_hz <= F_MAX)
             .map(|m| (m.frequency_hz, m.label.clone()))
             .collect();
-        let mode_items = |plot: &mut egui_plot::PlotUi<'_>, y_top: f64| {
-            for (n, (f, label)) in marks.iter().enumerate() {
-                let x = f.log10();
-                plot.vline(
-                    VLine::new("natural frequencies", x)
-                        .style(LineStyle::dashed_loose())
-                        .color(egui::Color32::GRAY),
-                );
-                let y = y_top * (1.0 - 0.07 * (n % 4) as f64);
-                plot.text(Text::new(
-                    "natural frequencies",
-                    egui_plot::PlotPoint::new(x, y),
-                    format!("{label} {f:.2} Hz"),
-                ));
-            }
-        };
-        let show_wk = self.show_wk;
-        ui.label("Transmissibility");
-        Plot::new("extras_frf_transmissibility")
-            .height(h)
-            .legend(Legend::default())
-            .x_grid_spacer(log_axis_marks)
-            .x_axis_formatter(|m, _| hz_label(m))
-            .x_axis_label("frequency")
-            .y_axis_label("|z / z_road| (1), pitch (rad/m)")
-            .include_y(0.0)
-            .include_y(top * 1.15)
-            .label_formatter(|hover| hover_label(hover, ""))
-            .show(ui, |plot| {
-                plot.line(Line::new(
-                    "seat |z_seat/z_road|",
-                    PlotPoints::new(series(&fr.seat)),
-                ));
-                plot.line(Line::new(
-                    "body |z_body/z_road|",
-                    PlotPoints::new(series(&fr.body)),
-                ));
-                plot.line(Line::new(
-                    "pitch |θ/z_road| (rad/m)",
-                    PlotPoints::new(series(&fr.pitch_rad_per_m)),
-                ));
-                if show_wk {
-                    let wk: Vec<f64> = fr
-                        .freq_hz
-                        .iter()
-                        .map(|&f| magnitude(Weighting::Wk, f))
-                        .collect();
-                    plot.line(
-                        Line::new("|Wk| (1)", PlotPoints::new(series(&wk)))
-                            .style(LineStyle::dashed_dense()),
-                    );
-                }
-                mode_items(plot, top * 1.12);
-            });
-        ui.label("Seat acceleration, Wk-weighted: |Wk|·ω²·|z_seat/z_road| (m/s² per m of road)");
-        Plot::new("extras_frf_weighted")
-            .height(h)
-            .legend(Legend::default())
-            .x_grid_spacer(log_axis_marks)
-            .x_axis_formatter(|m, _| hz_label(m))
-            .x_axis_label("frequency")
-            .y_axis_label("m/s² per m")
-            .include_y(0.0)
-            .include_y(peak_w * 1.15)
-            .label_formatter(|hover| hover_label(hover, " m/s² per m"))
-            .show(ui, |plot| {
-                plot.line(Line::new(
-                    "seat, Wk-weighted acceleration",
-                    PlotPoints::new(series(&fr.seat_weighted_accel)),
-                ));
-                if show_wk && peak_w > 0.0 {
-                    let wk: Vec<f64> = fr
-                        .freq_hz
-                        .iter()
-                        .map(|&f| magnitude(Weighting::Wk, f) * peak_w)
-                        .collect();
-                    plot.line(
-                        Line::new("|Wk| (scaled to the peak)", PlotPoints::new(series(&wk)))
-                            .style(LineStyle::dashed_dense()),
-                    );
-                }
-                mode_items(plot, peak_w * 1.12);
-            });
+        let h = (ui.available_height() * 0.5 - 30.0).clamp(180.0, 360.0);
+        transmissibility_plot(ui, fr, &marks, h, self.show_wk);
+        weighted_plot(ui, fr, &marks, h, self.show_wk);
     }
+}
+
+/// The log-frequency series of `ys` against `fr`'s frequencies.
+fn series(fr: &FrequencyResponse, ys: &[f64]) -> PlotPoints<'static> {
+    PlotPoints::new(
+        fr.freq_hz
+            .iter()
+            .zip(ys)
+            .map(|(&f, &y)| [f.log10(), y])
+            .collect(),
+    )
+}
+
+/// The natural frequencies as dashed lines with their labels, near `y_top`.
+fn mode_items(plot: &mut egui_plot::PlotUi<'_>, marks: &[(f64, String)], y_top: f64) {
+    for (n, (f, label)) in marks.iter().enumerate() {
+        let x = f.log10();
+        plot.vline(
+            VLine::new("natural frequencies", x)
+                .style(LineStyle::dashed_loose())
+                .color(egui::Color32::GRAY),
+        );
+        let y = y_top * (1.0 - 0.07 * (n % 4) as f64);
+        plot.text(Text::new(
+            "natural frequencies",
+            egui_plot::PlotPoint::new(x, y),
+            format!("{label} {f:.2} Hz"),
+        ));
+    }
+}
+
+/// |Wk| at `fr`'s frequencies, times `scale`.
+fn wk_line(fr: &FrequencyResponse, scale: f64) -> Vec<f64> {
+    fr.freq_hz
+        .iter()
+        .map(|&f| magnitude(Weighting::Wk, f) * scale)
+        .collect()
+}
+
+/// Seat, body and pitch transmissibility.
+fn transmissibility_plot(
+    ui: &mut egui::Ui,
+    fr: &FrequencyResponse,
+    marks: &[(f64, String)],
+    h: f32,
+    show_wk: bool,
+) {
+    let top = fr
+        .seat
+        .iter()
+        .chain(&fr.body)
+        .chain(&fr.pitch_rad_per_m)
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(1.0f64, f64::max);
+    ui.label("Transmissibility");
+    Plot::new("extras_frf_transmissibility")
+        .height(h)
+        .legend(Legend::default())
+        .x_grid_spacer(log_axis_marks)
+        .x_axis_formatter(|m, _| hz_label(m))
+        .x_axis_label("frequency")
+        .y_axis_label("|z / z_road| (1), pitch (rad/m)")
+        .include_y(0.0)
+        .include_y(top * 1.15)
+        .label_formatter(|hover| hover_label(hover, ""))
+        .show(ui, |plot| {
+            plot.line(Line::new("seat |z_seat/z_road|", series(fr, &fr.seat)));
+            plot.line(Line::new("body |z_body/z_road|", series(fr, &fr.body)));
+            plot.line(Line::new(
+                "pitch |θ/z_road| (rad/m)",
+                series(fr, &fr.pitch_rad_per_m),
+            ));
+            if show_wk {
+                plot.line(
+                    Line::new("|Wk| (1)", series(fr, &wk_line(fr, 1.0)))
+                        .style(LineStyle::dashed_dense()),
+                );
+            }
+            mode_items(plot, marks, top * 1.12);
+        });
+}
+
+/// The seat's Wk-weighted acceleration per metre of road.
+fn weighted_plot(
+    ui: &mut egui::Ui,
+    fr: &FrequencyResponse,
+    marks: &[(f64, String)],
+    h: f32,
+    show_wk: bool,
+) {
+    let peak_w = fr
+        .seat_weighted_accel
+        .iter()
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(0.0f64, f64::max);
+    ui.label("Seat acceleration, Wk-weighted: |Wk|·ω²·|z_seat/z_road| (m/s² per m of road)");
+    Plot::new("extras_frf_weighted")
+        .height(h)
+        .legend(Legend::default())
+        .x_grid_spacer(log_axis_marks)
+        .x_axis_formatter(|m, _| hz_label(m))
+        .x_axis_label("frequency")
+        .y_axis_label("m/s² per m")
+        .include_y(0.0)
+        .include_y(peak_w * 1.15)
+        .label_formatter(|hover| hover_label(hover, " m/s² per m"))
+        .show(ui, |plot| {
+            plot.line(Line::new(
+                "seat, Wk-weighted acceleration",
+                series(fr, &fr.seat_weighted_accel),
+            ));
+            if show_wk && peak_w > 0.0 {
+                plot.line(
+                    Line::new(
+                        "|Wk| (scaled to the peak)",
+                        series(fr, &wk_line(fr, peak_w)),
+                    )
+                    .style(LineStyle::dashed_dense()),
+                );
+            }
+            mode_items(plot, marks, peak_w * 1.12);
+        });
 }
