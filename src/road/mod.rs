@@ -7,14 +7,16 @@
 //! a distance x (m) along the road. The tyre input is then z_g = r and ż_g = v·r′.
 //!
 //! Everything here is deterministic and free of I/O: the random road comes from a seeded
-//! xoshiro256** generator, so one seed gives the same road natively and in wasm32.
+//! xoshiro256** generator through an inverse FFT built on the `libm` crate and IEEE arithmetic
+//! only, so one seed gives a bit-identical road natively and in wasm32 (see `random.rs`).
 
+mod fft;
 mod measured;
 mod random;
 mod spec;
 
 pub use measured::MeasuredProfile;
-pub use random::{ISO_COMPONENTS, ISO_N_MAX, ISO_N_MIN, ISO_N0};
+pub use random::{ISO_MAX_LENGTH, ISO_MIN_LENGTH, ISO_N_MAX, ISO_N_MIN, ISO_N0};
 pub use spec::{Coherence, IsoClass, RoadKind, RoadSpec};
 
 use crate::error::InputError;
@@ -85,8 +87,8 @@ enum Feature {
         amplitude: f64,
         wavelength: f64,
     },
-    /// ISO 8608 random profile (sum of cosines).
-    Random(Arc<random::CosineSum>),
+    /// ISO 8608 random profile (sampled, Hermite-interpolated).
+    Random(Arc<random::RandomProfile>),
     /// Measured profile, linearly interpolated.
     Table(Arc<measured::Table>),
 }

@@ -1,7 +1,48 @@
-//! ISO 8608 random road: a seeded sum of cosines whose power follows the class's displacement
-//! PSD G_d(n) = G_d(n0)·(n/n0)^(−2), with an analytic slope.
+//! ISO 8608 random road: a seeded Gaussian-like profile sampled on a fine grid by an inverse FFT,
+//! whose one-sided PSD is the class's displacement PSD G_d(n) = G_d(n0)·(n/n0)^(−2) on the band
+//! [`ISO_N_MIN`, `ISO_N_MAX`], interpolated by cubic Hermite with an analytic slope.
+//!
+//! # How a track is made
+//!
+//! - Grid: M intervals of h = L/M ≤ 1/(8·[`ISO_N_MAX`]) (≈ 0.044 m, 8 samples per shortest
+//!   wavelength) over the stretch's length L, so that both ends are samples. The FFT has
+//!   N = 2^p ≥ M points, with N·h ≥ 2/[`ISO_N_MIN`] (≈ 182 m): the profile is one period
+//!   P = N·h ≥ L of a periodic process, of which the road uses [0, L]. Spatial frequencies are
+//!   n_k = k/P, equally spaced by Δn = 1/P.
+//! - Spectrum: every bin k whose interval [n_k − Δn/2, n_k + Δn/2] meets the band gets the
+//!   variance σ_k² = ∫ G_d dn over that interval ∩ band, i.e. G_d(n_k)·Δn to within a relative
+//!   (Δn/2n_k)² ≤ 2 %, and exactly the band integral in total: a cosine a_k cos(2πn_k x + φ_k)
+//!   with a_k = √(2σ_k²) (a deterministic amplitude, so the periodogram over the period is
+//!   G_d(n_k) in every bin) and a phase φ_k = 2π·u, u uniform from the seeded xoshiro256**.
+//! - One complex inverse FFT gives the height p and the slope p′ at every sample together: the
+//!   spectrum Z_k = c_k(1 − ω_k)/2, Z_(N−k) = c̄_k(1 + ω_k)/2 (c_k = a_k e^(iφ_k),
+//!   ω_k = 2πn_k) transforms to p_j + i·p′_j.
+//! - The fade-in/out window w (half-cosine tapers over T = min(5 m, L/4) at each end) is applied
+//!   to the samples: r_j = w_j p_j, r′_j = w′_j p_j + w_j p′_j. Between samples, [`RandomProfile::eval`]
+//!   evaluates the cubic Hermite interpolant of (r_j, r′_j) and its exact derivative, so the
+//!   slope is the derivative of the height (C¹, second derivative piecewise linear). Its error
+//!   is below 10⁻³ of each component's amplitude (h⁴ ω⁴/384 at ω = 2π·[`ISO_N_MAX`]).
+//!
+//! # Identical on every platform
+//!
+//! std's `sin`/`cos` call the system libm natively and a Rust port in wasm32; they need not
+//! agree to the last bit. Here the only transcendental functions are `libm::sincos` (the
+//! `libm` crate: pure Rust, the same code on every target), for the FFT's twiddle factors
+//! ([`super::fft`]), the phases and the taper; everything else — the spectrum, the FFT's
+//! butterflies, the window products, the Hermite evaluation — is IEEE + − × ÷ and √, which
+//! are correctly rounded and never contracted into FMAs by Rust. So one seed gives a
+//! bit-identical road natively and in wasm32 (`tests/road.rs` pins a few samples' bits).
+//!
+//! # Cost
+//!
+//! Building is one N-point FFT per independent track plus one twiddle table: the default 100 m
+//! road (N = 8192) takes well under a millisecond natively (`cargo bench`, `road_build`).
+//! Memory: 16 bytes per sample, (M + 1) samples per track (about 36 kB for 100 m; the
+//! longest road, [`ISO_MAX_LENGTH`], 7 MB per track plus a transient 8 MB FFT buffer).
 
+use super::fft::{Complex, Fft};
 use std::f64::consts::PI;
+use std::fmt;
 
 /// Reference spatial frequency n0 of ISO 8608 (cycles/m).
 pub const ISO_N0: f64 = 0.1;
@@ -9,8 +50,17 @@ pub const ISO_N0: f64 = 0.1;
 pub const ISO_N_MIN: f64 = 0.011;
 /// Highest spatial frequency of the generated band (cycles/m), a wavelength of about 0.35 m.
 pub const ISO_N_MAX: f64 = 2.83;
-/// Number of cosines per wheel track (log-spaced bins over [`ISO_N_MIN`, `ISO_N_MAX`]).
-pub const ISO_COMPONENTS: usize = 320;
+/// Shortest random stretch accepted (m): below it the road is shorter than ~3 of its shortest
+/// wavelengths and its fades (L/4 each) are shorter than that wavelength.
+pub const ISO_MIN_LENGTH: f64 = 1.0;
+/// Longest random stretch accepted (m): the sampled profile costs 16 bytes per 0.044 m per
+/// track (7 MB per track at this length).
+pub const ISO_MAX_LENGTH: f64 = 20_000.0;
+/// Largest sample spacing (m): 8 samples per shortest wavelength 1/[`ISO_N_MAX`].
+const MAX_SPACING: f64 = 1.0 / (8.0 * ISO_N_MAX);
+/// Shortest period of the generated process (m): two of the longest wavelengths 1/[`ISO_N_MIN`],
+/// so that the bottom of the band is resolved however short the road.
+const MIN_PERIOD: f64 = 2.0 / ISO_N_MIN;
 /// Longest fade-in / fade-out at each end of the random stretch (m).
 const TAPER_MAX: f64 = 5.0;
 
@@ -60,83 +110,167 @@ impl Xoshiro256 {
     }
 }
 
-/// A sum of cosines Σ aᵢ cos(2π nᵢ (x − s) + φᵢ) on s ≤ x ≤ s + L, faded in and out over
-/// T = min(5 m, L/4) at each end by a half-cosine window so the height starts and ends at 0.
-#[derive(Clone, Debug, PartialEq)]
-pub(crate) struct CosineSum {
-    pub(crate) start: f64,
-    pub(crate) length: f64,
-    taper: f64,
-    /// (wavenumber 2πnᵢ (rad/m), amplitude aᵢ (m), phase φᵢ (rad))
-    components: Vec<(f64, f64, f64)>,
+/// The sampling grid and FFT plan of a random stretch of one length (shared by its tracks).
+#[derive(Clone, Debug)]
+pub(crate) struct Grid {
+    /// Length L of the stretch (m).
+    length: f64,
+    /// Number M of sample intervals over L.
+    intervals: usize,
+    /// Sample spacing h = L/M (m).
+    spacing: f64,
+    /// The N-point transform, N = 2^p ≥ M, N·h ≥ [`MIN_PERIOD`].
+    fft: Fft,
 }
 
-impl CosineSum {
-    /// Draws one track: bin i of the log-spaced band gets a frequency log-uniform within the
-    /// bin, an amplitude aᵢ = √(2 ∫bin G_d dn) (so the variance Σ aᵢ²/2 equals the band
-    /// integral of the PSD exactly), and a phase uniform in [0, 2π).
-    pub(crate) fn generate(rng: &mut Xoshiro256, gd_n0: f64, start: f64, length: f64) -> Self {
-        let ln_lo = ISO_N_MIN.ln();
-        let step = (ISO_N_MAX.ln() - ln_lo) / ISO_COMPONENTS as f64;
-        let components = (0..ISO_COMPONENTS)
-            .map(|i| {
-                let a = (ln_lo + step * i as f64).exp();
-                let b = (ln_lo + step * (i + 1) as f64).exp();
-                let n = (ln_lo + step * (i as f64 + rng.next_f64())).exp();
-                let phase = 2.0 * PI * rng.next_f64();
-                let power = band_variance(gd_n0, a, b);
-                (2.0 * PI * n, (2.0 * power).sqrt(), phase)
+impl Grid {
+    /// The grid for a stretch of `length` m, [`ISO_MIN_LENGTH`] ≤ length ≤ [`ISO_MAX_LENGTH`]
+    /// (checked by the road's validation).
+    pub(crate) fn new(length: f64) -> Self {
+        debug_assert!((ISO_MIN_LENGTH..=ISO_MAX_LENGTH).contains(&length));
+        let intervals = ((length / MAX_SPACING).ceil() as usize).max(1);
+        let spacing = length / intervals as f64;
+        let points = intervals.max((MIN_PERIOD / spacing).ceil() as usize);
+        Self {
+            length,
+            intervals,
+            spacing,
+            fft: Fft::new(points.next_power_of_two()),
+        }
+    }
+
+    /// Period P = N·h (m) of the generated process; the bins are spaced by 1/P.
+    pub(crate) fn period(&self) -> f64 {
+        self.fft.len() as f64 * self.spacing
+    }
+
+    /// The spectrum Z (module docs) of one track: each band bin's cosine with its seeded phase,
+    /// arranged so that the inverse FFT gives height + i·slope.
+    fn spectrum(&self, rng: &mut Xoshiro256, gd_n0: f64) -> Vec<Complex> {
+        let n = self.fft.len();
+        let period = self.period();
+        let dn = 1.0 / period;
+        let mut z = vec![Complex::default(); n];
+        let k_lo = ((ISO_N_MIN * period + 0.5).floor() as usize).max(1);
+        let k_hi = (ISO_N_MAX * period + 0.5).floor() as usize;
+        debug_assert!(k_hi < n / 2, "band above the grid's Nyquist frequency");
+        for k in k_lo..=k_hi {
+            let kf = k as f64;
+            let a = ISO_N_MIN.max((kf - 0.5) * dn);
+            let b = ISO_N_MAX.min((kf + 0.5) * dn);
+            let variance = if b > a {
+                band_variance(gd_n0, a, b)
+            } else {
+                0.0
+            };
+            let amplitude = (2.0 * variance).sqrt();
+            let (s, c) = libm::sincos(2.0 * PI * rng.next_f64());
+            let (cr, ci) = (0.5 * amplitude * c, 0.5 * amplitude * s);
+            let omega = 2.0 * PI * kf * dn;
+            z[k] = Complex::new((1.0 - omega) * cr, (1.0 - omega) * ci);
+            z[n - k] = Complex::new((1.0 + omega) * cr, -(1.0 + omega) * ci);
+        }
+        z
+    }
+}
+
+/// One random track on start ≤ x ≤ start + L: heights and slopes at the grid's samples, faded
+/// in and out, evaluated between them by cubic Hermite interpolation (module docs).
+#[derive(Clone, PartialEq)]
+pub(crate) struct RandomProfile {
+    pub(crate) start: f64,
+    pub(crate) length: f64,
+    /// Sample spacing h (m) and its inverse (1/m).
+    spacing: f64,
+    inv_spacing: f64,
+    /// Fade length T (m) at each end.
+    taper: f64,
+    /// (height r_j (m), slope r′_j (m/m)) at x = start + j·h, j = 0..=M.
+    samples: Vec<[f64; 2]>,
+}
+
+impl fmt::Debug for RandomProfile {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("RandomProfile")
+            .field("start", &self.start)
+            .field("length", &self.length)
+            .field("spacing", &self.spacing)
+            .field("taper", &self.taper)
+            .field("samples", &self.samples.len())
+            .finish()
+    }
+}
+
+impl RandomProfile {
+    /// Draws one track of class degree of roughness `gd_n0` (m³) on `grid`, starting at
+    /// `start` (m): one phase per band bin from `rng`, in increasing frequency.
+    pub(crate) fn generate(grid: &Grid, rng: &mut Xoshiro256, gd_n0: f64, start: f64) -> Self {
+        let mut z = grid.spectrum(rng, gd_n0);
+        grid.fft.transform(&mut z, true);
+        let (m, h, length) = (grid.intervals, grid.spacing, grid.length);
+        let taper = TAPER_MAX.min(length / 4.0);
+        let n = z.len();
+        let samples = (0..=m)
+            .map(|j| {
+                let p = z[j % n];
+                let (w, dw) = window(j as f64 * h, (m - j) as f64 * h, taper);
+                [w * p.re, dw * p.re + w * p.im]
             })
             .collect();
         Self {
             start,
             length,
-            taper: TAPER_MAX.min(length / 4.0),
-            components,
+            spacing: h,
+            inv_spacing: 1.0 / h,
+            taper,
+            samples,
         }
     }
 
-    /// Height (m) and slope (m/m) at x (m), zero outside the stretch.
+    /// Height (m) and slope (m/m) at x (m), zero outside the stretch: the cubic Hermite
+    /// interpolant of the samples and its derivative.
+    #[inline]
     pub(crate) fn eval(&self, x: f64) -> (f64, f64) {
         let u = x - self.start;
         if !(0.0..=self.length).contains(&u) {
             return (0.0, 0.0);
         }
-        let (mut h, mut d) = (0.0, 0.0);
-        for &(k, a, phi) in &self.components {
-            let (s, c) = (k * u + phi).sin_cos();
-            h += a * c;
-            d -= a * k * s;
-        }
-        let (w, dw) = self.window(u);
-        (w * h, dw * h + w * d)
+        let t = u * self.inv_spacing;
+        let i = (t as usize).min(self.samples.len() - 2);
+        let q = t - i as f64;
+        let [r0, s0] = self.samples[i];
+        let [r1, s1] = self.samples[i + 1];
+        let h = self.spacing;
+        let p = 1.0 - q;
+        let height = (1.0 + 2.0 * q) * p * p * r0
+            + q * q * (3.0 - 2.0 * q) * r1
+            + h * q * (p * p * s0 - q * p * s1);
+        let slope = 6.0 * q * p * (r1 - r0) * self.inv_spacing
+            + p * (1.0 - 3.0 * q) * s0
+            + q * (3.0 * q - 2.0) * s1;
+        (height, slope)
     }
 
-    /// Window value and its derivative (1/m) at u (m) from the start.
-    fn window(&self, u: f64) -> (f64, f64) {
-        let t = self.taper;
-        let ramp = |v: f64| {
-            let (s, c) = (PI * v / t).sin_cos();
-            (0.5 * (1.0 - c), 0.5 * PI / t * s)
-        };
-        if u < t {
-            ramp(u)
-        } else if u > self.length - t {
-            let (w, dw) = ramp(self.length - u);
-            (w, -dw)
-        } else {
-            (1.0, 0.0)
-        }
-    }
-
+    /// The shortest wavelength in the profile (m): 1/[`ISO_N_MAX`].
     pub(crate) fn shortest_wavelength(&self) -> f64 {
         1.0 / ISO_N_MAX
     }
+}
 
-    /// Σ aᵢ²/2 (m²): the profile's variance away from the fades.
-    #[cfg(test)]
-    pub(crate) fn variance(&self) -> f64 {
-        self.components.iter().map(|c| 0.5 * c.1 * c.1).sum()
+/// Fade window w and dw/du (1/m) at u (m) from the start and v (m) from the end of a stretch
+/// with fades of length t (m): ½(1 − cos(π·u/t)) in the first t, mirrored in the last.
+fn window(u: f64, v: f64, t: f64) -> (f64, f64) {
+    let ramp = |d: f64| {
+        let (s, c) = libm::sincos(PI * d / t);
+        (0.5 * (1.0 - c), 0.5 * PI / t * s)
+    };
+    if u < t {
+        ramp(u)
+    } else if v < t {
+        let (w, dw) = ramp(v);
+        (w, -dw)
+    } else {
+        (1.0, 0.0)
     }
 }
 
@@ -171,26 +305,133 @@ mod tests {
     }
 
     #[test]
-    fn component_power_is_band_integral() {
+    fn grid_spacing_period_and_band() {
+        for length in [
+            ISO_MIN_LENGTH,
+            1.5,
+            60.0,
+            100.0,
+            181.0,
+            1000.0,
+            4000.0,
+            ISO_MAX_LENGTH,
+        ] {
+            let g = Grid::new(length);
+            assert!(
+                g.spacing <= MAX_SPACING && g.spacing > 0.5 * MAX_SPACING,
+                "{length}"
+            );
+            assert!((g.spacing * g.intervals as f64 / length - 1.0).abs() < 1e-15);
+            let n = g.fft.len();
+            assert!(n.is_power_of_two() && n >= g.intervals);
+            assert!(g.period() >= MIN_PERIOD && g.period() >= length);
+            // not needlessly large: half the points would miss one of the two bounds
+            assert!(n / 2 < g.intervals || (n / 2) as f64 * g.spacing < MIN_PERIOD);
+            // the band lies well below the grid's Nyquist frequency 1/(2h)
+            assert!(ISO_N_MAX * g.period() <= (n / 8) as f64 * (1.0 + 1e-12));
+        }
+        // the default 100 m road: N = 8192
+        assert_eq!(Grid::new(100.0).fft.len(), 8192);
+    }
+
+    #[test]
+    fn bin_variances_sum_to_band_integral() {
+        let g = Grid::new(100.0);
         let mut rng = Xoshiro256::new(3);
-        let sum = CosineSum::generate(&mut rng, 16e-6, 0.0, 100.0);
+        let z = g.spectrum(&mut rng, 16e-6);
+        let n = z.len();
+        let dn = 1.0 / g.period();
+        // height part of bin k: (Z_k + conj Z_(N−k))/2 = c_k/2 for the height cosine a_k
+        let mut total = 0.0;
+        let mut interior = 0;
+        for k in 1..n / 2 {
+            let (zk, zm) = (z[k], z[n - k]);
+            let c = Complex::new(zk.re + zm.re, zk.im - zm.im);
+            let a2 = c.re * c.re + c.im * c.im; // a_k²
+            total += 0.5 * a2;
+            let nk = k as f64 * dn;
+            if a2 > 0.0 {
+                assert!(
+                    (ISO_N_MIN - dn / 2.0..=ISO_N_MAX + dn / 2.0).contains(&nk),
+                    "bin {k}"
+                );
+            }
+            // interior bins: one-sided PSD a_k²/2/Δn = G_d(n_k)/(1 − x), x = (Δn/2n_k)²
+            if nk - dn / 2.0 > ISO_N_MIN && nk + dn / 2.0 < ISO_N_MAX {
+                let gd = 16e-6 * (ISO_N0 / nk).powi(2);
+                let x = (dn / (2.0 * nk)).powi(2);
+                let rel = 0.5 * a2 / dn / gd - 1.0;
+                assert!((rel - x / (1.0 - x)).abs() < 1e-12, "bin {k}: {rel}");
+                interior += 1;
+            }
+        }
+        assert!(interior > 1000, "{interior} interior bins");
         let exact = band_variance(16e-6, ISO_N_MIN, ISO_N_MAX);
-        assert!((sum.variance() / exact - 1.0).abs() < 1e-9);
-        assert_eq!(sum.components.len(), ISO_COMPONENTS);
+        assert!((total / exact - 1.0).abs() < 1e-12, "{total} vs {exact}");
     }
 
     #[test]
     fn window_is_smooth_and_fades() {
-        let mut rng = Xoshiro256::new(3);
-        let sum = CosineSum::generate(&mut rng, 256e-6, 10.0, 12.0);
-        assert_eq!(sum.taper, 3.0);
-        assert_eq!(sum.eval(10.0).0, 0.0);
-        assert!(sum.eval(22.0).0.abs() < 1e-12);
-        assert_eq!(sum.window(6.0), (1.0, 0.0));
+        let t = 3.0;
+        assert_eq!(window(0.0, 12.0, t), (0.0, 0.0));
+        assert_eq!(window(12.0, 0.0, t), (0.0, -0.0));
+        assert_eq!(window(6.0, 6.0, t), (1.0, 0.0));
+        assert!((window(1.5, 10.5, t).0 - 0.5).abs() < 1e-15);
         for u in [0.3, 1.7, 2.9, 9.5, 11.2] {
-            let h = 1e-6;
-            let num = (sum.window(u + h).0 - sum.window(u - h).0) / (2.0 * h);
-            assert!((num - sum.window(u).1).abs() < 1e-6);
+            let d = 1e-6;
+            let num =
+                (window(u + d, 12.0 - u - d, t).0 - window(u - d, 12.0 - u + d, t).0) / (2.0 * d);
+            assert!((num - window(u, 12.0 - u, t).1).abs() < 1e-6);
+        }
+        // the generated track starts and ends at exactly zero height and slope
+        let g = Grid::new(12.0);
+        let p = RandomProfile::generate(&g, &mut Xoshiro256::new(3), 256e-6, 10.0);
+        assert_eq!(p.taper, 3.0);
+        assert_eq!(p.eval(10.0), (0.0, 0.0));
+        assert_eq!(p.samples[0], [0.0, 0.0]);
+        assert_eq!(p.samples.last().unwrap()[0], 0.0);
+        assert!(p.eval(22.0).0.abs() < 1e-15);
+        assert_eq!(p.eval(9.99), (0.0, 0.0));
+        assert_eq!(p.eval(22.01), (0.0, 0.0));
+    }
+
+    #[test]
+    fn hermite_reproduces_samples_and_cubics() {
+        // at the samples the interpolant returns the stored height and slope
+        let g = Grid::new(30.0);
+        let p = RandomProfile::generate(&g, &mut Xoshiro256::new(5), 1024e-6, 2.0);
+        for j in [0, 1, 7, 100, 339, p.samples.len() - 1] {
+            let (h, s) = p.eval(2.0 + j as f64 * p.spacing);
+            assert!((h - p.samples[j][0]).abs() < 1e-15, "j = {j}");
+            assert!((s - p.samples[j][1]).abs() < 1e-12, "j = {j}");
+        }
+        // a cubic sampled with its exact slope is reproduced exactly (up to rounding)
+        let f = |x: f64| {
+            (
+                0.3 * x * x * x - 0.5 * x * x + 0.2 * x - 0.1,
+                0.9 * x * x - x + 0.2,
+            )
+        };
+        let cubic = RandomProfile {
+            start: 0.0,
+            length: 2.0,
+            spacing: 0.5,
+            inv_spacing: 2.0,
+            taper: 0.5,
+            samples: (0..=4)
+                .map(|j| {
+                    let (h, s) = f(0.5 * j as f64);
+                    [h, s]
+                })
+                .collect(),
+        };
+        for i in 0..=200 {
+            let x = i as f64 * 0.01;
+            let (h, s) = cubic.eval(x);
+            assert!(
+                (h - f(x).0).abs() < 1e-14 && (s - f(x).1).abs() < 1e-13,
+                "x = {x}"
+            );
         }
     }
 }

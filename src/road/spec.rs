@@ -2,7 +2,7 @@
 //! validation into a built [`Road`].
 
 use super::measured::{MeasuredProfile, Table};
-use super::random::{CosineSum, Xoshiro256};
+use super::random::{Grid, ISO_MAX_LENGTH, ISO_MIN_LENGTH, RandomProfile, Xoshiro256};
 use super::{Feature, Road, Side, Track};
 use crate::error::{InputError, parse_number, require_non_negative, require_positive};
 use serde::{Deserialize, Serialize};
@@ -259,7 +259,8 @@ pub struct RoadSpec {
     pub amplitude: f64,
     /// `wavelength` (m, ≥ 0.001): sine wavelength. Default 5.
     pub wavelength: f64,
-    /// `road_length` (m, > 0): length of the sine or random stretch. Default 100.
+    /// `road_length` (m, > 0): length of the sine or random stretch (random: 1 to 20 000, see
+    /// [`super::ISO_MAX_LENGTH`]). Default 100.
     pub road_length: f64,
     /// `iso_class`: ISO 8608 class of the random road. Default C.
     pub iso_class: IsoClass,
@@ -467,7 +468,20 @@ impl RoadSpec {
             "bump_spacing" => require_non_negative(name, self.bump_spacing).map(drop),
             "amplitude" => require_non_negative(name, self.amplitude).and_then(finite),
             "wavelength" => width(self.wavelength),
-            "road_length" => require_positive(name, self.road_length).map(drop),
+            "road_length" => {
+                let v = require_positive(name, self.road_length)?;
+                if self.kind == RoadKind::Random && !(ISO_MIN_LENGTH..=ISO_MAX_LENGTH).contains(&v)
+                {
+                    return Err(InputError::new(
+                        name,
+                        format!(
+                            "the ISO 8608 road must be {ISO_MIN_LENGTH} to {ISO_MAX_LENGTH} m long \
+                             (got {v} m): it is sampled every 0.044 m"
+                        ),
+                    ));
+                }
+                Ok(())
+            }
             _ => Ok(()),
         }
     }
@@ -545,11 +559,12 @@ impl RoadSpec {
             RoadKind::Random => {
                 let gd = self.iso_class.degree_of_roughness();
                 let mut rng = Xoshiro256::new(self.seed);
-                let l = Arc::new(CosineSum::generate(&mut rng, gd, s, self.road_length));
+                let grid = Grid::new(self.road_length);
+                let l = Arc::new(RandomProfile::generate(&grid, &mut rng, gd, s));
                 let r = match self.coherence {
                     Coherence::Coherent => Arc::clone(&l),
                     Coherence::Independent => {
-                        Arc::new(CosineSum::generate(&mut rng, gd, s, self.road_length))
+                        Arc::new(RandomProfile::generate(&grid, &mut rng, gd, s))
                     }
                 };
                 left.0.push(Feature::Random(l));
