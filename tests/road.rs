@@ -271,10 +271,288 @@ fn iso8608_slope_fades_and_reproducibility() {
         assert_eq!(coh.left(x), coh.right(x));
     }
     assert!(coh.left(50.0).0 != 0.0);
-    // a pinned value guards against accidental changes to the generator
-    let pinned = build(RoadKind::Random, &[("seed", "1"), ("iso_class", "C")]);
-    let h = pinned.left(50.0).0;
-    assert!(h.abs() > 1e-5 && h.abs() < 0.1, "{h}");
+}
+
+// ---- ISO 8608: spectral estimate, written here (not the engine's FFT) --------------------
+
+/// Radix-2 FFT, recursive, with std's trigonometry: X_k = Σ x_j e^(−2πijk/N). The test's own.
+fn fft(x: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    let n = x.len();
+    if n == 1 {
+        return x.to_vec();
+    }
+    assert!(n.is_power_of_two());
+    let even: Vec<(f64, f64)> = x.iter().step_by(2).copied().collect();
+    let odd: Vec<(f64, f64)> = x.iter().skip(1).step_by(2).copied().collect();
+    let (e, o) = (fft(&even), fft(&odd));
+    let mut out = vec![(0.0, 0.0); n];
+    for k in 0..n / 2 {
+        let (s, c) = (-2.0 * std::f64::consts::PI * k as f64 / n as f64).sin_cos();
+        let t = (o[k].0 * c - o[k].1 * s, o[k].0 * s + o[k].1 * c);
+        out[k] = (e[k].0 + t.0, e[k].1 + t.1);
+        out[k + n / 2] = (e[k].0 - t.0, e[k].1 - t.1);
+    }
+    out
+}
+
+/// Welch's one-sided PSD estimate (m³ for heights in m, sample spacing `ds` m): segments of
+/// `seg` samples, Hann window, 50 % overlap, each segment's mean removed; bin k is k/(seg·ds)
+/// cycles/m. Normalised so that Σ PSD·Δn is the mean square.
+fn welch(x: &[f64], ds: f64, seg: usize) -> Vec<f64> {
+    let w: Vec<f64> = (0..seg)
+        .map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / seg as f64).cos())
+        .collect();
+    let s2: f64 = w.iter().map(|v| v * v).sum();
+    let mut psd = vec![0.0; seg / 2 + 1];
+    let mut count = 0;
+    let mut start = 0;
+    while start + seg <= x.len() {
+        let part = &x[start..start + seg];
+        let mean = part.iter().sum::<f64>() / seg as f64;
+        let buf: Vec<(f64, f64)> = part
+            .iter()
+            .zip(&w)
+            .map(|(v, wi)| ((v - mean) * wi, 0.0))
+            .collect();
+        let f = fft(&buf);
+        for (k, p) in psd.iter_mut().enumerate() {
+            let sides = if k == 0 || k == seg / 2 { 1.0 } else { 2.0 };
+            *p += sides * ds * (f[k].0 * f[k].0 + f[k].1 * f[k].1) / s2;
+        }
+        count += 1;
+        start += seg / 2;
+    }
+    assert!(count >= 2, "{} samples make no Welch estimate", x.len());
+    psd.iter().map(|p| p / count as f64).collect()
+}
+
+/// ISO 8608's band and reference frequency (cycles/m), typed here.
+const N_MIN: f64 = 0.011;
+const N_MAX: f64 = 2.83;
+const N0: f64 = 0.1;
+
+/// Log-mean fit of G_d(n0) with the slope fixed at −2: exp of the mean of
+/// ln(G(n)·(n/n0)²) over the bins in [N_MIN, N_MAX].
+fn fit_gd_n0(psd: &[f64], dn: f64) -> f64 {
+    let logs: Vec<f64> = psd
+        .iter()
+        .enumerate()
+        .map(|(k, p)| (k as f64 * dn, p))
+        .filter(|(n, _)| (N_MIN..=N_MAX).contains(n))
+        .map(|(n, p)| (p * (n / N0).powi(2)).ln())
+        .collect();
+    (logs.iter().sum::<f64>() / logs.len() as f64).exp()
+}
+
+#[test]
+fn welch_estimate_of_a_sine_is_its_mean_square() {
+    // the test's estimator on a known signal: 0.02 sin at 0.5 cycles/m + 0.01 cos at 2 cycles/m
+    let ds = 1.0 / 16.0;
+    let x: Vec<f64> = (0..32_768)
+        .map(|i| {
+            let s = i as f64 * ds;
+            let tau = 2.0 * std::f64::consts::PI;
+            0.02 * (tau * 0.5 * s).sin() + 0.01 * (tau * 2.0 * s).cos()
+        })
+        .collect();
+    let psd = welch(&x, ds, 4096);
+    let dn = 1.0 / (4096.0 * ds);
+    let total: f64 = psd.iter().sum::<f64>() * dn;
+    let want = 0.5 * (0.02f64.powi(2) + 0.01f64.powi(2));
+    assert!(close(total / want, 1.0, 1e-3), "{total} vs {want}");
+    // the peaks sit in their bins (0.5 and 2 cycles/m: bins 128 and 512)
+    let peak = |lo: usize, hi: usize| (lo..hi).max_by(|&a, &b| psd[a].total_cmp(&psd[b]));
+    assert_eq!(peak(1, 300), Some(128));
+    assert_eq!(peak(300, 2048), Some(512));
+}
+
+#[test]
+fn iso8608_welch_psd_is_continuous_and_on_class() {
+    // 2048 m roads, sampled every 1/16 m away from the 5 m fades; Welch segments of 256 m (L/8)
+    let (length, ds, seg) = (2048.0, 1.0 / 16.0, 4096);
+    let dn = 1.0 / (seg as f64 * ds);
+    for (k, class) in ["A", "B", "C", "D", "E", "F", "G", "H"].iter().enumerate() {
+        let seed = (100 + k).to_string();
+        let road = build(
+            RoadKind::Random,
+            &[
+                ("iso_class", class),
+                ("seed", &seed),
+                ("road_length", "2048"),
+            ],
+        );
+        let (a, b) = road.extent();
+        assert_eq!((a, b), (5.0, 5.0 + length));
+        let count = ((b - a - 10.0) / ds) as usize;
+        let mut psd = vec![0.0; seg / 2 + 1];
+        for track in [Road::left, Road::right] {
+            let x: Vec<f64> = (0..count)
+                .map(|i| track(&road, a + 5.0 + i as f64 * ds).0)
+                .collect();
+            for (p, q) in psd.iter_mut().zip(welch(&x, ds, seg)) {
+                *p += 0.5 * q;
+            }
+        }
+        // the class's geometric mean G_d(n0) = 16e-6 · 4^k m³
+        let gd = 16e-6 * 4f64.powi(k as i32);
+        let fit = fit_gd_n0(&psd, dn);
+        // continuous: (nearly) every bin of the band lies near the class line; a line
+        // spectrum leaves most bins orders of magnitude below it
+        let band: Vec<f64> = (0..psd.len())
+            .map(|i| (i as f64 * dn, psd[i]))
+            .filter(|(n, _)| (N_MIN..=N_MAX).contains(n))
+            .map(|(n, p)| p / (gd * (N0 / n).powi(2)))
+            .collect();
+        let near = band
+            .iter()
+            .filter(|r| (1.0 / 3.0..3.0).contains(*r))
+            .count();
+        // above the band (4 to 7.5 cycles/m) only the interpolation's residue is left
+        let above = (0..psd.len())
+            .map(|i| (i as f64 * dn, psd[i]))
+            .filter(|(n, _)| (4.0..7.5).contains(n))
+            .map(|(n, p)| p / (gd * (N0 / n).powi(2)))
+            .fold(0.0, f64::max);
+        eprintln!(
+            "class {class}: fitted G_d(n0) = {fit:.4e} m³, class {gd:.4e}, ratio {:.4}; \
+             {near}/{} bins within ×3; above the band ≤ {above:.1e} of the line",
+            fit / gd,
+            band.len()
+        );
+        assert!(
+            (fit / gd - 1.0).abs() < 0.25,
+            "class {class}: fitted {fit:e}, class {gd:e}"
+        );
+        assert!(
+            near as f64 >= 0.98 * band.len() as f64,
+            "class {class}: {near}/{}",
+            band.len()
+        );
+        assert!(above < 1e-3, "class {class}: {above:e} above the band");
+    }
+}
+
+/// Pearson correlation of two equally long series.
+fn correlation(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len() as f64;
+    let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
+    let cov: f64 = a.iter().zip(b).map(|(x, y)| (x - ma) * (y - mb)).sum();
+    let va: f64 = a.iter().map(|x| (x - ma).powi(2)).sum();
+    let vb: f64 = b.iter().map(|y| (y - mb).powi(2)).sum();
+    cov / (va * vb).sqrt()
+}
+
+#[test]
+fn iso8608_tracks_independent_or_coherent() {
+    for seed in 1..=4 {
+        let s = seed.to_string();
+        let road = build(RoadKind::Random, &[("seed", &s), ("road_length", "4000")]);
+        let xs: Vec<f64> = (0..79_000).map(|i| 10.0 + i as f64 * 0.05).collect();
+        let l: Vec<(f64, f64)> = xs.iter().map(|&x| road.left(x)).collect();
+        let r: Vec<(f64, f64)> = xs.iter().map(|&x| road.right(x)).collect();
+        let part = |v: &[(f64, f64)], slope: bool| -> Vec<f64> {
+            v.iter().map(|p| if slope { p.1 } else { p.0 }).collect()
+        };
+        // heights are dominated by a few long wavelengths (sampling spread ~0.07); slopes
+        // have a flat spectrum, so thousands of independent components (spread ~0.01)
+        let rho_h = correlation(&part(&l, false), &part(&r, false));
+        let rho_s = correlation(&part(&l, true), &part(&r, true));
+        eprintln!("seed {seed}: left/right correlation of heights {rho_h:.4}, slopes {rho_s:.4}");
+        assert!(rho_h.abs() < 0.3, "seed {seed}: heights correlate {rho_h}");
+        assert!(rho_s.abs() < 0.05, "seed {seed}: slopes correlate {rho_s}");
+        // coherent: the same profile under both tracks, bit for bit, and the left track is
+        // the independent road's left track (the first drawn)
+        let coh = build(
+            RoadKind::Random,
+            &[
+                ("seed", &s),
+                ("road_length", "4000"),
+                ("coherence", "coherent"),
+            ],
+        );
+        for &x in xs.iter().step_by(7) {
+            assert_eq!(coh.left(x), coh.right(x));
+            assert_eq!(coh.left(x), road.left(x));
+        }
+    }
+}
+
+#[test]
+fn iso8608_slope_is_the_derivative_of_height() {
+    // class H (slopes ~0.5 r.m.s.), at arbitrary points including the fades and the samples
+    let road = build(
+        RoadKind::Random,
+        &[("iso_class", "H"), ("seed", "3"), ("road_length", "150")],
+    );
+    check_slope(&road, 5.0 + 1e-5, 155.0 - 1e-5, 20_011, 2e-6);
+    // and its integral: r(b) − r(a) = ∫ r′ (Simpson, 0.005 m steps)
+    for (a, b) in [(5.0, 20.0), (17.3, 91.1), (100.0, 155.0)] {
+        let n = ((b - a) / 0.005f64).round() as usize * 2;
+        let h = (b - a) / n as f64;
+        let s: f64 = (0..=n)
+            .map(|i| {
+                let w = if i == 0 || i == n {
+                    1.0
+                } else if i % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
+                w * road.left(a + i as f64 * h).1
+            })
+            .sum::<f64>()
+            * h
+            / 3.0;
+        let dr = road.left(b).0 - road.left(a).0;
+        eprintln!("[{a}, {b}]: ∫r′ − Δr = {:.2e}", s - dr);
+        assert!(close(s, dr, 1e-6), "[{a}, {b}]: ∫r′ = {s}, Δr = {dr}");
+    }
+}
+
+#[test]
+fn iso8608_pinned_bits() {
+    // A cross-platform determinism guard, not an accuracy oracle: the generator uses only
+    // libm's sin/cos and IEEE basic arithmetic, so these bits must be the same natively and
+    // in wasm32, and any change to the generator shows here. Recorded once from this build.
+    let road = build(RoadKind::Random, &[("seed", "1"), ("iso_class", "C")]);
+    let got: Vec<(u64, u64)> = [7.5, 31.41, 50.0, 77.77, 103.2]
+        .iter()
+        .flat_map(|&x| [road.left(x), road.right(x)])
+        .map(|(h, d)| (h.to_bits(), d.to_bits()))
+        .collect();
+    let want: [(u64, u64); 10] = [
+        (0xbf68991ee609f33c, 0x3f61bfa860f06204),
+        (0xbf800d4d0bf7caa4, 0xbf690823fdd6ad9b),
+        (0x3fa38ce57ff6630a, 0x3f6cf7df9f2e2992),
+        (0xbf81dfabec8136d2, 0x3f9084e2107796d9),
+        (0x3f8d68bedbbf3d95, 0xbf83f9f776c8829d),
+        (0x3f9b369e618e1f00, 0xbf8647e6fd3d0e8d),
+        (0x3f5d7bc516da0fb6, 0xbf93772123be7f27),
+        (0xbf4e90b4448da99c, 0x3f5dde2f41872df7),
+        (0x3f7745519f0a75ba, 0xbf7dd74adeebffa0),
+        (0xbf6bb6592fe37af2, 0x3f7509fa85341caa),
+    ];
+    assert_eq!(got, want, "{got:#x?}");
+}
+
+#[test]
+fn iso8608_length_limits() {
+    let mut spec = RoadSpec::new(RoadKind::Random);
+    for bad in ["0.5", "20000.5", "1e9"] {
+        let e = spec.set("road_length", bad).unwrap_err();
+        assert_eq!(e.field, "road_length", "{bad}");
+        assert!(e.message.contains("20000"), "{}", e.message);
+    }
+    for good in ["1", "20000"] {
+        spec.set("road_length", good).unwrap();
+        assert!(spec.build().is_ok(), "{good}");
+    }
+    // set directly, build refuses it too; the sine road has no such limit
+    spec.road_length = 5e4;
+    assert_eq!(spec.build().unwrap_err().field, "road_length");
+    let mut sine = RoadSpec::new(RoadKind::Sine);
+    sine.set("road_length", "50000").unwrap();
+    assert!(sine.build().is_ok());
 }
 
 const GOOD_CSV: &str = "# measured on test track\nx,z_left,z_right\n0.0,0.0,0.0\n0.5,0.01,-0.01\n1.5,0.03,0.0 # crest\n\n2.0,0.0,0.02\n";
