@@ -513,7 +513,9 @@ fn iso8608_slope_is_the_derivative_of_height() {
 fn iso8608_pinned_bits() {
     // A cross-platform determinism guard, not an accuracy oracle: the generator uses only
     // libm's sin/cos and IEEE basic arithmetic, so these bits must be the same natively and
-    // in wasm32, and any change to the generator shows here. Recorded once from this build.
+    // in wasm32, and any change to the generator shows here. Recorded once natively (debug);
+    // the same 20 values came out of a wasm32 release build (+simd128, run in node) and a
+    // native release build.
     let road = build(RoadKind::Random, &[("seed", "1"), ("iso_class", "C")]);
     let got: Vec<(u64, u64)> = [7.5, 31.41, 50.0, 77.77, 103.2]
         .iter()

@@ -92,11 +92,13 @@ impl Fft {
             let stride = n / len;
             for block in data.chunks_exact_mut(len) {
                 let (lo, hi) = block.split_at_mut(half);
-                for (k, (a, b)) in lo.iter_mut().zip(hi.iter_mut()).enumerate() {
-                    let mut w = self.twiddles[k * stride];
-                    if inverse {
-                        w.im = -w.im;
-                    }
+                let ws = self.twiddles.iter().step_by(stride);
+                for ((a, b), w) in lo.iter_mut().zip(hi.iter_mut()).zip(ws) {
+                    let w = if inverse {
+                        Complex::new(w.re, -w.im)
+                    } else {
+                        *w
+                    };
                     let t = b.mul(w);
                     *b = Complex::new(a.re - t.re, a.im - t.im);
                     *a = Complex::new(a.re + t.re, a.im + t.im);

@@ -1,4 +1,4 @@
-//! ISO 8608 random road: a seeded Gaussian-like profile sampled on a fine grid by an inverse FFT,
+//! ISO 8608 random road: a seeded random-phase profile sampled on a fine grid by an inverse FFT,
 //! whose one-sided PSD is the class's displacement PSD G_d(n) = G_d(n0)·(n/n0)^(−2) on the band
 //! [`ISO_N_MIN`, `ISO_N_MAX`], interpolated by cubic Hermite with an analytic slope.
 //!
@@ -10,8 +10,9 @@
 //!   P = N·h ≥ L of a periodic process, of which the road uses [0, L]. Spatial frequencies are
 //!   n_k = k/P, equally spaced by Δn = 1/P.
 //! - Spectrum: every bin k whose interval [n_k − Δn/2, n_k + Δn/2] meets the band gets the
-//!   variance σ_k² = ∫ G_d dn over that interval ∩ band, i.e. G_d(n_k)·Δn to within a relative
-//!   (Δn/2n_k)² ≤ 2 %, and exactly the band integral in total: a cosine a_k cos(2πn_k x + φ_k)
+//!   variance σ_k² = ∫ G_d dn over that interval ∩ band, i.e. G_d(n_k)·Δn/(1 − x),
+//!   x = (Δn/2n_k)² (under 7 % in the lowest bins of the shortest period, 0.02 % at n0), and
+//!   exactly the band integral in total: a cosine a_k cos(2πn_k x + φ_k)
 //!   with a_k = √(2σ_k²) (a deterministic amplitude, so the periodogram over the period is
 //!   G_d(n_k) in every bin) and a phase φ_k = 2π·u, u uniform from the seeded xoshiro256**.
 //! - One complex inverse FFT gives the height p and the slope p′ at every sample together: the
@@ -35,10 +36,12 @@
 //!
 //! # Cost
 //!
-//! Building is one N-point FFT per independent track plus one twiddle table: the default 100 m
-//! road (N = 8192) takes well under a millisecond natively (`cargo bench`, `road_build`).
-//! Memory: 16 bytes per sample, (M + 1) samples per track (about 36 kB for 100 m; the
-//! longest road, [`ISO_MAX_LENGTH`], 7 MB per track plus a transient 8 MB FFT buffer).
+//! Building is one twiddle table plus one N-point FFT per independent track. Measured natively
+//! with criterion (release, on a shared and loaded 2-core machine): 0.65 ms for the default
+//! 100 m road (N = 8192, two tracks; 0.26 ms coherent), 3.9 ms for 1 km, 190 ms for 20 km.
+//! Sampling costs one cubic Hermite evaluation, ~30 ns a call. Memory: 16 bytes per sample,
+//! M + 1 samples per track (36 kB for 100 m; 7 MB at [`ISO_MAX_LENGTH`], plus transient
+//! 8 MB FFT buffer and 4 MB twiddle table while building).
 
 use super::fft::{Complex, Fft};
 use std::f64::consts::PI;
