@@ -1,7 +1,8 @@
 //! RideLab: an 8-DOF full-vehicle ride model (seat, body bounce, pitch, roll, four wheels),
 //! integrated with the Newmark average-acceleration method, with ISO 2631-1 comfort.
 //!
-//! The engine depends on nalgebra, serde and std only (`cargo check --no-default-features
+//! The engine depends on nalgebra, serde, libm (platform-independent trigonometry for the
+//! random road) and std only (`cargo check --no-default-features
 //! --lib`); the folders follow the data:
 //!
 //! | module | what |

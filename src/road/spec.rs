@@ -2,7 +2,7 @@
 //! validation into a built [`Road`].
 
 use super::measured::{MeasuredProfile, Table};
-use super::random::{CosineSum, Xoshiro256};
+use super::random::{Grid, ISO_MAX_LENGTH, ISO_MIN_LENGTH, RandomProfile, Xoshiro256};
 use super::{Feature, Road, Side, Track};
 use crate::error::{InputError, require_non_negative, require_positive};
 use serde::{Deserialize, Serialize};
@@ -328,7 +328,8 @@ pub struct RoadSpec {
     pub amplitude: f64,
     /// `wavelength` (m, ≥ 0.001): sine wavelength. Default 5.
     pub wavelength: f64,
-    /// `road_length` (m, > 0): length of the sine or random stretch. Default 100.
+    /// `road_length` (m, > 0): length of the sine or random stretch (random: 1 to 20 000, see
+    /// [`super::ISO_MAX_LENGTH`]). Default 100.
     pub road_length: f64,
     /// `iso_class`: ISO 8608 class of the random road. Default C.
     pub iso_class: IsoClass,
@@ -540,7 +541,20 @@ impl RoadSpec {
             }
             RoadParam::Amplitude => require_non_negative(name, self.amplitude).and_then(finite),
             RoadParam::Wavelength => width(self.wavelength).and_then(|()| length(self.wavelength)),
-            RoadParam::RoadLength => require_positive(name, self.road_length).and_then(length),
+            RoadParam::RoadLength => {
+                let v = require_positive(name, self.road_length)?;
+                if self.kind == RoadKind::Random && !(ISO_MIN_LENGTH..=ISO_MAX_LENGTH).contains(&v)
+                {
+                    return Err(InputError::new(
+                        name,
+                        format!(
+                            "the ISO 8608 road must be {ISO_MIN_LENGTH} to {ISO_MAX_LENGTH} m long \
+                             (got {v:?} m): it is sampled every 0.044 m"
+                        ),
+                    ));
+                }
+                length(v)
+            }
             RoadParam::Side | RoadParam::IsoClass | RoadParam::Seed | RoadParam::Coherence => {
                 Ok(())
             }
@@ -620,11 +634,12 @@ impl RoadSpec {
             RoadKind::Random => {
                 let gd = self.iso_class.degree_of_roughness();
                 let mut rng = Xoshiro256::new(self.seed);
-                let l = Arc::new(CosineSum::generate(&mut rng, gd, s, self.road_length));
+                let grid = Grid::new(self.road_length);
+                let l = Arc::new(RandomProfile::generate(&grid, &mut rng, gd, s));
                 let r = match self.coherence {
                     Coherence::Coherent => Arc::clone(&l),
                     Coherence::Independent => {
-                        Arc::new(CosineSum::generate(&mut rng, gd, s, self.road_length))
+                        Arc::new(RandomProfile::generate(&grid, &mut rng, gd, s))
                     }
                 };
                 left.0.push(Feature::Random(l));
