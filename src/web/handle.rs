@@ -1,0 +1,152 @@
+//! The JS handle `window.ridelab`: a typed `#[wasm_bindgen]` class (`RideLab` in the generated
+//! `.d.ts`) over the app's `handle_*` methods, set on `window` once the first frame can run.
+//!
+//! | member | what |
+//! |--------|------|
+//! | `summary()` | JSON string of the run shown (one entry of `ridelab report --format json` runs) |
+//! | `params()` | JSON string of the vehicle (as `ridelab params`) |
+//! | `settings()` | the settings string (`name=value&…`, non-defaults only) |
+//! | `set(name, value)` | applies a setting as the interface does (number or string); throws an `Error` naming the field |
+//! | `study(dt)` | JSON string of the paper study computed here (`dt` a number, `"auto"` or omitted = automatic) |
+//! | `notices()` | JSON array of the notices shown on the page |
+//! | `lastRunMs()` | wall time (ms, `performance.now()`) of the last run of the current scenario |
+//! | `tuneProgress()` | progress of the seat-tuning map, 0 to 1 |
+//! | `version` | the crate version (read-only property) |
+//! | `widgetRect(text)` | test build only (feature `test-locator`, see `locator`) |
+
+use std::rc::Rc;
+
+use wasm_bindgen::prelude::*;
+
+use super::{SharedRc, platform};
+
+/// `window.ridelab`: the app seen from JavaScript (course pages, the browser tests).
+#[wasm_bindgen(js_name = RideLab)]
+pub struct RideLab {
+    pub(super) shared: SharedRc,
+}
+
+#[wasm_bindgen(js_class = RideLab)]
+impl RideLab {
+    /// JSON of the run shown: one entry of `ridelab report --format json` runs, or
+    /// `{"error": "field: message"}` if the settings were refused.
+    pub fn summary(&self) -> String {
+        self.shared.borrow().app.handle_summary()
+    }
+
+    /// JSON of the vehicle's parameters, as `ridelab params` prints them.
+    pub fn params(&self) -> String {
+        self.shared.borrow().app.handle_params()
+    }
+
+    /// The non-default settings as `name=value&…` (the deep link without its `#`).
+    pub fn settings(&self) -> String {
+        self.shared.borrow().app.settings_string()
+    }
+
+    /// JSON array of the notices shown on the page.
+    pub fn notices(&self) -> String {
+        serde_json::to_string(self.shared.borrow().app.notices())
+            .unwrap_or_else(|_| "[]".to_owned())
+    }
+
+    /// Progress of the seat-tuning map, from 0 to 1.
+    #[wasm_bindgen(js_name = tuneProgress)]
+    pub fn tune_progress(&self) -> f64 {
+        self.shared.borrow().app.tune_progress()
+    }
+
+    /// Wall time (ms) of the last run of the current scenario.
+    #[wasm_bindgen(js_name = lastRunMs)]
+    pub fn last_run_ms(&self) -> f64 {
+        self.shared.borrow().app.last_run_ms()
+    }
+
+    /// The crate version.
+    #[wasm_bindgen(getter)]
+    pub fn version(&self) -> String {
+        env!("CARGO_PKG_VERSION").to_owned()
+    }
+
+    /// Applies a setting as the interface does and saves it at once (a reload right after
+    /// keeps it). Throws an `Error` whose message names the field.
+    pub fn set(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number | string")] value: JsValue,
+    ) -> Result<(), JsError> {
+        let name = name
+            .as_string()
+            .ok_or_else(|| JsError::new("ridelab.set(name, value): name must be a string"))?;
+        let value = value_text(&value)?;
+        let (result, requests) = {
+            let mut s = self.shared.borrow_mut();
+            let result = s.app.handle_set(&name, &value);
+            s.repaint();
+            (result, s.app.take_outbox())
+        };
+        // Saved now, not at the next frame.
+        platform::perform(&self.shared, requests);
+        result.map_err(|e| JsError::new(&e))
+    }
+
+    /// JSON of the paper's study with the current vehicle (same schema as `ridelab report
+    /// --format json`) at the step `dt` (s), or the automatic step (`"auto"` or omitted).
+    pub fn study(
+        &self,
+        #[wasm_bindgen(unchecked_optional_param_type = "number | \"auto\"")] dt: Option<JsValue>,
+    ) -> Result<String, JsError> {
+        let dt = dt.map_or(Ok(None), |dt| step(&dt))?;
+        self.shared
+            .borrow()
+            .app
+            .handle_study(dt)
+            .map_err(|e| JsError::new(&e))
+    }
+}
+
+/// A setting's value from JS: a number (shortest round-trip text) or a string.
+fn value_text(value: &JsValue) -> Result<String, JsError> {
+    if let Some(v) = value.as_f64() {
+        Ok(v.to_string())
+    } else if let Some(s) = value.as_string() {
+        Ok(s)
+    } else {
+        Err(JsError::new(
+            "ridelab.set(name, value): value must be a number or a string",
+        ))
+    }
+}
+
+/// `study`'s step: a number, a numeric string, `"auto"`, or `null` / `undefined` (automatic).
+fn step(dt: &JsValue) -> Result<Option<f64>, JsError> {
+    if dt.is_undefined() || dt.is_null() {
+        return Ok(None);
+    }
+    if let Some(v) = dt.as_f64() {
+        return Ok(Some(v));
+    }
+    let Some(s) = dt.as_string() else {
+        return Err(JsError::new(
+            "ridelab.study(dt): dt must be a number, \"auto\" or undefined",
+        ));
+    };
+    let s = s.trim();
+    if s.eq_ignore_ascii_case("auto") {
+        return Ok(None);
+    }
+    s.parse::<f64>()
+        .map(Some)
+        .map_err(|_| JsError::new(&format!("dt: '{s}' is not a number")))
+}
+
+/// Sets `window.ridelab` to a new handle on `shared`.
+pub(super) fn install(shared: &SharedRc) -> Result<(), String> {
+    let w = platform::window().ok_or("no window")?;
+    let handle = JsValue::from(RideLab {
+        shared: Rc::clone(shared),
+    });
+    js_sys::Reflect::set(&w, &JsValue::from_str("ridelab"), &handle)
+        .map_err(|e| platform::js_err("could not set window.ridelab", e))?;
+    Ok(())
+}

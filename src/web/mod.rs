@@ -1,0 +1,192 @@
+//! The browser entry point: the panic box, eframe on the canvas and the app restored from
+//! localStorage and the URL hash. The rest of the glue is split by concern:
+//!
+//! | module | what |
+//! |--------|------|
+//! | `platform` | the platform side of the app's [`PlatformRequest`] outbox: localStorage, URL hash (`replaceState`, `hashchange`), clipboard, downloads, file picker |
+//! | `handle` | the typed JS handle `window.ridelab` (a `#[wasm_bindgen]` class, `RideLab` in the generated `.d.ts`) |
+//! | `fonts` | the fonts the page ships: subsets of egui's Ubuntu Light and Hack (`assets/fonts/`) |
+//! | `locator` | `window.ridelab.widgetRect(text)`, the widget locator of the browser tests: only with the cargo feature `test-locator` |
+//!
+//! Compiled for `wasm32` only (see `lib.rs`). `web/index.html` holds the canvas
+//! (`#ridelab_canvas`), the loading message (`#ridelab_loading`) and the error box
+//! (`#ridelab_error`); Trunk's generated loader calls the `#[wasm_bindgen(start)]` function.
+//!
+//! The app ([`crate::app::RideLabApp`]) is plain Rust: it never touches the browser. It is
+//! shared between eframe's frame callback and the JS handle through `Rc<RefCell<…>>`; both run
+//! on the page's one thread and never nest (a handle call is its own JS task), so the borrow
+//! cannot collide.
+//!
+//! [`PlatformRequest`]: crate::app::PlatformRequest
+
+mod fonts;
+mod handle;
+#[cfg(feature = "test-locator")]
+mod locator;
+mod platform;
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use wasm_bindgen::JsCast as _;
+use wasm_bindgen::prelude::*;
+
+use crate::app::RideLabApp;
+
+pub use handle::RideLab;
+pub use platform::STORAGE_KEY;
+
+/// Id of the `<canvas>` eframe draws on.
+const CANVAS_ID: &str = "ridelab_canvas";
+/// Id of the "Loading…" element, removed once the app runs.
+const LOADING_ID: &str = "ridelab_loading";
+/// Id of the (hidden) error box that receives panic and start-up error messages.
+const ERROR_ID: &str = "ridelab_error";
+
+/// What the frame callback, the platform callbacks and the JS handle share.
+struct Shared {
+    app: RideLabApp,
+    /// eframe's context, once the runner created it (to ask for a repaint).
+    ctx: Option<egui::Context>,
+    /// A file the user picked (name, text), handed to the app on the next frame.
+    opened: Vec<(String, String)>,
+    /// `widgetRect` requests, answered after the next `app.ui`.
+    #[cfg(feature = "test-locator")]
+    locator: locator::Pending,
+}
+
+type SharedRc = Rc<RefCell<Shared>>;
+
+impl Shared {
+    fn repaint(&self) {
+        if let Some(ctx) = &self.ctx {
+            ctx.request_repaint();
+        }
+    }
+}
+
+/// The `eframe::App` glue: the interface itself is `crate::app::RideLabApp`, which depends on egui only.
+struct WebApp {
+    shared: SharedRc,
+}
+
+impl eframe::App for WebApp {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let requests = {
+            let mut sh = self.shared.borrow_mut();
+            for (name, text) in std::mem::take(&mut sh.opened) {
+                sh.app.file_opened(&name, &text);
+            }
+            sh.app.ui(ui);
+            sh.app.take_outbox()
+        };
+        // Outside the borrow: the platform calls below may run JS synchronously.
+        platform::perform(&self.shared, requests);
+        #[cfg(feature = "test-locator")]
+        locator::answer(&self.shared, ui.ctx());
+    }
+}
+
+// ---- the panic box -----------------------------------------------------------------------
+
+/// Show `message` in the page's error box (and hide the canvas and the loading message), so a
+/// crash is visible to the user instead of a frozen canvas.
+fn show_error(message: &str) {
+    let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    if let Some(loading) = document.get_element_by_id(LOADING_ID) {
+        loading.remove();
+    }
+    if let Some(canvas) = document.get_element_by_id(CANVAS_ID) {
+        let _ = canvas.set_attribute("hidden", "");
+    }
+    if let Some(error_box) = document.get_element_by_id(ERROR_ID) {
+        // `text_content` (not inner HTML): the message is shown verbatim, never parsed as markup.
+        let text =
+            format!("RideLab stopped with an error. Reload the page to start again.\n\n{message}");
+        error_box.set_text_content(Some(&text));
+        let _ = error_box.remove_attribute("hidden");
+    }
+}
+
+/// Install the panic hook: log to the console (with a stack trace) and write the message into the page.
+fn install_panic_hook() {
+    std::panic::set_hook(Box::new(|info| {
+        console_error_panic_hook::hook(info);
+        show_error(&info.to_string());
+    }));
+}
+
+/// Deliberately panic. Used by the browser smoke test (`window.wasmBindings.ridelab_test_panic()`)
+/// to check that a panic message reaches the page's error box.
+#[wasm_bindgen]
+pub fn ridelab_test_panic() {
+    panic!("ridelab_test_panic: deliberate panic to test the error box");
+}
+
+// ---- start-up ----------------------------------------------------------------------------
+
+/// Entry point, run by Trunk's loader as soon as the wasm module is instantiated.
+#[wasm_bindgen(start)]
+pub fn start() {
+    install_panic_hook();
+    wasm_bindgen_futures::spawn_local(async {
+        if let Err(message) = run().await {
+            show_error(&message);
+        }
+    });
+}
+
+/// The app from localStorage, with the URL hash on top (a deep link wins).
+fn restore_app() -> RideLabApp {
+    let mut app = RideLabApp::from_settings(platform::saved_settings().as_deref());
+    app.set_clock(platform::now_ms);
+    app.apply_hash(&platform::current_hash());
+    app
+}
+
+/// The `<canvas>` eframe draws on.
+fn canvas(document: &web_sys::Document) -> Result<web_sys::HtmlCanvasElement, String> {
+    document
+        .get_element_by_id(CANVAS_ID)
+        .ok_or_else(|| format!("no element #{CANVAS_ID} in the page"))?
+        .dyn_into::<web_sys::HtmlCanvasElement>()
+        .map_err(|_| format!("#{CANVAS_ID} is not a <canvas>"))
+}
+
+/// Start eframe on the canvas; on success, set `window.ridelab`, listen for `hashchange` and
+/// remove the loading message.
+async fn run() -> Result<(), String> {
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no window.document")?;
+    let canvas = canvas(&document)?;
+    let shared: SharedRc = Rc::new(RefCell::new(Shared {
+        app: restore_app(),
+        ctx: None,
+        opened: Vec::new(),
+        #[cfg(feature = "test-locator")]
+        locator: locator::Pending::default(),
+    }));
+    let for_app = Rc::clone(&shared);
+    // `WebRunner::new` installs eframe's own panic hook, which chains to ours above.
+    eframe::WebRunner::new()
+        .start(
+            canvas,
+            eframe::WebOptions::default(),
+            Box::new(move |cc| {
+                cc.egui_ctx.set_fonts(fonts::definitions());
+                for_app.borrow_mut().ctx = Some(cc.egui_ctx.clone());
+                Ok(Box::new(WebApp { shared: for_app }))
+            }),
+        )
+        .await
+        .map_err(|err| format!("could not start the app: {err:?}"))?;
+    handle::install(&shared)?;
+    platform::listen_for_hash(&shared)?;
+    if let Some(loading) = document.get_element_by_id(LOADING_ID) {
+        loading.remove();
+    }
+    Ok(())
+}

@@ -1,0 +1,229 @@
+//! The platform side of the app's [`PlatformRequest`] outbox: localStorage, the URL hash
+//! (`history.replaceState` out, `hashchange` in), the clipboard, downloads and the file picker.
+
+use std::rc::Rc;
+
+use wasm_bindgen::JsCast as _;
+use wasm_bindgen::prelude::*;
+
+use super::SharedRc;
+use crate::app::PlatformRequest;
+
+/// localStorage key of the settings string.
+pub const STORAGE_KEY: &str = "ridelab.settings";
+
+/// Accepted by the file picker: parameter files and road profiles.
+const OPEN_ACCEPT: &str = ".json,.csv,application/json,text/csv";
+
+/// Milliseconds after a download starts before its object URL is revoked.
+const REVOKE_AFTER_MS: i32 = 10_000;
+
+pub(super) fn window() -> Option<web_sys::Window> {
+    web_sys::window()
+}
+
+fn local_storage() -> Option<web_sys::Storage> {
+    window().and_then(|w| w.local_storage().ok().flatten())
+}
+
+pub(super) fn warn(message: &str) {
+    web_sys::console::warn_1(&JsValue::from_str(message));
+}
+
+/// `context: message` of a JS exception (an `Error`'s message, a thrown string, or its debug form).
+pub(super) fn js_err(context: &str, e: JsValue) -> String {
+    let text = e
+        .dyn_ref::<js_sys::Error>()
+        .map(|e| String::from(e.message()))
+        .or_else(|| e.as_string())
+        .unwrap_or_else(|| format!("{e:?}"));
+    format!("{context}: {text}")
+}
+
+/// `performance.now()` in milliseconds (0 without a `performance` object).
+pub(super) fn now_ms() -> f64 {
+    window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
+}
+
+/// The settings string saved in localStorage, if any.
+pub(super) fn saved_settings() -> Option<String> {
+    local_storage().and_then(|s| s.get_item(STORAGE_KEY).ok().flatten())
+}
+
+/// The page's URL hash (`#…`, or `""`).
+pub(super) fn current_hash() -> String {
+    window()
+        .and_then(|w| w.location().hash().ok())
+        .unwrap_or_default()
+}
+
+/// The page address without the hash (origin + path + query).
+fn page_address() -> String {
+    let Some(loc) = window().map(|w| w.location()) else {
+        return String::new();
+    };
+    let origin = loc.origin().unwrap_or_default();
+    let path = loc.pathname().unwrap_or_default();
+    let search = loc.search().unwrap_or_default();
+    format!("{origin}{path}{search}")
+}
+
+/// Carries out the app's requests, in order; a failure is a console warning.
+pub(super) fn perform(shared: &SharedRc, requests: Vec<PlatformRequest>) {
+    for req in requests {
+        if let Err(e) = perform_one(shared, req) {
+            warn(&format!("RideLab: {e}"));
+        }
+    }
+}
+
+fn perform_one(shared: &SharedRc, req: PlatformRequest) -> Result<(), String> {
+    match req {
+        PlatformRequest::SaveSettings(text) => save_settings(&text),
+        PlatformRequest::SetHash(hash) => set_hash(&hash),
+        PlatformRequest::CopyToClipboard(hash) => {
+            copy_to_clipboard(&format!("{}{hash}", page_address()))
+        }
+        PlatformRequest::Download {
+            filename,
+            mime,
+            contents,
+        } => download(&filename, &mime, &contents),
+        PlatformRequest::OpenFile => open_file(shared),
+    }
+}
+
+/// localStorage, at once (eframe's own persistence saves on a timer and may miss the unload).
+fn save_settings(text: &str) -> Result<(), String> {
+    let storage = local_storage().ok_or("no localStorage")?;
+    storage
+        .set_item(STORAGE_KEY, text)
+        .map_err(|e| js_err("could not save the settings", e))
+}
+
+/// `history.replaceState`: no reload, no `hashchange`, no new history entry per slider drag.
+fn set_hash(hash: &str) -> Result<(), String> {
+    let w = window().ok_or("no window")?;
+    let loc = w.location();
+    if loc.hash().unwrap_or_default() == hash {
+        return Ok(());
+    }
+    let path = loc.pathname().unwrap_or_default();
+    let search = loc.search().unwrap_or_default();
+    let url = format!("{path}{search}{hash}");
+    w.history()
+        .and_then(|h| h.replace_state_with_url(&JsValue::NULL, "", Some(&url)))
+        .map_err(|e| js_err("could not update the address", e))
+}
+
+fn copy_to_clipboard(text: &str) -> Result<(), String> {
+    let w = window().ok_or("no window")?;
+    let promise = w.navigator().clipboard().write_text(text);
+    wasm_bindgen_futures::spawn_local(async move {
+        if let Err(e) = wasm_bindgen_futures::JsFuture::from(promise).await {
+            warn(&js_err("RideLab: could not copy the link", e));
+        }
+    });
+    Ok(())
+}
+
+/// A new hidden element of type `T` (`tag`), appended to `<body>`.
+fn hidden_element<T: JsCast>(tag: &str, context: &str) -> Result<T, String> {
+    let document = window().and_then(|w| w.document()).ok_or("no document")?;
+    let element = document
+        .create_element(tag)
+        .map_err(|e| js_err(context, e))?;
+    element
+        .set_attribute("hidden", "")
+        .map_err(|e| js_err(context, e))?;
+    document
+        .body()
+        .ok_or("no <body>")?
+        .append_child(&element)
+        .map_err(|e| js_err(context, e))?;
+    element
+        .dyn_into()
+        .map_err(|_| format!("{context}: not a <{tag}>"))
+}
+
+/// A Blob, an object URL and a temporary `<a download>`.
+fn download(filename: &str, mime: &str, contents: &str) -> Result<(), String> {
+    let w = window().ok_or("no window")?;
+    let parts = js_sys::Array::of1(&JsValue::from_str(contents));
+    let options = web_sys::BlobPropertyBag::new();
+    options.set_type(mime);
+    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options)
+        .map_err(|e| js_err("could not make the file", e))?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob)
+        .map_err(|e| js_err("could not make the file", e))?;
+    let a: web_sys::HtmlAnchorElement = hidden_element("a", "download")?;
+    a.set_href(&url);
+    a.set_download(filename);
+    a.click();
+    a.remove();
+    // Revoke a little later: the download has started by then.
+    let revoke = Closure::once_into_js(move || {
+        let _ = web_sys::Url::revoke_object_url(&url);
+    });
+    let _ = w.set_timeout_with_callback_and_timeout_and_arguments_0(
+        revoke.unchecked_ref(),
+        REVOKE_AFTER_MS,
+    );
+    Ok(())
+}
+
+/// A hidden `<input type=file>`; the chosen file's text reaches the app on the next frame.
+fn open_file(shared: &SharedRc) -> Result<(), String> {
+    let input: web_sys::HtmlInputElement = hidden_element("input", "file picker")?;
+    input.set_type("file");
+    input.set_accept(OPEN_ACCEPT);
+    let shared = Rc::clone(shared);
+    let target = input.clone();
+    let on_change = Closure::once_into_js(move || {
+        let file = target.files().and_then(|list| list.get(0));
+        target.remove();
+        if let Some(file) = file {
+            wasm_bindgen_futures::spawn_local(read_file(shared, file));
+        }
+    });
+    input
+        .add_event_listener_with_callback("change", on_change.unchecked_ref())
+        .map_err(|e| js_err("file picker", e))?;
+    input.click();
+    Ok(())
+}
+
+/// Reads a picked file's text and queues it for the app.
+async fn read_file(shared: SharedRc, file: web_sys::File) {
+    let name = file.name();
+    match wasm_bindgen_futures::JsFuture::from(file.text()).await {
+        Ok(text) => {
+            let mut sh = shared.borrow_mut();
+            sh.opened.push((name, text.as_string().unwrap_or_default()));
+            sh.repaint();
+        }
+        Err(e) => warn(&js_err(&format!("RideLab: could not read {name}"), e)),
+    }
+}
+
+/// A link pasted into the address bar of the open page (`hashchange`) is applied like a deep link.
+pub(super) fn listen_for_hash(shared: &SharedRc) -> Result<(), String> {
+    let w = window().ok_or("no window")?;
+    let sh = Rc::clone(shared);
+    let on_hash = Closure::<dyn Fn()>::new(move || {
+        let requests = {
+            let mut s = sh.borrow_mut();
+            s.app.apply_hash(&current_hash());
+            s.repaint();
+            s.app.take_outbox()
+        };
+        perform(&sh, requests);
+    });
+    w.add_event_listener_with_callback("hashchange", on_hash.as_ref().unchecked_ref())
+        .map_err(|e| js_err("hashchange", e))?;
+    // The listener lives as long as the page.
+    on_hash.forget();
+    Ok(())
+}
