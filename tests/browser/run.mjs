@@ -1,8 +1,14 @@
-// RideLab browser tests: the built dist/ in headless Debian Chromium (playwright-core), against the native CLI.
+// RideLab browser tests: the built site in headless Debian Chromium (playwright-core), against the native CLI.
 //
-// Run: `RIDELAB_NO_BUILD=1 node tests/browser/run.mjs` (scripts/test.sh does, after scripts/build-web.sh), or
-// `node tests/browser/run.mjs` (builds dist/ first with scripts/build-web.sh unless RIDELAB_NO_BUILD=1).
-// Env: RIDELAB_DIST (default dist), CHROMIUM (default /usr/bin/chromium), RIDELAB_SKIP_SMOKE=1 (skip smoke.mjs).
+// Two builds: the published site dist/ (scripts/build-web.sh) and the test build dist-test/ (scripts/build-web.sh
+// --test: the same bundle plus the widget locator `window.ridelab.widgetRect`, cargo feature test-locator).
+// smoke.mjs checks the published dist/ (start-up, typed handle without the locator, panic box, service worker,
+// offline); this file's checks drive the app through the canvas at the locator's positions, so they use dist-test/.
+//
+// Run: `RIDELAB_NO_BUILD=1 node tests/browser/run.mjs` (scripts/test.sh does, after both builds), or
+// `node tests/browser/run.mjs` (builds both first unless RIDELAB_NO_BUILD=1).
+// Env: RIDELAB_DIST (default dist-test), RIDELAB_SMOKE_DIST (default dist), CHROMIUM (default /usr/bin/chromium),
+// RIDELAB_SKIP_SMOKE=1 (skip smoke.mjs).
 //
 // Prints one `ok  `/`FAIL` line per check, figures as `figure: …` lines, and finally `N passed, M failed`;
 // exits non-zero on any failure. Screenshots and figures.json land in tests/browser/artifacts/ (gitignored).
@@ -22,7 +28,8 @@ import { CHROMIUM_ARGS, firstFrameProbe, notBlank, pictureStats } from "./common
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = resolve(here, "../..");
-const dist = resolve(root, process.env.RIDELAB_DIST || "dist");
+const dist = resolve(root, process.env.RIDELAB_DIST || "dist-test");
+const smokeDist = resolve(root, process.env.RIDELAB_SMOKE_DIST || "dist");
 const artifacts = join(here, "artifacts");
 mkdirSync(artifacts, { recursive: true });
 
@@ -51,6 +58,7 @@ function freePort() {
 // --- build (unless told not to) and the native reference ------------------------------------------
 if (process.env.RIDELAB_NO_BUILD !== "1") {
   execFileSync(join(root, "scripts/build-web.sh"), { stdio: "inherit" });
+  execFileSync(join(root, "scripts/build-web.sh"), ["--test"], { stdio: "inherit" });
 }
 const native = join(root, "target/release/ridelab");
 if (!existsSync(native)) {
@@ -90,16 +98,23 @@ const agrees = (a, b, tol = 1e-9) => {
 };
 
 // --- sizes -----------------------------------------------------------------------------------------
-const wasmName = readdirSync(dist).find((f) => f.endsWith(".wasm"));
-const wasmBytes = readFileSync(join(dist, wasmName));
-figure("wasm size", { file: wasmName, raw_bytes: wasmBytes.length, gzip9_bytes: gzipSync(wasmBytes, { level: 9 }).length });
+function wasmSize(dir) {
+  const file = readdirSync(dir).find((f) => f.endsWith(".wasm"));
+  const bytes = readFileSync(join(dir, file));
+  return { file, raw_bytes: bytes.length, raw_kib: +(bytes.length / 1024).toFixed(1), gzip9_bytes: gzipSync(bytes, { level: 9 }).length };
+}
+const published = existsSync(smokeDist) ? wasmSize(smokeDist) : null;
+const tested = wasmSize(dist);
+figure("wasm size (published dist/)", published || "no dist/");
+figure("wasm size (test build with the locator)", tested);
+if (published) figure("the locator's cost in the bundle (bytes)", tested.raw_bytes - published.raw_bytes);
 
 // --- 1. the smoke test (its own server, sub-path, browser profile) --------------------------------------
 if (process.env.RIDELAB_SKIP_SMOKE !== "1") {
   const smokePort = await freePort();
   const out = await new Promise((ok) => {
     const child = spawn(process.execPath, [join(here, "smoke.mjs")], {
-      env: { ...process.env, RIDELAB_SMOKE_PORT: String(smokePort), RIDELAB_DIST: dist },
+      env: { ...process.env, RIDELAB_SMOKE_PORT: String(smokePort), RIDELAB_DIST: smokeDist },
       stdio: ["ignore", "pipe", "inherit"],
     });
     let text = "";
@@ -169,15 +184,18 @@ try {
   const first = await page.evaluate(() => ({ firstDraw: window.__ridelab.firstDraw, nav: performance.getEntriesByType("navigation")[0].toJSON() }));
   figure("time to first frame (ms since navigation start, first WebGL draw)", Math.round(first.firstDraw));
   figure("first visit wall time incl. 300 ms settle (ms)", Date.now() - t0);
-  const handle = await page.evaluate(() => ({
-    type: typeof window.ridelab,
-    members: Object.keys(window.ridelab).sort(),
-    version: window.ridelab.version,
-  }));
+  const handle = await page.evaluate(() => {
+    const methods = ["summary", "params", "settings", "set", "study", "notices", "lastRunMs", "tuneProgress", "widgetRect"];
+    return {
+      typed: window.ridelab instanceof window.wasmBindings.RideLab,
+      missing: methods.filter((m) => typeof window.ridelab[m] !== "function"),
+      version: window.ridelab.version,
+    };
+  });
   check(
-    "window.ridelab has summary, params, set, study, notices, lastRunMs, widgetRect, version",
-    ["summary", "params", "set", "study", "notices", "lastRunMs", "widgetRect", "version"].every((m) => handle.members.includes(m)),
-    `${handle.members.join(",")} v${handle.version}`,
+    "window.ridelab (test build) is a RideLab with summary, params, settings, set, study, notices, lastRunMs, tuneProgress, widgetRect and version",
+    handle.typed && handle.missing.length === 0 && typeof handle.version === "string" && handle.version.length > 0,
+    `typed ${handle.typed}, missing [${handle.missing}], v${handle.version}`,
   );
   const shot = await page.screenshot({ path: join(artifacts, "run-first-visit.png") });
   const stats = await pictureStats(page, shot);

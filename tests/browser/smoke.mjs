@@ -1,6 +1,9 @@
 // RideLab browser smoke test: serves dist/ from a sub-path, loads it in headless Debian Chromium (playwright-core),
 // checks console/requests/canvas/panic box/offline start, and writes screenshots to tests/browser/artifacts/.
 //
+// It runs on the published build (no widget locator): it also checks the typed handle `window.ridelab` there, and
+// that no trace of the test-only `widgetRect` is in the handle, the .js glue, the .wasm or the .d.ts.
+//
 // Run: scripts/smoke-web.sh (builds first), or `node tests/browser/smoke.mjs` with an existing dist/.
 // Env: RIDELAB_DIST (default dist), RIDELAB_SMOKE_PORT (default 8765), CHROMIUM (default /usr/bin/chromium).
 import { execFileSync, spawn } from "node:child_process";
@@ -38,6 +41,9 @@ const size = {
   js_gzip9: gzipSync(readFileSync(join(dist, jsName)), { level: 9 }).length,
 };
 console.log(`size: ${JSON.stringify(size)}`);
+const dtsName = distFiles.find((f) => f.endsWith(".d.ts"));
+const dts = dtsName ? readFileSync(join(dist, dtsName), "utf8") : "";
+const noLocator = (text) => !/widgetrect/i.test(text);
 
 // --- static server: dist/ is served at /some/sub/path/ to prove the relative URLs ------------------
 const siteRoot = mkdtempSync(join(tmpdir(), "ridelab-site-"));
@@ -129,7 +135,45 @@ try {
   const stats1 = await pictureStats(analysis, shot1);
   check("first visit: screenshot is not blank", notBlank(stats1), JSON.stringify(stats1));
 
-  // (input through the canvas is checked by run.mjs, at the slider's position from the app's layout)
+  // (input through the canvas is checked by run.mjs on the test build, at the slider's position from the locator)
+
+  // 1b. the typed handle of the published build, without the test-only locator
+  const api = await page.evaluate(() => {
+    const h = window.ridelab;
+    const methods = ["summary", "params", "settings", "set", "study", "notices", "lastRunMs", "tuneProgress"];
+    let thrown = null;
+    try {
+      h.set("k_seat", -1);
+    } catch (e) {
+      thrown = { isError: e instanceof Error, message: e.message };
+    }
+    return {
+      typed: h instanceof window.wasmBindings.RideLab,
+      missing: methods.filter((m) => typeof h[m] !== "function"),
+      locator: "widgetRect" in h,
+      version: h.version,
+      road: JSON.parse(h.summary()).road,
+      kSeat: JSON.parse(h.params()).k_seat,
+      thrown,
+    };
+  });
+  check(
+    "window.ridelab is a RideLab (wasm-bindgen class) with summary, params, settings, set, study, notices, lastRunMs, tuneProgress, version",
+    api.typed && api.missing.length === 0 && typeof api.version === "string" && api.road === "paper1" && api.kSeat === 8000,
+    `typed ${api.typed}, missing [${api.missing}], v${api.version}, ${api.road}, k_seat ${api.kSeat}`,
+  );
+  check("… set(\"k_seat\", -1) throws an Error naming the field", api.thrown?.isError && /k_seat/.test(api.thrown.message), api.thrown?.message || "did not throw");
+  check(
+    "the published build has no widget locator (not in the handle, the .js glue, the .wasm)",
+    !api.locator && noLocator(readFileSync(join(dist, jsName), "utf8")) && noLocator(wasmBytes.toString("latin1")),
+  );
+  check(
+    "the TypeScript declarations (.d.ts) declare class RideLab with the handle's members, no widgetRect",
+    /export class RideLab \{/.test(dts) &&
+      ["summary(): string;", "set(name: string, value: number | string): void;", 'study(dt?: number | "auto"): string;', "lastRunMs(): number;", "tuneProgress(): number;", "readonly version: string;"].every((m) => dts.includes(m)) &&
+      noLocator(dts),
+    dtsName || "no .d.ts in dist/",
+  );
 
   // 2. the service worker takes over and precaches the shell
   const sw = await page.evaluate(async () => {
