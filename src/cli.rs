@@ -3,8 +3,8 @@
 use std::fmt::Write as _;
 use std::io::Write;
 
-use crate::analysis::comfort::Comfort;
 use crate::analysis::modes::Modes;
+use crate::analysis::record::{Axis, RecordOptions, assess_record, assess_seat};
 use crate::error::{InputError, parse_number};
 use crate::model::assembly::Assembly;
 use crate::model::vehicle::{DOF_NAMES, Vehicle};
@@ -21,7 +21,7 @@ commands:
   simulate [--road NAME] [--road-file FILE.csv] [--speed KMH] [--dt S] [--duration S]
            [--set name=value]... [--params FILE.json] [--out FILE.csv|-]
   report   [--format table|json|markdown] [--dt S] [--set name=value]... [--params FILE.json]
-  comfort  FILE.csv [--column NAME] [--json]
+  comfort  FILE.csv [--column NAME] [--vertical x|y|z] [--fore-aft x|y|z] [--floor FLOOR.csv] [--json]
   modes    [--json] [--set name=value]... [--params FILE.json]
   params   [--set name=value]... [--params FILE.json]
   tune     [--road NAME] [--speed KMH | --paper-speeds] [--metric vdv|aw|mtvv|peak] [--grid N]
@@ -29,6 +29,8 @@ commands:
   frf      [--speed KMH] [--fmin HZ] [--fmax HZ] [--points N] [--json] [--set name=value]...
 
 roads: paper1 paper2 bump pothole step sine iso8608 measured (with --road-file)
+records (comfort): phyphox Raw Data.csv, Sensor Logger Accelerometer.csv/TotalAcceleration.csv,
+  Physics Toolbox g-force (time,gFx,gFy,gFz), t,x,y,z and t,a (comma, tab or semicolon)
 ";
 
 /// Runs the command line `args` (without the program name), writing results to `out`.
@@ -382,7 +384,11 @@ pub fn report_table(report: &Report, markdown: bool) -> String {
 }
 
 fn cmd_comfort<W: Write>(args: &[String], out: &mut W) -> Result<(), InputError> {
-    let o = Opts::parse(args, &["column"], &["json"])?;
+    let o = Opts::parse(
+        args,
+        &["column", "vertical", "fore-aft", "floor"],
+        &["json"],
+    )?;
     let path = match o.positional.as_slice() {
         [p] => p.as_str(),
         [] => {
@@ -394,101 +400,29 @@ fn cmd_comfort<W: Write>(args: &[String], out: &mut W) -> Result<(), InputError>
         [_, extra, ..] => return Err(InputError::new(extra.as_str(), "unexpected argument")),
     };
     let text = read_file(path, "FILE.csv")?;
-    let column = o.value("column").unwrap_or("a");
-    let (t, a) = read_record(&text, column)
-        .map_err(|e| InputError::new(format!("{path}: {}", e.field), e.message))?;
-    let c = Comfort::of_samples(&t, &a)
-        .map_err(|e| InputError::new(format!("{path}: {}", e.field), e.message))?;
-    let text = if o.flag("json") {
-        serde_json::to_string_pretty(&c).map_err(|e| InputError::new("comfort", e.to_string()))?
-    } else {
-        let mut s = String::new();
-        let _ = writeln!(s, "ISO 2631-1 (Wk) assessment of '{column}' in {path}");
-        let _ = writeln!(s, "  samples          {}", a.len());
-        let _ = writeln!(s, "  duration         {:.3} s", t[t.len() - 1] - t[0]);
-        let _ = writeln!(
-            s,
-            "  a_w (r.m.s.)     {:.4} m/s²  ({})",
-            c.aw_rms,
-            c.class.label()
-        );
-        let _ = writeln!(s, "  MTVV (1 s)       {:.4} m/s²", c.mtvv);
-        let _ = writeln!(s, "  VDV              {:.4} m/s^1.75", c.vdv);
-        let _ = writeln!(s, "  crest factor     {:.2}", c.crest_factor);
-        let _ = writeln!(
-            s,
-            "  peak |a|         {:.4} m/s²  (paper's reading: {})",
-            c.peak,
-            c.peak_class.label()
-        );
-        if let Some(w) = c.crest_warning() {
-            let _ = writeln!(s, "  warning: {w}");
+    let axis = |flag: &str| {
+        o.value(flag)
+            .map(|v| Axis::parse(&format!("--{flag}"), v))
+            .transpose()
+    };
+    let options = RecordOptions {
+        column: o.value("column").map(str::to_owned),
+        vertical: axis("vertical")?,
+        fore_aft: axis("fore-aft")?,
+    };
+    let report = match o.value("floor") {
+        Some(floor) => {
+            let floor_text = read_file(floor, "--floor")?;
+            assess_seat(&text, Some(path), &floor_text, Some(floor), &options)?
         }
-        s
+        None => assess_record(&text, Some(path), &options)?,
+    };
+    let text = if o.flag("json") {
+        report.to_json()
+    } else {
+        report.text(path)
     };
     write_out(out, &text)
-}
-
-/// Reads columns `t` and `column` of a CSV record. With a header line the columns are
-/// found by name (`t` or `time`); without one, the first two columns are t and a.
-pub fn read_record(text: &str, column: &str) -> Result<(Vec<f64>, Vec<f64>), InputError> {
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim()))
-        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-    let Some((first_no, first)) = lines.next() else {
-        return Err(InputError::new("csv", "the file is empty"));
-    };
-    let cells: Vec<&str> = first.split(',').map(str::trim).collect();
-    let has_header = cells.iter().any(|c| c.parse::<f64>().is_err());
-    let (ti, ai, ncols) = if has_header {
-        let find = |names: &[&str]| cells.iter().position(|c| names.contains(c));
-        let ti = find(&["t", "time", "t_s"]).ok_or_else(|| {
-            InputError::new(
-                format!("csv line {first_no}"),
-                "no time column 't' in the header",
-            )
-        })?;
-        let ai = find(&[column]).ok_or_else(|| {
-            InputError::new(
-                "--column",
-                format!("no column '{column}' in the header ({})", cells.join(", ")),
-            )
-        })?;
-        (ti, ai, cells.len())
-    } else {
-        if column != "a" {
-            return Err(InputError::new(
-                "--column",
-                format!("the file has no header line, so there is no column '{column}'"),
-            ));
-        }
-        (0, 1, cells.len())
-    };
-    let mut t = Vec::new();
-    let mut a = Vec::new();
-    let data = if has_header {
-        None
-    } else {
-        Some((first_no, first))
-    };
-    for (no, line) in data.into_iter().chain(lines) {
-        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-        if cells.len() < ncols.min(ti.max(ai) + 1) || cells.len() <= ti.max(ai) {
-            return Err(InputError::new(
-                format!("csv line {no}"),
-                format!("expected {ncols} columns, found {}", cells.len()),
-            ));
-        }
-        let field = format!("csv line {no}");
-        t.push(parse_number(&field, cells[ti])?);
-        a.push(parse_number(&field, cells[ai])?);
-    }
-    if a.len() < 2 {
-        return Err(InputError::new("csv", "need at least 2 samples"));
-    }
-    Ok((t, a))
 }
 
 fn cmd_modes<W: Write>(args: &[String], out: &mut W) -> Result<(), InputError> {

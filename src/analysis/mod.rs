@@ -1,8 +1,10 @@
 //! What is computed from the model or a record: ISO 2631-1 weightings and comfort figures,
-//! natural modes, frequency response and the seat-tuning map.
+//! natural modes, frequency response, the seat-tuning map, and measured accelerometer records
+//! (phone exports) assessed on three axes.
 
 pub mod comfort;
 pub mod frf;
 pub mod modes;
+pub mod record;
 pub mod tune;
 pub mod weighting;
