@@ -1,7 +1,7 @@
 //! RideLab: an 8-DOF full-vehicle ride model (seat, body bounce, pitch, roll, four wheels),
 //! integrated with the Newmark average-acceleration method, with ISO 2631-1 comfort.
 //!
-//! The engine depends on nalgebra, serde and std only (`cargo check --no-default-features
+//! The engine depends on nalgebra, serde, csv and std only (`cargo check --no-default-features
 //! --lib`); the folders follow the data:
 //!
 //! | module | what |
@@ -10,7 +10,7 @@
 //! | [`road`] | road profiles under the two wheel tracks |
 //! | [`solver`] | the Newmark integrator |
 //! | [`pipeline`] | scenario, run loop, results, the paper's study |
-//! | [`analysis`] | ISO 2631-1 comfort, modes, frequency response, seat-tuning map |
+//! | [`analysis`] | ISO 2631-1 comfort, measured records (three axes, SEAT), modes, frequency response, seat-tuning map |
 //! | [`error`] | the one input error type, naming the field |
 //! | `cli` | the `ridelab` command line (native only) |
 //! | `app` | the egui interface (feature `app`) |

@@ -1,6 +1,7 @@
 //! Measured road profiles: CSV text `x,z_left[,z_right]` (m) parsed into a
 //! [`MeasuredProfile`], sampled by linear interpolation and zero outside its stretch.
 
+use crate::analysis::record::read::Sheet;
 use crate::error::InputError;
 use serde::{Deserialize, Serialize};
 
@@ -19,56 +20,48 @@ pub struct MeasuredProfile {
 impl MeasuredProfile {
     /// Parses CSV text `x,z_left[,z_right]` (m), one row a line.
     ///
-    /// Blank lines and `#` comments (to the end of a line) are skipped; the first remaining
-    /// line may be a header if none of its fields is a number. Every row must have the same
-    /// number of columns (2 or 3), finite numbers, and x strictly increasing; at least 2 rows.
-    /// A refusal names the line as field `csv line N` (N counted from 1), or `csv` for the
-    /// file as a whole.
+    /// The text is tokenised by the engine's one CSV reader
+    /// ([`crate::analysis::record::read`]): blank lines and `#` comments (to the end of a
+    /// line) are skipped; the delimiter is sniffed (comma, else `;` or tab, where a comma in a
+    /// number is its decimal mark); cells may be quoted; the first remaining line may be a
+    /// header if none of its fields is a number. Every row must have the same number of
+    /// columns (2 or 3), finite numbers, and x strictly increasing; at least 2 rows. A refusal
+    /// names the line as field `csv line N` (N counted from 1), or `csv` for the file as a
+    /// whole.
     pub fn parse_csv(text: &str) -> Result<Self, InputError> {
+        let mut sheet = Sheet::open(text, None)?;
         let mut x = Vec::new();
         let mut left = Vec::new();
         let mut right = Vec::new();
         let mut columns = 0usize;
-        let mut first = true;
         let mut prev_line = 0usize;
-        for (i, raw) in text.lines().enumerate() {
-            let line_no = i + 1;
-            let line = raw.split('#').next().unwrap_or("").trim();
-            if line.is_empty() {
-                continue;
-            }
+        while let Some(row) = sheet.next_row()? {
+            let line_no = row.line;
             let field = || format!("csv line {line_no}");
-            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-            if first {
-                first = false;
-                if cells.iter().all(|c| c.parse::<f64>().is_err()) {
-                    continue; // header
-                }
-            }
             if columns == 0 {
-                if !(2..=3).contains(&cells.len()) {
+                if !(2..=3).contains(&row.len()) {
                     return Err(InputError::new(
                         field(),
                         format!(
                             "expected 2 or 3 columns (x,z_left[,z_right]), found {}",
-                            cells.len()
+                            row.len()
                         ),
                     ));
                 }
-                columns = cells.len();
-            } else if cells.len() != columns {
+                columns = row.len();
+            } else if row.len() != columns {
                 return Err(InputError::new(
                     field(),
                     format!(
                         "expected {columns} columns like the first row, found {}",
-                        cells.len()
+                        row.len()
                     ),
                 ));
             }
             let names = ["x", "z_left", "z_right"];
             let mut values = [0.0; 3];
-            for (j, cell) in cells.iter().enumerate() {
-                values[j] = parse_cell(cell).map_err(|m| {
+            for (j, value) in values.iter_mut().enumerate().take(columns) {
+                *value = row.number(j).map_err(|m| {
                     InputError::new(field(), format!("column {} ({}): {m}", j + 1, names[j]))
                 })?;
             }
@@ -158,19 +151,6 @@ impl MeasuredProfile {
     }
 }
 
-fn parse_cell(cell: &str) -> Result<f64, String> {
-    if cell.is_empty() {
-        return Err("missing value".into());
-    }
-    let v: f64 = cell
-        .parse()
-        .map_err(|_| format!("'{cell}' is not a number"))?;
-    if !v.is_finite() {
-        return Err(format!("'{cell}' is not a finite number"));
-    }
-    Ok(v)
-}
-
 /// One track of a measured profile, ready to sample.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Table {
@@ -246,6 +226,19 @@ mod tests {
         // a header is only allowed before the data
         let e = MeasuredProfile::parse_csv("0,0\nx,z\n1,1").unwrap_err();
         assert_eq!(e.field, "csv line 2");
+    }
+
+    #[test]
+    fn shared_reader_variants() {
+        // the CSV variants the record reader takes read the same profile
+        let comma = MeasuredProfile::parse_csv("x,z_left\n0,0\n1.5,0.01\n").unwrap();
+        for text in [
+            "\"x (m)\";\"z (m)\"\n0;0\n1,5;0,01\n",
+            "x\tz\n0\t0\n1.5\t0.01\n",
+            "\u{feff}x,z\r\n0,0\r\n1.5,0.01\r\n",
+        ] {
+            assert_eq!(MeasuredProfile::parse_csv(text).unwrap(), comma, "{text:?}");
+        }
     }
 
     #[test]

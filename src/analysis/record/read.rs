@@ -15,8 +15,9 @@
 //! - Numbers: Rust's float syntax (`-1.5`, `3.05E-5`, `.5`); in a file whose delimiter is
 //!   not a comma, a comma inside a number is its decimal mark (`3,05E-5`: phyphox's "decimal
 //!   comma" exports). NaN and infinities are refused.
-//! - The first row with content is a header if none of its cells is a number; a header is
-//!   only recognised there.
+//! - The first row with content is a header if none of its cells has a number's syntax
+//!   (`NaN` and `inf` count as numbers, to be refused as such); a header is only recognised
+//!   there.
 
 use csv::{ReaderBuilder, StringRecord, Terminator, Trim};
 
@@ -113,10 +114,10 @@ impl<'a> Sheet<'a> {
         };
         if let Some(line) = sheet.advance()? {
             let decimal_comma = sheet.decimal_comma();
-            let is_header = sheet
+            let is_header = !sheet
                 .record
                 .iter()
-                .all(|c| parse_cell(c, decimal_comma).is_err());
+                .any(|c| looks_like_number(c, decimal_comma));
             if is_header {
                 sheet.header = Some(Header {
                     line,
@@ -223,6 +224,15 @@ pub fn parse_cell(cell: &str, decimal_comma: bool) -> Result<f64, String> {
         Ok(v) if v.is_finite() => Ok(v),
         Ok(_) => Err(format!("'{cell}' is not a finite number")),
         Err(_) => Err(format!("'{cell}' is not a number")),
+    }
+}
+
+/// True if `cell` has a number's syntax (NaN and infinities included: a header is text).
+fn looks_like_number(cell: &str, decimal_comma: bool) -> bool {
+    if decimal_comma && cell.contains(',') {
+        cell.replace(',', ".").parse::<f64>().is_ok()
+    } else {
+        cell.parse::<f64>().is_ok()
     }
 }
 
@@ -394,6 +404,7 @@ mod tests {
         assert!(h.is_none());
         assert_eq!(r.len(), 2);
         assert!(rows("\u{feff}t,a\n").0.is_some());
+        assert!(rows("inf,NaN\n").0.is_none());
         let (h, r) = rows("");
         assert!(h.is_none() && r.is_empty());
     }
