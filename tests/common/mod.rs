@@ -301,3 +301,37 @@ pub fn paper2(x: f64) -> (f64, f64) {
 pub fn rel(a: f64, b: f64) -> f64 {
     (a / b - 1.0).abs()
 }
+
+/// ISO 2631-1 Annex A weighting |W(j2πf)| typed from the standard's formulas (band-limiting
+/// high-pass f1 = 0.4 Hz and low-pass f2 = 100 Hz, Q = 1/√2; a-v transition f3 = f4, Q4 =
+/// 0.63; upward step f5 = 2.37 Hz, Q5 = 0.91, f6 = 3.35 Hz, Q6 = 0.91), with plain complex
+/// arithmetic on (re, im) pairs. `vertical`: Wk (f3 = f4 = 12.5 Hz, with the upward step),
+/// else Wd (f3 = f4 = 2 Hz, no step).
+pub fn iso_weighting(f: f64, vertical: bool) -> f64 {
+    type C = (f64, f64);
+    let mul = |a: C, b: C| (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0);
+    let div = |a: C, b: C| {
+        let d = b.0 * b.0 + b.1 * b.1;
+        ((a.0 * b.0 + a.1 * b.1) / d, (a.1 * b.0 - a.0 * b.1) / d)
+    };
+    let w = 2.0 * PI * f;
+    // s = jω; a quadratic c2 s² + c1 s + c0 at s = jω is (c0 − c2 ω², c1 ω)
+    let quad = |c2: f64, c1: f64, c0: f64| (c0 - c2 * w * w, c1 * w);
+    let q = std::f64::consts::FRAC_1_SQRT_2;
+    let (w1, w2) = (2.0 * PI * 0.4, 2.0 * PI * 100.0);
+    let hh = div(quad(1.0, 0.0, 0.0), quad(1.0, w1 / q, w1 * w1));
+    let hl = div((w2 * w2, 0.0), quad(1.0, w2 / q, w2 * w2));
+    let (f34, q4) = (if vertical { 12.5 } else { 2.0 }, 0.63);
+    let (w3, w4) = (2.0 * PI * f34, 2.0 * PI * f34);
+    let ht = div(
+        quad(0.0, 1.0 / w3, 1.0),
+        quad(1.0 / (w4 * w4), 1.0 / (q4 * w4), 1.0),
+    );
+    let mut h = mul(mul(hh, hl), ht);
+    if vertical {
+        let (w5, q5, w6, q6) = (2.0 * PI * 2.37, 0.91, 2.0 * PI * 3.35, 0.91);
+        let hs = div(quad(1.0, w5 / q5, w5 * w5), quad(1.0, w6 / q6, w6 * w6));
+        h = mul(h, hs);
+    }
+    (h.0 * h.0 + h.1 * h.1).sqrt()
+}

@@ -272,8 +272,10 @@ fn axis_of(cell: &Cell) -> Option<(usize, bool)> {
         return None;
     }
     // one word: a prefix and the axis letter (ax, accx, gfx)
-    let (prefix, letter) = last.split_at(last.len().checked_sub(1)?);
-    let axis = axis_letter(letter)?;
+    let mut chars = last.chars();
+    let letter = chars.next_back()?;
+    let prefix = chars.as_str();
+    let axis = axis_letter(letter.encode_utf8(&mut [0; 4]))?;
     ["a", "acc", "accel", "g", "gf"]
         .contains(&prefix)
         .then_some((axis, g_word(prefix)))

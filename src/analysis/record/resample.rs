@@ -14,11 +14,14 @@
 //!   linear interpolation is off by 4 %; in a window whose steps differ by more than 3× it
 //!   falls back to linear interpolation (no overshoot next to a long step).
 //! - Upsampling: the bilinear Wk/Wd filters depart from the analog weighting like (f/fs)²
-//!   (7 % at 20 Hz for fs = 100 Hz), so records slower than [`ANALYSIS_RATE_HZ`] are
+//!   (measured at fs = 100 Hz: Wk −8.2 %, Wd −13.4 % at 20 Hz; 200 Hz: −1.8 %, −3.2 %), so
+//!   records slower than [`ANALYSIS_RATE_HZ`] are
 //!   upsampled by the integer factor L = ⌈1000 Hz · h⌉ with a Kaiser-windowed sinc (β = 8,
 //!   ±16 input samples, cut-off at the input's Nyquist frequency, each phase normalised to
-//!   unit DC gain; phase 0 returns the input samples exactly). Its gain is flat within 0.1 %
-//!   up to 0.35 × the input rate. The record is taken as zero outside itself, as the
+//!   unit DC gain; phase 0 returns the input samples exactly). It reproduces a sine to
+//!   0.1 % of its amplitude up to 0.2 × the input rate and 0.2 % up to 0.35 × (unit test);
+//!   the whole chain keeps every axis's a_w within 0.5 % of the analog Wk/Wd from 1 to 20 Hz
+//!   for 100 Hz records, jittered or not (tests/record.rs). The record is taken as zero outside itself, as the
 //!   weighting filters take it (after the mean is removed, see [`super::assess`]).
 
 use crate::error::InputError;
