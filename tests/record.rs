@@ -1007,6 +1007,20 @@ fn record_text() -> impl Strategy<Value = String> {
         })
 }
 
+/// Keys whose value is null (other than `start_epoch_s`, null when a file has no timestamps).
+fn nulls(v: &Value) -> Vec<String> {
+    let mut out = Vec::new();
+    if let Value::Object(m) = v {
+        for (k, x) in m {
+            match x {
+                Value::Null if k != "start_epoch_s" => out.push(k.clone()),
+                _ => out.extend(nulls(x)),
+            }
+        }
+    }
+    out
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
 
@@ -1024,6 +1038,8 @@ proptest! {
         if let Ok(r) = assess_record(&text, Some("r.csv"), &opts) {
             let j: Value = serde_json::from_str(&r.to_json()).unwrap();
             prop_assert!(j.is_object());
+            // serde writes a non-finite number as null: there must be none
+            prop_assert!(nulls(&j).is_empty(), "{:?} in {j}", nulls(&j));
         }
         let _ = ridelab::road::MeasuredProfile::parse_csv(&text);
     }
@@ -1033,6 +1049,7 @@ proptest! {
         match assess_record(&text, None, &default()) {
             Ok(r) => {
                 let j: Value = serde_json::from_str(&r.to_json()).unwrap();
+                prop_assert!(nulls(&j).is_empty(), "{:?} in {j}", nulls(&j));
                 let av = f(&j, &["vibration_total_value"]);
                 prop_assert!(av.is_finite() && av >= 0.0);
                 for a in ["x", "y", "z"] {

@@ -3,7 +3,7 @@
 //! class, the health total value, and the warnings that go with them.
 //!
 //! Pipeline, per record (MODEL.md "ISO 2631-1 on measured records"):
-//! 1. timing: rate 1/h from the median step h, jitter; a gap (> 5 h) or a record shorter than
+//! 1. timing: rate 1/h from the mean step h, jitter; a gap (> 5 h) or a record shorter than
 //!    [`MIN_DURATION_S`] or [`MIN_SAMPLES`] is refused;
 //! 2. uniform grid k·h (resampled only if a step departs from h by more than 1 %);
 //! 3. per axis, the record's mean is subtracted: a static offset — 1 g of gravity on a
@@ -12,7 +12,7 @@
 //!    a_w, VDV and MTVV; with the mean removed a record with gravity and the same record
 //!    without it give the same figures (to rounding). For a record that has no offset (a
 //!    `ridelab simulate` CSV) this changes nothing beyond rounding of the tiny mean;
-//! 4. upsampling to ≥ 1 kHz (see [`super::resample`]) so that the bilinear weighting filters
+//! 4. upsampling to ≥ 990 Hz (see [`super::resample`]) so that the bilinear weighting filters
 //!    stay within 0.2 % of the analog Wk/Wd up to 20 Hz whatever the record's rate;
 //! 5. weighting and the figures of [`ComfortMeter`] (a_w, VDV, MTVV, crest factor) on the
 //!    analysis grid. `peak` (and `peak_class`, the paper's reading) is the largest |a| of the
@@ -128,9 +128,9 @@ pub struct RecordInfo {
     pub samples: usize,
     /// First to last sample (s).
     pub duration_s: f64,
-    /// 1 / the median step (Hz).
+    /// 1 / the mean step (Hz).
     pub sample_rate_hz: f64,
-    /// Rate the weighting filters ran at (Hz): the record's, or upsampled to ≥ 1 kHz.
+    /// Rate the weighting filters ran at (Hz): the record's, or upsampled to ≥ 990 Hz.
     pub analysis_rate_hz: f64,
     /// Step statistics and whether the record was resampled.
     pub jitter: Timing,
@@ -157,14 +157,15 @@ impl Prepared {
     /// Checks the timing (gaps, length) and puts the channels on the uniform grid.
     pub fn new(record: Record) -> Result<Self, InputError> {
         let timing = resample::timing(&record.t);
-        let h = timing.median_step_s;
-        if let Some(i) = resample::find_gap(&record.t, h) {
+        let h = timing.step_s;
+        let med = timing.median_step_s;
+        if let Some(i) = resample::find_gap(&record.t, med) {
             return Err(resample::gap_error(
                 record.time_field(i),
                 &record.t,
                 &record.lines,
                 i,
-                h,
+                med,
             ));
         }
         let n = record.t.len();
@@ -272,7 +273,7 @@ pub fn mean(v: &[f64]) -> f64 {
 }
 
 /// Figures of `values` on a uniform grid of step `h` (s) weighted with `w`, the mean
-/// removed and upsampled to ≥ 1 kHz; the peak is of |a − mean| if `gravity`, else of |a|;
+/// removed and upsampled to ≥ 990 Hz; the peak is of |a − mean| if `gravity`, else of |a|;
 /// `series` also keeps the weighted signal and its running r.m.s., decimated back to the
 /// grid.
 pub fn channel_figures(

@@ -18,7 +18,7 @@
 //! - Acceleration units: `m/s^2` (`m/s²`, `m/s2`, `m s^-2`) ×1, `g` ×9.80665, `mg`
 //!   ×0.00980665, `cm/s^2` (`gal`) ×0.01; a `g`/`gF` word or prefix (`gFx`) means g. A cell
 //!   without a unit is m/s² (Sensor Logger's `x,y,z`, the generic forms). Any other unit is
-//!   refused.
+//!   refused, and so is a value beyond ±10⁵ m/s² (see [`super::extract`]).
 
 use serde::Serialize;
 

@@ -25,6 +25,10 @@ const EPOCH_THRESHOLD: f64 = 1e8;
 /// Plausible sample steps of an accelerometer (s): 1 µs … 1 s.
 const STEP_RANGE_S: (f64, f64) = (1e-6, 1.0);
 
+/// Largest |acceleration| read (m/s², about 10 000 g): beyond it a value is no record of
+/// vibration a person sits through (and its fourth power would overflow the VDV).
+pub const MAX_ACCEL_M_S2: f64 = 1e5;
+
 /// One acceleration channel of a record.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ChannelData {
@@ -258,8 +262,18 @@ impl<'l> Reader<'l> {
         for (k, ch) in self.layout.channels.iter().enumerate() {
             let v = row
                 .number(ch.column.index)
-                .map_err(|m| InputError::new(self.at(row.line, &ch.column), m))?;
-            self.values[k].push(v * ch.scale);
+                .map_err(|m| InputError::new(self.at(row.line, &ch.column), m))?
+                * ch.scale;
+            if v.abs() > MAX_ACCEL_M_S2 {
+                return Err(InputError::new(
+                    self.at(row.line, &ch.column),
+                    format!(
+                        "{v:e} m/s² is beyond ±{MAX_ACCEL_M_S2:e} m/s² (about 10 000 g): not a \
+                         vibration record"
+                    ),
+                ));
+            }
+            self.values[k].push(v);
         }
         self.rel.push(rel);
         self.raw_prev = Some((cell.to_owned(), row.line));

@@ -6,7 +6,7 @@
 //! | [`read`] | CSV text → rows: delimiter, comments, quotes, decimal commas, header (shared with the road-profile reader) |
 //! | [`detect`] | the header → format, time column and unit, acceleration columns and units |
 //! | [`extract`] | rows → times (s) and accelerations (m/s²), checked |
-//! | [`resample`] | rate, jitter, gaps; uniform grid; upsampling to ≥ 1 kHz |
+//! | [`resample`] | rate, jitter, gaps; uniform grid; upsampling to ≥ 990 Hz |
 //! | [`assess`] | per-axis a_w, VDV, MTVV, crest factor; totals; gravity and axes |
 //! | [`seat`] | SEAT of a seat record over a floor record |
 //! | [`series`] | plot series: raw, weighted, 1 s running r.m.s. |

@@ -1,11 +1,13 @@
 //! Sample timing of a record (rate, jitter, gaps), resampling onto a uniform grid, and
 //! band-limited upsampling to the analysis rate.
 //!
-//! - Rate: 1 / the median step h. Jitter: the r.m.s. and the largest departure of the steps
-//!   from h, in % of h.
-//! - Gaps: a step longer than [`GAP_FACTOR`] × h (a lost stretch of samples, the app paused)
-//!   is refused, naming the lines and times on both sides: interpolating across it would
-//!   invent a signal; cut the file there instead.
+//! - Rate: 1 / h with h the mean step (duration / (samples − 1)). Phones deliver jittered,
+//!   sometimes batched timestamps (steps alternating around h); the mean is their true rate,
+//!   where a median can land off it. Jitter: the r.m.s. and the largest departure of the
+//!   steps from h, in % of h.
+//! - Gaps: a step longer than [`GAP_FACTOR`] × the median step (a lost stretch of samples,
+//!   the app paused) is refused, naming the lines and times on both sides: interpolating
+//!   across it would invent a signal; cut the file there instead.
 //! - Uniform grid: if every step is within [`UNIFORM_TOLERANCE`] (1 %) of h the samples are
 //!   used as they are (dt = h). Otherwise they are resampled onto t_k = k·h (k = 0 … while
 //!   t_k ≤ the last time) by 8-point Lagrange interpolation over the nearest samples (the
@@ -15,8 +17,8 @@
 //!   falls back to linear interpolation (no overshoot next to a long step).
 //! - Upsampling: the bilinear Wk/Wd filters depart from the analog weighting like (f/fs)²
 //!   (measured at fs = 100 Hz: Wk −8.2 %, Wd −13.4 % at 20 Hz; 200 Hz: −1.8 %, −3.2 %), so
-//!   records slower than [`ANALYSIS_RATE_HZ`] are
-//!   upsampled by the integer factor L = ⌈1000 Hz · h⌉ with a Kaiser-windowed sinc (β = 8,
+//!   records slower than [`ANALYSIS_RATE_HZ`] are upsampled by the integer factor
+//!   L = ⌈990 Hz · h⌉ (to ≥ 990 Hz) with a Kaiser-windowed sinc (β = 8,
 //!   ±16 input samples, cut-off at the input's Nyquist frequency, each phase normalised to
 //!   unit DC gain; phase 0 returns the input samples exactly). It reproduces a sine to
 //!   0.1 % of its amplitude up to 0.2 × the input rate and 0.2 % up to 0.35 × (unit test);
@@ -26,7 +28,7 @@
 
 use crate::error::InputError;
 
-/// Steps within this fraction of the median step count as uniform (no resampling).
+/// Steps within this fraction of the mean step count as uniform (no resampling).
 pub const UNIFORM_TOLERANCE: f64 = 0.01;
 
 /// A step longer than this many median steps is a gap: refused.
@@ -48,7 +50,9 @@ const LAGRANGE_POINTS: usize = 8;
 /// Sample timing of a record.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Timing {
-    /// Median time step h (s); the record's rate is 1/h.
+    /// Mean time step h (s): the grid step; the record's rate is 1/h.
+    pub step_s: f64,
+    /// Median time step (s): the reference for gaps.
     pub median_step_s: f64,
     /// Shortest step (s).
     pub min_step_s: f64,
@@ -81,16 +85,18 @@ pub fn median(v: &mut [f64]) -> f64 {
 pub fn timing(t: &[f64]) -> Timing {
     let steps: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
     let mut sorted = steps.clone();
-    let h = median(&mut sorted);
+    let med = median(&mut sorted);
+    let n = steps.len().max(1) as f64;
+    let h = (t[t.len() - 1] - t[0]) / n;
     let (lo, hi) = (
         sorted.first().copied().unwrap_or(h),
         sorted.last().copied().unwrap_or(h),
     );
-    let n = steps.len().max(1) as f64;
     let rms = (steps.iter().map(|s| (s / h - 1.0).powi(2)).sum::<f64>() / n).sqrt();
     let max = ((lo / h - 1.0).abs()).max((hi / h - 1.0).abs());
     Timing {
-        median_step_s: h,
+        step_s: h,
+        median_step_s: med,
         min_step_s: lo,
         max_step_s: hi,
         rms_percent: 100.0 * rms,
@@ -99,7 +105,8 @@ pub fn timing(t: &[f64]) -> Timing {
     }
 }
 
-/// The first step longer than [`GAP_FACTOR`] × `h`: the index i of the sample after it.
+/// The first step longer than [`GAP_FACTOR`] × `h` (the median step): the index i of the
+/// sample after it.
 pub fn find_gap(t: &[f64], h: f64) -> Option<usize> {
     t.windows(2)
         .position(|w| w[1] - w[0] > GAP_FACTOR * h)
@@ -168,9 +175,11 @@ fn window(t: &[f64], j: usize, tau: f64, w: &mut [f64; LAGRANGE_POINTS]) -> (usi
     (lo, p)
 }
 
-/// The upsampling factor for a uniform step `h` (s): 1 at or above [`ANALYSIS_RATE_HZ`].
+/// The upsampling factor for a uniform step `h` (s): the smallest L with L/h ≥ 99 % of
+/// [`ANALYSIS_RATE_HZ`] (the 1 % spares a phone's "100 Hz" that is 99.97 Hz an 11th
+/// phase); 1 for records at 990 Hz or faster.
 pub fn upsample_factor(h: f64) -> usize {
-    let l = (ANALYSIS_RATE_HZ * h - 1e-9).ceil();
+    let l = (0.99 * ANALYSIS_RATE_HZ * h).ceil();
     if l.is_finite() && l > 1.0 {
         l.min(1000.0) as usize
     } else {
@@ -384,6 +393,8 @@ mod tests {
         assert_eq!(upsample_factor(0.001), 1);
         assert_eq!(upsample_factor(1.0 / 400.0), 3);
         assert_eq!(upsample_factor(1e-4), 1);
+        assert_eq!(upsample_factor(1.0 / 99.97), 10);
+        assert_eq!(upsample_factor(1.0 / 995.0), 1);
         let mut v = [3.0, 1.0, 2.0, 4.0];
         assert_eq!(median(&mut v), 2.5);
     }

@@ -21,10 +21,10 @@ fn info_lines(s: &mut String, i: &RecordInfo) {
     let _ = writeln!(s, "  format           {}", i.source_format.label());
     let _ = writeln!(
         s,
-        "  sample rate      {:.2} Hz (median step {:.6} s, jitter {:.2} % r.m.s.{}); \
-         weighted at {:.0} Hz",
+        "  sample rate      {:.2} Hz (step {:.6} s, jitter {:.2} % r.m.s.{}); weighted at \
+         {:.0} Hz",
         i.sample_rate_hz,
-        i.jitter.median_step_s,
+        i.jitter.step_s,
         i.jitter.rms_percent,
         if i.jitter.resampled {
             ", resampled"
