@@ -1,4 +1,5 @@
-//! Criterion benchmarks of the engine: the bare 8-DOF Newmark step, one run, the paper study.
+//! Criterion benchmarks of the engine: the bare 8-DOF Newmark step, one run, the paper study,
+//! the assessment of a phone record.
 
 use std::hint::black_box;
 
@@ -61,5 +62,44 @@ fn runs(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, newmark_step, runs);
+/// A 10-minute phyphox "Raw Data.csv" at 100 Hz with ±5 % timing jitter (60 001 rows):
+/// read, resampled, upsampled ×10 and weighted on three axes.
+fn records(c: &mut Criterion) {
+    use ridelab::analysis::record::{RecordOptions, assess_record};
+    let mut text = String::from(
+        "\"Time (s)\",\"Acceleration x (m/s^2)\",\"Acceleration y (m/s^2)\",\"Acceleration z (m/s^2)\",\"Absolute acceleration (m/s^2)\"\n",
+    );
+    let mut s = 0x2545_f491_4f6c_dd1du64;
+    for i in 0..=60_000u32 {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        let jitter = if i == 0 {
+            0.0
+        } else {
+            ((s >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 0.1
+        };
+        let t = (f64::from(i) + jitter) * 0.01;
+        let w = 2.0 * std::f64::consts::PI * t;
+        let (x, y, z) = (
+            0.5 * w.sin(),
+            0.3 * (2.0 * w).sin(),
+            9.81 + 0.8 * (4.0 * w).sin(),
+        );
+        let a = (x * x + y * y + z * z).sqrt();
+        text.push_str(&format!("{t:.9E},{x:.9E},{y:.9E},{z:.9E},{a:.9E}\n"));
+    }
+    let mut g = c.benchmark_group("record");
+    g.sample_size(10);
+    g.throughput(Throughput::Elements(60_001));
+    g.bench_function("phyphox_10min_100hz_three_axes", |b| {
+        b.iter(|| {
+            assess_record(black_box(&text), None, &RecordOptions::default())
+                .map(|r| r.warnings().len())
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, newmark_step, runs, records);
 criterion_main!(benches);

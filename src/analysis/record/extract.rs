@@ -129,6 +129,16 @@ enum RawTime {
     Clock(f64),
 }
 
+impl std::fmt::Display for RawTime {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RawTime::Int(i) => write!(f, "{i}"),
+            RawTime::Float(v) => write!(f, "{v}"),
+            RawTime::Clock(v) => write!(f, "{v} s of the day"),
+        }
+    }
+}
+
 impl RawTime {
     fn parse(cell: &str, decimal_comma: bool) -> Result<RawTime, String> {
         if let Ok(i) = cell.parse::<i64>() {
@@ -193,7 +203,7 @@ struct Reader<'l> {
     needed: usize,
     origin: Option<RawTime>,
     rel: Vec<f64>,
-    raw_prev: Option<(String, usize)>,
+    raw_prev: Option<(RawTime, usize)>,
     lines: Vec<usize>,
     values: Vec<Vec<f64>>,
 }
@@ -276,7 +286,7 @@ impl<'l> Reader<'l> {
             self.values[k].push(v);
         }
         self.rel.push(rel);
-        self.raw_prev = Some((cell.to_owned(), row.line));
+        self.raw_prev = Some((raw, row.line));
         self.lines.push(row.line);
         Ok(())
     }

@@ -19,7 +19,7 @@
 //!   (`NaN` and `inf` count as numbers, to be refused as such); a header is only recognised
 //!   there.
 
-use csv::{ReaderBuilder, StringRecord, Terminator, Trim};
+use csv::{ReaderBuilder, StringRecord, Terminator};
 
 use crate::error::InputError;
 
@@ -73,7 +73,7 @@ impl<'r> Row<'r> {
 
     /// Cell `i` (trimmed), `None` beyond the row's end.
     pub fn cell(&self, i: usize) -> Option<&'r str> {
-        self.record.get(i)
+        self.record.get(i).map(str::trim)
     }
 
     /// Cell `i` as a finite number; the error is the reason in words ("missing value",
@@ -96,7 +96,6 @@ impl<'a> Sheet<'a> {
         let reader = ReaderBuilder::new()
             .has_headers(false)
             .flexible(true)
-            .trim(Trim::All)
             .terminator(Terminator::Any(b'\n'))
             .delimiter(delimiter)
             .from_reader(CommentStripper::new(text.as_bytes()));
@@ -117,11 +116,11 @@ impl<'a> Sheet<'a> {
             let is_header = !sheet
                 .record
                 .iter()
-                .any(|c| looks_like_number(c, decimal_comma));
+                .any(|c| looks_like_number(c.trim(), decimal_comma));
             if is_header {
                 sheet.header = Some(Header {
                     line,
-                    cells: sheet.record.iter().map(str::to_owned).collect(),
+                    cells: sheet.record.iter().map(|c| c.trim().to_owned()).collect(),
                 });
             } else {
                 sheet.pending = Some((line, sheet.record.clone()));
@@ -188,7 +187,7 @@ impl<'a> Sheet<'a> {
             match self.reader.read_record(&mut self.record) {
                 Ok(false) => return Ok(None),
                 Ok(true) => {
-                    if self.record.iter().all(str::is_empty) {
+                    if self.record.iter().all(|c| c.trim().is_empty()) {
                         continue;
                     }
                     let line = self
@@ -316,34 +315,57 @@ impl std::io::Read for CommentStripper<'_> {
                 n += 1;
                 continue;
             }
-            let Some(&b) = self.text.get(self.pos) else {
+            let rest = &self.text[self.pos..];
+            if rest.is_empty() {
                 break;
-            };
-            self.pos += 1;
-            if b == b'\n' {
-                self.in_quotes = false;
-                self.in_comment = false;
-                let empty = self.line_bytes == 0;
-                self.line_bytes = 0;
-                if empty {
-                    buf[n] = b' ';
-                    n += 1;
-                    self.pending_newline = true;
-                    continue;
+            }
+            // copy a run of ordinary bytes at once (or skip it inside a comment)
+            let special = |b: &u8| matches!(b, b'\n' | b'"' | b'#');
+            let run = rest
+                .iter()
+                .position(special)
+                .unwrap_or(rest.len())
+                .min(if self.in_comment {
+                    usize::MAX
+                } else {
+                    buf.len() - n
+                });
+            if run > 0 {
+                if !self.in_comment {
+                    buf[n..n + run].copy_from_slice(&rest[..run]);
+                    n += run;
+                    self.line_bytes += run;
                 }
-            } else if self.in_comment {
-                continue;
-            } else if b == b'"' {
-                self.in_quotes = !self.in_quotes;
-            } else if b == b'#' && !self.in_quotes {
-                self.in_comment = true;
+                self.pos += run;
                 continue;
             }
-            if b != b'\n' {
-                self.line_bytes += 1;
+            let b = rest[0];
+            self.pos += 1;
+            match b {
+                b'\n' => {
+                    self.in_quotes = false;
+                    self.in_comment = false;
+                    let empty = self.line_bytes == 0;
+                    self.line_bytes = 0;
+                    if empty {
+                        buf[n] = b' ';
+                        self.pending_newline = true;
+                    } else {
+                        buf[n] = b'\n';
+                    }
+                    n += 1;
+                }
+                _ if self.in_comment => {}
+                b'#' if !self.in_quotes => self.in_comment = true,
+                _ => {
+                    if b == b'"' {
+                        self.in_quotes = !self.in_quotes;
+                    }
+                    buf[n] = b;
+                    n += 1;
+                    self.line_bytes += 1;
+                }
             }
-            buf[n] = b;
-            n += 1;
         }
         Ok(n)
     }
@@ -376,6 +398,30 @@ mod tests {
         assert_eq!(r[0], (3, vec!["0".to_owned(), "0".to_owned()]));
         assert_eq!(r[1], (6, vec!["1".to_owned(), "0.01".to_owned()]));
         assert_eq!(r[2].0, 8);
+    }
+
+    #[test]
+    fn line_numbers_hold_across_reader_buffers() {
+        // 6000 lines (≫ the CSV reader's 8 KiB buffer) with comments, blanks and quotes
+        let mut text = String::from("\"t\",\"a # not a comment\"\n");
+        let mut want = Vec::new();
+        for i in 2..6000 {
+            match i % 7 {
+                0 => text.push_str("# a comment line with \"quotes\n"),
+                3 => text.push('\n'),
+                _ => {
+                    text.push_str(&format!("{i},{} # note {i}\n", i * 2));
+                    want.push(i);
+                }
+            }
+        }
+        let (h, r) = rows(&text);
+        assert_eq!(h.unwrap().cells, vec!["t", "a # not a comment"]);
+        let got: Vec<usize> = r.iter().map(|(l, _)| *l).collect();
+        assert_eq!(got, want);
+        for (line, cells) in &r {
+            assert_eq!(cells, &vec![line.to_string(), (line * 2).to_string()]);
+        }
     }
 
     #[test]

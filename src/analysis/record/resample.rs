@@ -246,6 +246,13 @@ impl Upsampler {
                 break;
             }
             // x[i + j + 1 − K] for j = 0 … 2K − 1, zero outside
+            if i + 1 >= k && i + k < n {
+                let window = &x[i + 1 - k..i + 1 + k];
+                for row in &self.taps[1..] {
+                    sink(row.iter().zip(window).map(|(a, b)| a * b).sum());
+                }
+                continue;
+            }
             let lo = (i + 1).saturating_sub(k);
             let hi = (i + k + 1).min(n);
             for row in &self.taps[1..] {
