@@ -1035,7 +1035,12 @@ proptest! {
     #[test]
     fn csvish_text_never_panics(text in csvish(), column in prop::option::of("[a-z]{1,3}")) {
         let opts = RecordOptions { column, ..default() };
-        if let Ok(r) = assess_record(&text, Some("r.csv"), &opts) {
+        let result = assess_record(&text, Some("r.csv"), &opts);
+        if let Err(e) = &result {
+            // the command line prints one line: no message may break it
+            prop_assert!(!e.to_string().contains(['\n', '\r']), "{e}");
+        }
+        if let Ok(r) = result {
             let j: Value = serde_json::from_str(&r.to_json()).unwrap();
             prop_assert!(j.is_object());
             // serde writes a non-finite number as null: there must be none

@@ -22,7 +22,7 @@
 
 use serde::Serialize;
 
-use super::read::Header;
+use super::read::{Header, shown};
 use crate::error::InputError;
 
 /// Standard gravity g₀ (m/s²), ISO 80000-3: the factor of g-unit records.
@@ -175,7 +175,7 @@ impl<'h> Cell<'h> {
     fn column(&self, index: usize) -> Column {
         Column {
             index,
-            label: self.raw.to_owned(),
+            label: shown(self.raw),
         }
     }
 }
@@ -217,7 +217,8 @@ fn time_of(cell: &Cell) -> Option<Result<Option<TimeUnit>, String>> {
         }
         if time_name {
             return Some(Err(format!(
-                "unknown time unit '{unit}' (s, ms, us or ns are read)"
+                "unknown time unit '{}' (s, ms, us or ns are read)",
+                shown(unit)
             )));
         }
         return None;
@@ -325,7 +326,13 @@ pub fn layout(
     };
     let cells: Vec<Cell> = header.cells.iter().map(|c| Cell::new(c)).collect();
     let at = |i: usize| format!("{}, {}", field(header.line), cells[i].column(i).describe());
-    let listing = || cells.iter().map(|c| c.raw).collect::<Vec<_>>().join(", ");
+    let listing = || {
+        cells
+            .iter()
+            .map(|c| shown(c.raw))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
     let mut time = None;
     for (i, c) in cells.iter().enumerate() {
         match time_of(c) {
@@ -371,9 +378,15 @@ pub fn layout(
             .ok_or_else(|| {
                 InputError::new(
                     "--column",
-                    format!("no column '{name}' in the header ({})", listing()),
+                    format!("no column '{}' in the header ({})", shown(name), listing()),
                 )
             })?;
+        if i == time.index {
+            return Err(InputError::new(
+                "--column",
+                format!("'{}' is the time column", shown(name)),
+            ));
+        }
         let g_words = axis_of(&cells[i]).is_some_and(|(_, g)| g);
         let (scale, unit_declared) = unit_of(i, g_words)?;
         return Ok(Layout {
@@ -627,6 +640,11 @@ mod tests {
         .unwrap();
         assert_eq!(c.channels[0].column.index, 2);
         assert_eq!(c.format, SourceFormat::Column);
+        let e = layout(Some(&header(&["t", "a"])), 2, Some("t"), &|l| {
+            format!("{l}")
+        })
+        .unwrap_err();
+        assert_eq!(e.field, "--column");
     }
 
     #[test]

@@ -253,7 +253,10 @@ impl<'l> Reader<'l> {
         if matches!(origin, RawTime::Clock(_)) != matches!(raw, RawTime::Clock(_)) {
             return Err(InputError::new(
                 self.at(row.line, tc),
-                format!("'{cell}' mixes clock times and numbers in the time column"),
+                format!(
+                    "'{}' mixes clock times and numbers in the time column",
+                    super::read::shown(cell)
+                ),
             ));
         }
         let rel = raw.minus(&origin);
@@ -264,8 +267,9 @@ impl<'l> Reader<'l> {
             return Err(InputError::new(
                 self.at(row.line, tc),
                 format!(
-                    "time t[{i}] = {cell} does not increase (previous {prev_cell} on line \
-                     {prev_line}): the record must be sorted by time, without repeats"
+                    "time t[{i}] = {} does not increase (previous {prev_cell} on line \
+                     {prev_line}): the record must be sorted by time, without repeats",
+                    super::read::shown(cell)
                 ),
             ));
         }

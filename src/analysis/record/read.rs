@@ -221,9 +221,27 @@ pub fn parse_cell(cell: &str, decimal_comma: bool) -> Result<f64, String> {
     };
     match parsed {
         Ok(v) if v.is_finite() => Ok(v),
-        Ok(_) => Err(format!("'{cell}' is not a finite number")),
-        Err(_) => Err(format!("'{cell}' is not a number")),
+        Ok(_) => Err(format!("'{}' is not a finite number", shown(cell))),
+        Err(_) => Err(format!("'{}' is not a number", shown(cell))),
     }
+}
+
+/// `text` as messages show it: on one line (control characters escaped) and at most 40
+/// characters (an unclosed quote can make a cell of the rest of the file).
+pub fn shown(text: &str) -> String {
+    let mut out = String::new();
+    for (i, c) in text.chars().enumerate() {
+        if i == 40 {
+            out.push('…');
+            break;
+        }
+        if c.is_control() {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
 }
 
 /// True if `cell` has a number's syntax (NaN and infinities included: a header is text).
@@ -463,5 +481,8 @@ mod tests {
         assert!(parse_cell("1,5", false).is_err());
         assert_eq!(parse_cell("1,5", true), Ok(1.5));
         assert_eq!(parse_cell("3.051757813E-5", false), Ok(3.051757813E-5));
+        // an unclosed quote swallows the rest of the file: the message stays short, one line
+        let e = parse_cell(&"1\n0.01,2\n".repeat(20), false).unwrap_err();
+        assert!(!e.contains('\n') && e.chars().count() < 100, "{e}");
     }
 }
