@@ -312,9 +312,154 @@ fn is_single_name(cell: &Cell) -> bool {
     )
 }
 
+/// The header's cells with what messages need.
+struct Cells<'h> {
+    cells: Vec<Cell<'h>>,
+    line: usize,
+    field: &'h dyn Fn(usize) -> String,
+}
+
+impl<'h> Cells<'h> {
+    fn new(header: &'h Header, field: &'h dyn Fn(usize) -> String) -> Self {
+        Self {
+            cells: header.cells.iter().map(|c| Cell::new(c)).collect(),
+            line: header.line,
+            field,
+        }
+    }
+
+    /// The error field of the header's cell `i`.
+    fn at(&self, i: usize) -> String {
+        format!(
+            "{}, {}",
+            (self.field)(self.line),
+            self.cells[i].column(i).describe()
+        )
+    }
+
+    fn listing(&self) -> String {
+        self.cells
+            .iter()
+            .map(|c| shown(c.raw))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    /// The first time column and its declared unit.
+    fn time(&self) -> Result<(Column, Option<TimeUnit>), InputError> {
+        for (i, c) in self.cells.iter().enumerate() {
+            match time_of(c) {
+                Some(Ok(unit)) => return Ok((c.column(i), unit)),
+                Some(Err(m)) => return Err(InputError::new(self.at(i), m)),
+                None => {}
+            }
+        }
+        Err(InputError::new(
+            (self.field)(self.line),
+            format!(
+                "no time column 't' in the header ({}): name it t, time, t_s or 'Time (s)'",
+                self.listing()
+            ),
+        ))
+    }
+
+    /// Channel `name` from cell `i`, its unit from the cell (`g_words`: the name says g).
+    fn channel(&self, i: usize, name: &str, g_words: bool) -> Result<Channel, InputError> {
+        let (scale, unit_declared) = match &self.cells[i].unit {
+            Some(u) => (
+                accel_scale(u).ok_or_else(|| {
+                    InputError::new(
+                        self.at(i),
+                        format!(
+                            "unknown acceleration unit '{}' (m/s^2, g, mg or cm/s^2 are read)",
+                            shown(u)
+                        ),
+                    )
+                })?,
+                true,
+            ),
+            None if g_words => (STANDARD_GRAVITY, true),
+            None => (1.0, false),
+        };
+        Ok(Channel {
+            name: name.to_owned(),
+            column: self.cells[i].column(i),
+            scale,
+            unit_declared,
+        })
+    }
+
+    /// The column named `name` (`--column`): exact, then any case, then without its unit.
+    fn named(&self, name: &str, time: &Column) -> Result<Channel, InputError> {
+        let c = &self.cells;
+        let i = c
+            .iter()
+            .position(|c| c.raw == name)
+            .or_else(|| c.iter().position(|c| c.raw.eq_ignore_ascii_case(name)))
+            .or_else(|| {
+                c.iter()
+                    .position(|c| split_unit(c.raw).0.eq_ignore_ascii_case(name.trim()))
+            })
+            .ok_or_else(|| {
+                InputError::new(
+                    "--column",
+                    format!(
+                        "no column '{}' in the header ({})",
+                        shown(name),
+                        self.listing()
+                    ),
+                )
+            })?;
+        if i == time.index {
+            return Err(InputError::new(
+                "--column",
+                format!("'{}' is the time column", shown(name)),
+            ));
+        }
+        self.channel(i, name, axis_of(&c[i]).is_some_and(|(_, g)| g))
+    }
+
+    /// The first x, y and z acceleration cells (index, g-words), other than the time.
+    fn axes(&self, time: &Column) -> [Option<(usize, bool)>; 3] {
+        let mut axes = [None; 3];
+        for (i, c) in self.cells.iter().enumerate() {
+            if i == time.index {
+                continue;
+            }
+            if let Some((a, g)) = axis_of(c)
+                && axes[a].is_none()
+            {
+                axes[a] = Some((i, g));
+            }
+        }
+        axes
+    }
+
+    /// The refusal of a header without accelerations.
+    fn no_accelerations(&self, axes: [Option<(usize, bool)>; 3]) -> InputError {
+        let found: Vec<&str> = ["x", "y", "z"]
+            .into_iter()
+            .zip(axes)
+            .filter_map(|(n, a)| a.map(|_| n))
+            .collect();
+        let found = if found.is_empty() {
+            String::new()
+        } else {
+            format!(" (found only {})", found.join(", "))
+        };
+        InputError::new(
+            (self.field)(self.line),
+            format!(
+                "no acceleration columns x, y, z or a{found} in the header ({}); name one with \
+                 --column NAME",
+                self.listing()
+            ),
+        )
+    }
+}
+
 /// Reads the layout from the header (or its absence: `first_len` cells in the first row).
-/// `column` is `--column NAME`. `field` builds error fields for a line; `file` is the field
-/// for the file as a whole.
+/// `column` is `--column NAME`. `field` builds error fields for a line.
 pub fn layout(
     header: Option<&Header>,
     first_len: usize,
@@ -324,148 +469,36 @@ pub fn layout(
     let Some(header) = header else {
         return headerless(first_len, column);
     };
-    let cells: Vec<Cell> = header.cells.iter().map(|c| Cell::new(c)).collect();
-    let at = |i: usize| format!("{}, {}", field(header.line), cells[i].column(i).describe());
-    let listing = || {
-        cells
-            .iter()
-            .map(|c| shown(c.raw))
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
-    let mut time = None;
-    for (i, c) in cells.iter().enumerate() {
-        match time_of(c) {
-            Some(Ok(unit)) => {
-                time = Some((c.column(i), unit));
-                break;
-            }
-            Some(Err(m)) => return Err(InputError::new(at(i), m)),
-            None => {}
-        }
-    }
-    let Some((time, time_unit)) = time else {
-        return Err(InputError::new(
-            field(header.line),
-            format!(
-                "no time column 't' in the header ({}): name it t, time, t_s or 'Time (s)'",
-                listing()
-            ),
-        ));
-    };
-    let unit_of = |i: usize, g_words: bool| -> Result<(f64, bool), InputError> {
-        match &cells[i].unit {
-            Some(u) => accel_scale(u).map(|s| (s, true)).ok_or_else(|| {
-                InputError::new(
-                    at(i),
-                    format!("unknown acceleration unit '{u}' (m/s^2, g, mg or cm/s^2 are read)"),
-                )
-            }),
-            None if g_words => Ok((STANDARD_GRAVITY, true)),
-            None => Ok((1.0, false)),
-        }
+    let cells = Cells::new(header, field);
+    let (time, time_unit) = cells.time()?;
+    let layout = |format, channels| Layout {
+        format,
+        time: time.clone(),
+        time_unit,
+        channels,
+        notes: Vec::new(),
     };
     if let Some(name) = column {
-        let i = cells
-            .iter()
-            .position(|c| c.raw == name)
-            .or_else(|| cells.iter().position(|c| c.raw.eq_ignore_ascii_case(name)))
-            .or_else(|| {
-                cells
-                    .iter()
-                    .position(|c| split_unit(c.raw).0.eq_ignore_ascii_case(name.trim()))
-            })
-            .ok_or_else(|| {
-                InputError::new(
-                    "--column",
-                    format!("no column '{}' in the header ({})", shown(name), listing()),
-                )
-            })?;
-        if i == time.index {
-            return Err(InputError::new(
-                "--column",
-                format!("'{}' is the time column", shown(name)),
-            ));
-        }
-        let g_words = axis_of(&cells[i]).is_some_and(|(_, g)| g);
-        let (scale, unit_declared) = unit_of(i, g_words)?;
-        return Ok(Layout {
-            format: SourceFormat::Column,
-            time,
-            time_unit,
-            channels: vec![Channel {
-                name: name.to_owned(),
-                column: cells[i].column(i),
-                scale,
-                unit_declared,
-            }],
-            notes: Vec::new(),
-        });
+        return Ok(layout(
+            SourceFormat::Column,
+            vec![cells.named(name, &time)?],
+        ));
     }
-    let mut axes: [Option<(usize, bool)>; 3] = [None; 3];
-    for (i, c) in cells.iter().enumerate() {
-        if i == time.index {
-            continue;
-        }
-        if let Some((a, g)) = axis_of(c)
-            && axes[a].is_none()
-        {
-            axes[a] = Some((i, g));
-        }
-    }
+    let axes = cells.axes(&time);
     if let [Some(x), Some(y), Some(z)] = axes {
-        let mut channels = Vec::with_capacity(3);
-        for (name, (i, g)) in ["x", "y", "z"].into_iter().zip([x, y, z]) {
-            let (scale, unit_declared) = unit_of(i, g)?;
-            channels.push(Channel {
-                name: name.to_owned(),
-                column: cells[i].column(i),
-                scale,
-                unit_declared,
-            });
-        }
-        let format = format_of(&cells, &time, &channels);
-        return Ok(Layout {
-            format,
-            time,
-            time_unit,
-            channels,
-            notes: Vec::new(),
-        });
+        let channels = ["x", "y", "z"]
+            .into_iter()
+            .zip([x, y, z])
+            .map(|(name, (i, g))| cells.channel(i, name, g))
+            .collect::<Result<Vec<_>, _>>()?;
+        let format = format_of(&cells.cells, &time, &channels);
+        return Ok(layout(format, channels));
     }
-    if let Some(i) = cells.iter().position(is_single_name) {
-        let (scale, unit_declared) = unit_of(i, false)?;
-        return Ok(Layout {
-            format: SourceFormat::GenericSingle,
-            time,
-            time_unit,
-            channels: vec![Channel {
-                name: "a".to_owned(),
-                column: cells[i].column(i),
-                scale,
-                unit_declared,
-            }],
-            notes: Vec::new(),
-        });
+    if let Some(i) = cells.cells.iter().position(is_single_name) {
+        let channel = cells.channel(i, "a", false)?;
+        return Ok(layout(SourceFormat::GenericSingle, vec![channel]));
     }
-    let found: Vec<&str> = ["x", "y", "z"]
-        .into_iter()
-        .zip(axes)
-        .filter_map(|(n, a)| a.map(|_| n))
-        .collect();
-    let found = if found.is_empty() {
-        String::new()
-    } else {
-        format!(" (found only {})", found.join(", "))
-    };
-    Err(InputError::new(
-        field(header.line),
-        format!(
-            "no acceleration columns x, y, z or a{found} in the header ({}); name one with \
-             --column NAME",
-            listing()
-        ),
-    ))
+    Err(cells.no_accelerations(axes))
 }
 
 fn headerless(first_len: usize, column: Option<&str>) -> Result<Layout, InputError> {

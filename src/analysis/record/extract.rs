@@ -297,63 +297,20 @@ impl<'l> Reader<'l> {
 
     fn finish(self, name: Option<&str>) -> Result<Record, InputError> {
         let layout = self.layout;
-        let file = match name {
-            Some(n) => format!("{n}: csv"),
-            None => "csv".into(),
-        };
         if self.rel.len() < 2 {
             return Err(InputError::new(
-                file,
+                match name {
+                    Some(n) => format!("{n}: csv"),
+                    None => "csv".into(),
+                },
                 format!("need at least 2 samples (found {})", self.rel.len()),
             ));
         }
         let origin = self.origin.unwrap_or(RawTime::Float(0.0));
-        let first_field = self.at(self.lines[0], &layout.time);
         let clock = matches!(origin, RawTime::Clock(_));
-        let mut steps: Vec<f64> = self.rel.windows(2).map(|w| w[1] - w[0]).collect();
-        let median = super::resample::median(&mut steps);
         let t0 = origin.approx();
-        let unit = match layout.time_unit {
-            Some(u) => u,
-            None if clock => TimeUnit::Seconds,
-            None if t0.abs() >= EPOCH_THRESHOLD => TimeUnit::ALL
-                .into_iter()
-                .find(|u| {
-                    let s = t0 * u.seconds();
-                    (EPOCH_WINDOW_S.0..=EPOCH_WINDOW_S.1).contains(&s)
-                })
-                .ok_or_else(|| {
-                    InputError::new(
-                        first_field.clone(),
-                        format!(
-                            "the first time {t0} cannot be seconds from the start, nor a \
-                             timestamp since 1970 in s, ms, µs or ns (2000–2100)"
-                        ),
-                    )
-                })?,
-            None => TimeUnit::Seconds,
-        };
+        let unit = self.time_unit(t0, clock)?;
         let scale = unit.seconds();
-        let step_s = median * scale;
-        if !(STEP_RANGE_S.0..=STEP_RANGE_S.1).contains(&step_s) {
-            let hint = if layout.time_unit.is_some() {
-                "check the unit in the header".to_owned()
-            } else {
-                format!(
-                    "if the times are not in {}, declare the unit in the header, e.g. \
-                     'time (ms)' or 't_ms'",
-                    unit.symbol()
-                )
-            };
-            return Err(InputError::new(
-                first_field,
-                format!(
-                    "a median time step of {median} {} (one sample every {step_s:.3e} s) \
-                     cannot be an accelerometer's time in seconds: {hint}",
-                    unit.symbol()
-                ),
-            ));
-        }
         let t0_s = t0 * scale;
         let epoch_s =
             (!clock && (EPOCH_WINDOW_S.0..=EPOCH_WINDOW_S.1).contains(&t0_s)).then_some(t0_s);
@@ -380,6 +337,53 @@ impl<'l> Reader<'l> {
             channels,
             notes: layout.notes.clone(),
         })
+    }
+
+    /// The time unit: declared, else from the first time `t0` (a timestamp since 1970, or
+    /// seconds); then the median step must be a plausible accelerometer's.
+    fn time_unit(&self, t0: f64, clock: bool) -> Result<TimeUnit, InputError> {
+        let declared = self.layout.time_unit;
+        let first_field = || self.at(self.lines[0], &self.layout.time);
+        let unit = match declared {
+            Some(u) => u,
+            None if clock => TimeUnit::Seconds,
+            None if t0.abs() >= EPOCH_THRESHOLD => TimeUnit::ALL
+                .into_iter()
+                .find(|u| (EPOCH_WINDOW_S.0..=EPOCH_WINDOW_S.1).contains(&(t0 * u.seconds())))
+                .ok_or_else(|| {
+                    InputError::new(
+                        first_field(),
+                        format!(
+                            "the first time {t0} cannot be seconds from the start, nor a \
+                             timestamp since 1970 in s, ms, µs or ns (2000–2100)"
+                        ),
+                    )
+                })?,
+            None => TimeUnit::Seconds,
+        };
+        let mut steps: Vec<f64> = self.rel.windows(2).map(|w| w[1] - w[0]).collect();
+        let median = super::resample::median(&mut steps);
+        let step_s = median * unit.seconds();
+        if (STEP_RANGE_S.0..=STEP_RANGE_S.1).contains(&step_s) {
+            return Ok(unit);
+        }
+        let hint = if declared.is_some() {
+            "check the unit in the header".to_owned()
+        } else {
+            format!(
+                "if the times are not in {}, declare the unit in the header, e.g. 'time (ms)' \
+                 or 't_ms'",
+                unit.symbol()
+            )
+        };
+        Err(InputError::new(
+            first_field(),
+            format!(
+                "a median time step of {median} {} (one sample every {step_s:.3e} s) cannot be \
+                 an accelerometer's time in seconds: {hint}",
+                unit.symbol()
+            ),
+        ))
     }
 }
 
