@@ -1,9 +1,9 @@
 //! RideLab: an 8-DOF full-vehicle ride model (seat, body bounce, pitch, roll, four wheels),
 //! integrated with the Newmark average-acceleration method, with ISO 2631-1 comfort.
 //!
-//! The engine depends on nalgebra, serde, libm (platform-independent trigonometry for the
-//! random road) and std only (`cargo check --no-default-features
-//! --lib`); the folders follow the data:
+//! The engine depends on nalgebra, serde, csv, libm (platform-independent trigonometry for
+//! the random road) and std only (`cargo check --no-default-features --lib`); the folders
+//! follow the data:
 //!
 //! | module | what |
 //! |--------|------|
@@ -11,8 +11,9 @@
 //! | [`road`] | road profiles under the two wheel tracks |
 //! | [`solver`] | the Newmark integrator |
 //! | [`pipeline`] | scenario, run loop, results, the paper's study |
-//! | [`analysis`] | ISO 2631-1 comfort, modes, frequency response, seat-tuning map |
+//! | [`analysis`] | ISO 2631-1 comfort, measured records (three axes, SEAT), modes, frequency response, seat-tuning map |
 //! | [`settings`] | every setting by typed key: the one check, the `name=value&…` codec, parameter files |
+//! | [`text`] | CSV tokenising shared by the readers of road profiles and records |
 //! | [`error`] | the one input error type, naming the field |
 //! | `cli` | the `ridelab` command line (native only) |
 //! | `app` | the egui interface (feature `app`) |
@@ -25,6 +26,7 @@ pub mod pipeline;
 pub mod road;
 pub mod settings;
 pub mod solver;
+pub mod text;
 
 pub use error::InputError;
 

@@ -1,125 +1,66 @@
-//! `ridelab comfort`: ISO 2631-1 figures of a measured acceleration record (CSV).
+//! `ridelab comfort`: ISO 2631-1 figures of a measured acceleration record (CSV from a phone
+//! app or `ridelab simulate`): three axes, totals, and SEAT against a floor record.
 
-use std::fmt::Write as _;
 use std::io::Write;
 use std::path::PathBuf;
 
-use crate::analysis::comfort::Comfort;
-use crate::error::{InputError, parse_number};
+use crate::analysis::record::{Axis, RecordOptions, assess_record, assess_seat};
+use crate::error::InputError;
 
 use super::output::{read_file, write_out};
+
+fn parse_vertical(text: &str) -> Result<Axis, String> {
+    Axis::parse("--vertical", text).map_err(|e| e.message)
+}
+
+fn parse_fore_aft(text: &str) -> Result<Axis, String> {
+    Axis::parse("--fore-aft", text).map_err(|e| e.message)
+}
 
 /// Options of `comfort`.
 #[derive(Debug, Clone, clap::Args)]
 pub struct Args {
-    /// The record: CSV with a time column and an acceleration column (m/s²).
+    /// The record: phyphox, Sensor Logger, Physics Toolbox, `t,a` or `t,x,y,z` CSV.
     #[arg(value_name = "FILE.csv")]
     pub file: PathBuf,
-    /// The acceleration column (default `a`).
+    /// Assess one column by its header name (Wk), as a single-axis record.
     #[arg(long, value_name = "NAME")]
     pub column: Option<String>,
+    /// The record's vertical axis (default: the one holding gravity, else z).
+    #[arg(long, value_name = "x|y|z", value_parser = parse_vertical)]
+    pub vertical: Option<Axis>,
+    /// The record's fore-aft axis (default: x if z is vertical, else z).
+    #[arg(long, value_name = "x|y|z", value_parser = parse_fore_aft)]
+    pub fore_aft: Option<Axis>,
+    /// A floor record measured with the seat's: adds SEAT (ISO 10326-1), a_w- and VDV-based.
+    #[arg(long, value_name = "FLOOR.csv")]
+    pub floor: Option<PathBuf>,
     /// JSON instead of text.
     #[arg(long)]
     pub json: bool,
 }
 
-/// Reads the record and prints its figures.
+/// Reads the record (and the floor record) and prints the figures.
 pub fn run<W: Write>(a: &Args, out: &mut W) -> Result<(), InputError> {
     let text = read_file(&a.file, "FILE.csv")?;
     let path = a.file.display().to_string();
-    let column = a.column.as_deref().unwrap_or("a");
-    let (t, acc) = read_record(&text, column)
-        .map_err(|e| InputError::new(format!("{path}: {}", e.field), e.message))?;
-    let c = Comfort::of_samples(&t, &acc)
-        .map_err(|e| InputError::new(format!("{path}: {}", e.field), e.message))?;
-    let text = if a.json {
-        serde_json::to_string_pretty(&c).map_err(|e| InputError::new("comfort", e.to_string()))?
-    } else {
-        let mut s = String::new();
-        let _ = writeln!(s, "ISO 2631-1 (Wk) assessment of '{column}' in {path}");
-        let _ = writeln!(s, "  samples          {}", acc.len());
-        let _ = writeln!(s, "  duration         {:.3} s", t[t.len() - 1] - t[0]);
-        let _ = writeln!(
-            s,
-            "  a_w (r.m.s.)     {:.4} m/s²  ({})",
-            c.aw_rms,
-            c.class.label()
-        );
-        let _ = writeln!(s, "  MTVV (1 s)       {:.4} m/s²", c.mtvv);
-        let _ = writeln!(s, "  VDV              {:.4} m/s^1.75", c.vdv);
-        let _ = writeln!(s, "  crest factor     {:.2}", c.crest_factor);
-        let _ = writeln!(
-            s,
-            "  peak |a|         {:.4} m/s²  (paper's reading: {})",
-            c.peak,
-            c.peak_class.label()
-        );
-        if let Some(w) = c.crest_warning() {
-            let _ = writeln!(s, "  warning: {w}");
+    let options = RecordOptions {
+        column: a.column.clone(),
+        vertical: a.vertical,
+        fore_aft: a.fore_aft,
+    };
+    let report = match &a.floor {
+        Some(floor) => {
+            let floor_text = read_file(floor, "--floor")?;
+            let floor_name = floor.display().to_string();
+            assess_seat(&text, Some(&path), &floor_text, Some(&floor_name), &options)?
         }
-        s
+        None => assess_record(&text, Some(&path), &options)?,
+    };
+    let text = if a.json {
+        report.to_json()
+    } else {
+        report.text(&path)
     };
     write_out(out, &text)
-}
-
-/// Reads columns `t` and `column` of a CSV record. With a header line the columns are
-/// found by name (`t` or `time`); without one, the first two columns are t and a.
-pub fn read_record(text: &str, column: &str) -> Result<(Vec<f64>, Vec<f64>), InputError> {
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim()))
-        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-    let Some((first_no, first)) = lines.next() else {
-        return Err(InputError::new("csv", "the file is empty"));
-    };
-    let cells: Vec<&str> = first.split(',').map(str::trim).collect();
-    let has_header = cells.iter().any(|c| c.parse::<f64>().is_err());
-    let (ti, ai, ncols) = if has_header {
-        let find = |names: &[&str]| cells.iter().position(|c| names.contains(c));
-        let ti = find(&["t", "time", "t_s"]).ok_or_else(|| {
-            InputError::new(
-                format!("csv line {first_no}"),
-                "no time column 't' in the header",
-            )
-        })?;
-        let ai = find(&[column]).ok_or_else(|| {
-            InputError::new(
-                "--column",
-                format!("no column '{column}' in the header ({})", cells.join(", ")),
-            )
-        })?;
-        (ti, ai, cells.len())
-    } else {
-        if column != "a" {
-            return Err(InputError::new(
-                "--column",
-                format!("the file has no header line, so there is no column '{column}'"),
-            ));
-        }
-        (0, 1, cells.len())
-    };
-    let mut t = Vec::new();
-    let mut a = Vec::new();
-    let data = if has_header {
-        None
-    } else {
-        Some((first_no, first))
-    };
-    for (no, line) in data.into_iter().chain(lines) {
-        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-        if cells.len() < ncols.min(ti.max(ai) + 1) || cells.len() <= ti.max(ai) {
-            return Err(InputError::new(
-                format!("csv line {no}"),
-                format!("expected {ncols} columns, found {}", cells.len()),
-            ));
-        }
-        let field = format!("csv line {no}");
-        t.push(parse_number(&field, cells[ti])?);
-        a.push(parse_number(&field, cells[ai])?);
-    }
-    if a.len() < 2 {
-        return Err(InputError::new("csv", "need at least 2 samples"));
-    }
-    Ok((t, a))
 }

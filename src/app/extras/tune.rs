@@ -364,6 +364,14 @@ impl TuneView {
                 b.value,
                 b.travel * 1000.0
             ));
+            if b.on_edge {
+                ui.colored_label(
+                    ui.visuals().warn_fg_color,
+                    "The best cell lies on the edge of the grid: the optimum may lie outside the \
+                     ranges searched. Widen the k_seat or c_seat range (or set end stops: without \
+                     them the softest seat always looks best).",
+                );
+            }
         } else {
             ui.label(format!(
                 "No cell keeps the seat travel within {limit_mm:.0} mm."
