@@ -172,6 +172,9 @@ fn setup(o: &Opts) -> Result<(Vehicle, Scenario), InputError> {
         }
     }
     for (k, v) in &o.sets {
+        if set_contact_temporary(&mut vehicle, k, v)? {
+            continue;
+        }
         if Vehicle::is_parameter(k) {
             vehicle.set(k, parse_number(k, v)?)?;
         } else if k == "road" && v == "measured" {
@@ -198,6 +201,37 @@ fn setup(o: &Opts) -> Result<(Vehicle, Scenario), InputError> {
         }
     }
     Ok((vehicle, sc))
+}
+
+/// TEMPORARY (physics branch, until the lead's typed settings take these names): applies
+/// `--set` for the contact settings `tyre_contact` (`linear` | `liftoff`), `seat_stroke`,
+/// `susp_stroke` (metres, or `none`), `k_seat_stop`, `k_susp_stop` (N/m). Returns whether
+/// `name` was one of them.
+fn set_contact_temporary(
+    vehicle: &mut Vehicle,
+    name: &str,
+    value: &str,
+) -> Result<bool, InputError> {
+    use crate::model::contact::TyreContact;
+    let mut c = vehicle.contact;
+    let stroke = |v: &str| -> Result<Option<f64>, InputError> {
+        if v.trim().eq_ignore_ascii_case("none") {
+            Ok(None)
+        } else {
+            Ok(Some(parse_number(name, v)?))
+        }
+    };
+    match name {
+        "tyre_contact" => c.tyre_contact = TyreContact::from_name(value)?,
+        "seat_stroke" => c.seat_stroke = stroke(value)?,
+        "susp_stroke" => c.susp_stroke = stroke(value)?,
+        "k_seat_stop" => c.k_seat_stop = parse_number(name, value)?,
+        "k_susp_stop" => c.k_susp_stop = parse_number(name, value)?,
+        _ => return Ok(false),
+    }
+    c.validate()?;
+    vehicle.contact = c;
+    Ok(true)
 }
 
 /// The options that set up a run (see [`setup`]).
@@ -292,10 +326,29 @@ pub fn report_table(report: &Report, markdown: bool) -> String {
         ("class (a_w)", ""),
         ("paper's peak class", ""),
     ];
+    // Beyond the paper: time off the road per wheel with lift-off tyres, stop figures with
+    // strokes. The paper's linear table stays as it was.
+    let liftoff = report.contact.tyre_contact == crate::model::contact::TyreContact::Liftoff;
+    let stops = report.contact.seat_stroke.is_some() || report.contact.susp_stroke.is_some();
+    let mut header: Vec<&str> = cols.iter().map(|c| c.0).collect();
+    if liftoff {
+        header.extend(["air fl s", "air rl s", "air fr s", "air rr s"]);
+    }
+    if stops {
+        header.extend(["stop hits", "max stop N"]);
+    }
     let mut rows: Vec<Vec<String>> = Vec::new();
     for r in &report.runs {
         let pk = |n: &str| r.peaks.get(n).map_or(f64::NAN, |p| p.value);
         let c = &r.seat_comfort;
+        let mut extra = Vec::new();
+        if liftoff {
+            extra.extend((0..4).map(|i| format!("{:.4}", r.airborne_s.get(i))));
+        }
+        if stops {
+            extra.push(r.end_stop_hits.to_string());
+            extra.push(format!("{:.0}", r.max_stop_force_n));
+        }
         rows.push(vec![
             r.road.clone(),
             format!("{:.0}", r.speed_kmh),
@@ -313,12 +366,28 @@ pub fn report_table(report: &Report, markdown: bool) -> String {
             c.class.label().to_owned(),
             c.peak_class.label().to_owned(),
         ]);
+        if let Some(row) = rows.last_mut() {
+            row.extend(extra);
+        }
     }
     let mut s = String::new();
     let _ = writeln!(
         s,
         "RideLab — the paper's study (peak |value| of each quantity; seat comfort per ISO 2631-1)"
     );
+    if !report.contact.is_linear() {
+        let c = &report.contact;
+        let stroke = |x: Option<f64>| x.map_or_else(|| "none".to_owned(), |v| format!("{v} m"));
+        let _ = writeln!(
+            s,
+            "tyre_contact = {}, seat_stroke = {} (k_seat_stop {} N/m), susp_stroke = {} (k_susp_stop {} N/m)",
+            c.tyre_contact.name(),
+            stroke(c.seat_stroke),
+            c.k_seat_stop,
+            stroke(c.susp_stroke),
+            c.k_susp_stop
+        );
+    }
     let _ = writeln!(
         s,
         "natural frequencies (Hz): {}",
@@ -331,21 +400,17 @@ pub fn report_table(report: &Report, markdown: bool) -> String {
     );
     let _ = writeln!(s);
     if markdown {
-        let _ = writeln!(
-            s,
-            "| {} |",
-            cols.iter().map(|c| c.0).collect::<Vec<_>>().join(" | ")
-        );
-        let _ = writeln!(s, "|{}", "---|".repeat(cols.len()));
+        let _ = writeln!(s, "| {} |", header.join(" | "));
+        let _ = writeln!(s, "|{}", "---|".repeat(header.len()));
         for r in &rows {
             let _ = writeln!(s, "| {} |", r.join(" | "));
         }
     } else {
-        let widths: Vec<usize> = (0..cols.len())
+        let widths: Vec<usize> = (0..header.len())
             .map(|i| {
                 rows.iter()
                     .map(|r| r[i].chars().count())
-                    .chain([cols[i].0.chars().count()])
+                    .chain([header[i].chars().count()])
                     .max()
                     .unwrap_or(0)
             })
@@ -358,7 +423,7 @@ pub fn report_table(report: &Report, markdown: bool) -> String {
                 .collect::<Vec<_>>()
                 .join("  ")
         };
-        let _ = writeln!(s, "{}", line(cols.iter().map(|c| c.0).collect()));
+        let _ = writeln!(s, "{}", line(header.clone()));
         for r in &rows {
             let _ = writeln!(s, "{}", line(r.iter().map(|c| c.as_str()).collect()));
         }

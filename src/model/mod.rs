@@ -1,5 +1,9 @@
-//! What the car is: its parameters ([`vehicle`]) and the spring-damper elements they assemble
-//! into M, C, K and the road-input matrices ([`assembly`]).
+//! What the car is: its parameters ([`vehicle`]), the spring-damper elements they assemble
+//! into M, C, K and the road-input matrices ([`assembly`]), and beyond the paper the tyre
+//! contact and end-stop settings ([`contact`]) with the piecewise-linear elements they switch
+//! on ([`piecewise`]).
 
 pub mod assembly;
+pub mod contact;
+pub mod piecewise;
 pub mod vehicle;

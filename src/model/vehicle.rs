@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{InputError, require_non_negative, require_positive};
+use crate::model::contact::Contact;
 
 /// Number of degrees of freedom of the full-vehicle model.
 pub const NDOF: usize = 8;
@@ -79,6 +80,11 @@ pub struct Vehicle {
     pub seat_from_front: f64,
     /// Seat position right of the left wheels, L_psl (m). Default 0.4.
     pub seat_from_left: f64,
+    /// Beyond the paper: tyre contact (`linear` | `liftoff`) and the seat's and struts' end
+    /// stops. Default [`Contact::paper`]: the paper's linear tyres, no stops. Left out of the
+    /// JSON while it is the default.
+    #[serde(default, skip_serializing_if = "Contact::is_paper")]
+    pub contact: Contact,
 }
 
 impl Default for Vehicle {
@@ -418,6 +424,7 @@ impl Vehicle {
             l_right: 0.75,
             seat_from_front: 1.0,
             seat_from_left: 0.4,
+            contact: Contact::paper(),
         }
     }
 
@@ -541,7 +548,7 @@ impl Vehicle {
                 ),
             ));
         }
-        Ok(())
+        self.contact.validate()
     }
 
     /// Reads a parameter file (the JSON that `ridelab params` prints). Unknown fields,
@@ -555,6 +562,13 @@ impl Vehicle {
         })?;
         let mut v = Self::paper();
         for (name, val) in obj {
+            // TEMPORARY (physics branch): the contact settings as the nested object that
+            // `to_json` writes; the lead's typed settings will replace this.
+            if name == "contact" {
+                v.contact = serde_json::from_value(val.clone())
+                    .map_err(|e| InputError::new("contact", e.to_string()))?;
+                continue;
+            }
             if !Self::is_parameter(name) {
                 return Err(InputError::new(name.as_str(), "unknown parameter"));
             }

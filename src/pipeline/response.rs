@@ -1,5 +1,6 @@
 //! Results of a run: the stored time histories ([`Response`]) and the on-the-fly summary
-//! ([`Summary`]: peaks and their times, seat comfort, lift-off warnings).
+//! ([`Summary`]: peaks and their times, seat comfort, time off the road, end-stop hits,
+//! warnings).
 
 use std::io::{self, Write};
 
@@ -9,8 +10,13 @@ use serde::ser::SerializeMap;
 use crate::analysis::comfort::{Comfort, ComfortMeter};
 use crate::analysis::weighting::Weighting;
 use crate::error::InputError;
+use crate::model::assembly::ElementKind;
+use crate::model::contact::TyreContact;
+use crate::model::piecewise::{ElementState, STOP_NAMES, stop_index};
 use crate::model::vehicle::CORNERS;
-use crate::pipeline::simulate::{COL_A, COL_ELEMENT, COL_X, COLUMNS, NCOL, Observer, Plan};
+use crate::pipeline::simulate::{
+    COL_A, COL_ELEMENT, COL_X, COLUMNS, ContactEvent, NCOL, Observer, Plan,
+};
 
 /// Every row of a run, stored row-major; memory is `rows × 42 × 8` bytes, reserved once.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -140,7 +146,96 @@ impl Serialize for PeakTimes<'_> {
     }
 }
 
-/// Accumulates peaks, the seat's ISO 2631-1 comfort and tyre lift-off while a run goes.
+/// End-stop figures of one element over a run.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct StopStats {
+    /// Times the stop was met (from free travel onto either stop).
+    pub hits: u32,
+    /// Largest force of the stop itself (N, magnitude), at the output rows.
+    pub max_force_n: f64,
+}
+
+/// One value per wheel, serialised as `{wheel_fl, wheel_rl, wheel_fr, wheel_rr}` (DOF order).
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+pub struct PerWheel<T> {
+    /// Front left.
+    pub wheel_fl: T,
+    /// Rear left.
+    pub wheel_rl: T,
+    /// Front right.
+    pub wheel_fr: T,
+    /// Rear right.
+    pub wheel_rr: T,
+}
+
+impl<T> PerWheel<T> {
+    /// From values in corner order fl, rl, fr, rr.
+    pub fn from_corners([fl, rl, fr, rr]: [T; 4]) -> Self {
+        Self {
+            wheel_fl: fl,
+            wheel_rl: rl,
+            wheel_fr: fr,
+            wheel_rr: rr,
+        }
+    }
+
+    /// The value of corner `i` (0 = fl, 1 = rl, 2 = fr, 3 = rr).
+    pub fn get(&self, i: usize) -> &T {
+        match i {
+            0 => &self.wheel_fl,
+            1 => &self.wheel_rl,
+            2 => &self.wheel_fr,
+            _ => &self.wheel_rr,
+        }
+    }
+}
+
+/// End-stop figures per element, serialised as `{seat, susp_fl, susp_rl, susp_fr, susp_rr}`.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct EndStops {
+    /// The seat's end stops.
+    pub seat: StopStats,
+    /// The front-left strut's bump and rebound stops.
+    pub susp_fl: StopStats,
+    /// The rear-left strut's.
+    pub susp_rl: StopStats,
+    /// The front-right strut's.
+    pub susp_fr: StopStats,
+    /// The rear-right strut's.
+    pub susp_rr: StopStats,
+}
+
+impl EndStops {
+    /// From figures in the order of [`STOP_NAMES`].
+    pub fn from_array([seat, susp_fl, susp_rl, susp_fr, susp_rr]: [StopStats; 5]) -> Self {
+        Self {
+            seat,
+            susp_fl,
+            susp_rl,
+            susp_fr,
+            susp_rr,
+        }
+    }
+
+    /// The figures in the order of [`STOP_NAMES`].
+    pub fn to_array(&self) -> [StopStats; 5] {
+        [
+            self.seat,
+            self.susp_fl,
+            self.susp_rl,
+            self.susp_fr,
+            self.susp_rr,
+        ]
+    }
+}
+
+/// Accumulates peaks, the seat's ISO 2631-1 comfort, time off the road and end-stop hits
+/// while a run goes.
+///
+/// Time off the road: with `tyre_contact = liftoff` the flights between the located
+/// lift-off and landing events; with the paper's `linear` tyre the rows where the tyre's
+/// dynamic tension exceeds its static load (where the real tyre would have left the road),
+/// one step each.
 #[derive(Debug, Clone)]
 pub struct Summary {
     peak_value: [f64; NCOL - 1],
@@ -152,6 +247,15 @@ pub struct Summary {
     dt: f64,
     seat_stretch: [f64; 8],
     seat_travel: Peak,
+    tyre_contact: TyreContact,
+    air_open: [Option<f64>; 4],
+    air: [Vec<[f64; 2]>; 4],
+    stops: [StopStats; 5],
+    stop_stroke: [Option<f64>; 5],
+    stop_k: [f64; 5],
+    stop_stretch: [[f64; 8]; 5],
+    any_stop: bool,
+    last_t: f64,
 }
 
 impl Default for Summary {
@@ -173,6 +277,15 @@ impl Summary {
             dt: 0.0,
             seat_stretch: [0.0; 8],
             seat_travel: Peak::default(),
+            tyre_contact: TyreContact::Linear,
+            air_open: [None; 4],
+            air: Default::default(),
+            stops: [StopStats::default(); 5],
+            stop_stroke: [None; 5],
+            stop_k: [0.0; 5],
+            stop_stretch: [[0.0; 8]; 5],
+            any_stop: false,
+            last_t: 0.0,
         }
     }
 
@@ -198,14 +311,91 @@ impl Summary {
         self.meter.as_ref().map(|m| m.finish())
     }
 
-    /// Lift-off warnings, one per wheel that left the ground.
+    /// The tyre contact mode of the run.
+    pub fn tyre_contact(&self) -> TyreContact {
+        self.tyre_contact
+    }
+
+    /// Intervals [start, end] (s) each wheel spent off the road, corner order. A flight still
+    /// going at the end of the run ends there (with the linear tyre: one step after the last
+    /// row, each row counting one step).
+    pub fn airborne_intervals(&self) -> [Vec<[f64; 2]>; 4] {
+        let mut out = self.air.clone();
+        let end = match self.tyre_contact {
+            TyreContact::Linear => self.last_t + self.dt,
+            TyreContact::Liftoff => self.last_t,
+        };
+        for (o, open) in out.iter_mut().zip(self.air_open) {
+            if let Some(t0) = open {
+                o.push([t0, end]);
+            }
+        }
+        out
+    }
+
+    /// Time (s) each wheel spent off the road, corner order: with `liftoff` the sum of its
+    /// located flights; with the linear tyre the steps where its dynamic tension exceeds its
+    /// static load, times dt (what the warnings call "airborne in all").
+    pub fn airborne_s(&self) -> [f64; 4] {
+        match self.tyre_contact {
+            TyreContact::Linear => self.lift_steps.map(|n| n as f64 * self.dt),
+            TyreContact::Liftoff => self
+                .airborne_intervals()
+                .map(|v| v.iter().fold(0.0, |sum, [a, b]| sum + (b - a))),
+        }
+    }
+
+    /// The first time (s) any wheel left the road, if one did.
+    pub fn first_liftoff(&self) -> Option<f64> {
+        self.airborne_intervals()
+            .iter()
+            .filter_map(|v| v.first().map(|i| i[0]))
+            .reduce(f64::min)
+    }
+
+    /// End-stop hits and largest stop forces, in the order of [`STOP_NAMES`].
+    pub fn end_stops(&self) -> [StopStats; 5] {
+        self.stops
+    }
+
+    /// Lift-off warnings, one per wheel that left the ground, and a line per end stop hit.
     pub fn warnings(&self) -> Vec<String> {
         let mut out = Vec::new();
-        for ((corner, first), steps) in CORNERS.iter().zip(self.lift_first).zip(self.lift_steps) {
-            if let Some(t) = first {
+        match self.tyre_contact {
+            TyreContact::Linear => {
+                for ((corner, first), steps) in
+                    CORNERS.iter().zip(self.lift_first).zip(self.lift_steps)
+                {
+                    if let Some(t) = first {
+                        out.push(format!(
+                            "wheel_{corner} leaves the ground at t = {t:.4} s ({:.4} s airborne in all); the linear tyre cannot lift off, so the response from then on is not physical; set tyre_contact=liftoff to let the wheel leave the road",
+                            steps as f64 * self.dt
+                        ));
+                    }
+                }
+            }
+            TyreContact::Liftoff => {
+                let air = self.airborne_intervals();
+                for (corner, flights) in CORNERS.iter().zip(&air) {
+                    if let Some(first) = flights.first() {
+                        let total = flights.iter().fold(0.0, |sum, [a, b]| sum + (b - a));
+                        out.push(format!(
+                            "wheel_{corner} leaves the road at t = {:.4} s: {total:.4} s off the road in {} flight{} (tyre_contact=liftoff)",
+                            first[0],
+                            flights.len(),
+                            if flights.len() == 1 { "" } else { "s" }
+                        ));
+                    }
+                }
+            }
+        }
+        for (name, st) in STOP_NAMES.iter().zip(&self.stops) {
+            if st.hits > 0 {
                 out.push(format!(
-                    "wheel_{corner} leaves the ground at t = {t:.4} s ({:.4} s airborne in all); the linear tyre cannot lift off, so the response from then on is not physical",
-                    steps as f64 * self.dt
+                    "{name} meets its end stop {} time{}, largest stop force {:.0} N",
+                    st.hits,
+                    if st.hits == 1 { "" } else { "s" },
+                    st.max_force_n
                 ));
             }
         }
@@ -220,11 +410,30 @@ impl Observer for Summary {
         self.static_loads = plan.static_tyre_loads;
         self.seat_stretch = plan.seat_stretch;
         self.meter = ComfortMeter::new(Weighting::Wk, plan.dt).ok();
+        self.tyre_contact = plan.contact.tyre_contact;
+        let c = &plan.contact;
+        self.stop_stroke = [
+            c.seat_stroke,
+            c.susp_stroke,
+            c.susp_stroke,
+            c.susp_stroke,
+            c.susp_stroke,
+        ];
+        self.stop_k = [
+            c.k_seat_stop,
+            c.k_susp_stop,
+            c.k_susp_stop,
+            c.k_susp_stop,
+            c.k_susp_stop,
+        ];
+        self.stop_stretch = plan.stop_stretch;
+        self.any_stop = self.stop_stroke.iter().any(Option::is_some);
     }
 
     #[inline(always)]
     fn observe(&mut self, row: &[f64; NCOL]) {
         let t = row[0];
+        self.last_t = t;
         // Most steps raise no peak: find that out with one vectorisable pass first.
         let raised = self
             .peak_value
@@ -260,13 +469,64 @@ impl Observer for Summary {
                 time: t,
             };
         }
-        for i in 0..4 {
-            // Tyre force is tension-positive; the tyre lifts when the dynamic tension
-            // exceeds the static compression.
-            if row[COL_ELEMENT + 5 + i] > self.static_loads[i] {
-                self.lift_steps[i] += 1;
-                if self.lift_first[i].is_none() {
-                    self.lift_first[i] = Some(t);
+        if self.tyre_contact == TyreContact::Linear {
+            for i in 0..4 {
+                // Tyre force is tension-positive; the tyre lifts when the dynamic tension
+                // exceeds the static compression.
+                if row[COL_ELEMENT + 5 + i] > self.static_loads[i] {
+                    self.lift_steps[i] += 1;
+                    if self.lift_first[i].is_none() {
+                        self.lift_first[i] = Some(t);
+                    }
+                    if self.air_open[i].is_none() {
+                        self.air_open[i] = Some(t);
+                    }
+                } else if let Some(t0) = self.air_open[i].take() {
+                    self.air[i].push([t0, t]);
+                }
+            }
+        }
+        if self.any_stop {
+            self.observe_stops(row);
+        }
+    }
+
+    fn switch(&mut self, event: &ContactEvent) {
+        match event.element {
+            ElementKind::Tyre(i) => match event.to {
+                ElementState::Airborne => {
+                    self.air_open[i].get_or_insert(event.t);
+                }
+                _ => {
+                    if let Some(t0) = self.air_open[i].take() {
+                        self.air[i].push([t0, event.t]);
+                    }
+                }
+            },
+            kind => {
+                if let Some(i) = stop_index(kind)
+                    && event.from == ElementState::Free
+                {
+                    self.stops[i].hits += 1;
+                }
+            }
+        }
+    }
+}
+
+impl Summary {
+    /// The stops' own forces at this row: k·(|s| − stroke) beyond the stroke.
+    fn observe_stops(&mut self, row: &[f64; NCOL]) {
+        for i in 0..5 {
+            if let Some(stroke) = self.stop_stroke[i] {
+                let s: f64 = self.stop_stretch[i]
+                    .iter()
+                    .zip(&row[COL_X..COL_X + 8])
+                    .map(|(b, x)| b * x)
+                    .sum();
+                let f = self.stop_k[i] * (s.abs() - stroke).max(0.0);
+                if f > self.stops[i].max_force_n {
+                    self.stops[i].max_force_n = f;
                 }
             }
         }
@@ -290,8 +550,24 @@ pub struct RunSummary {
     pub seat_comfort: Comfort,
     /// Peak seat travel |x_seat − seat attachment point| (m).
     pub seat_travel: f64,
-    /// Lift-off and crest-factor warnings.
+    /// Lift-off, end-stop and crest-factor warnings.
     pub warnings: Vec<String>,
+    /// Tyre contact of the run: `linear` (the paper) or `liftoff`.
+    pub tyre_contact: TyreContact,
+    /// Time (s) each wheel spent off the road. With `liftoff` the located flights; with the
+    /// paper's linear tyre the time its dynamic tension exceeds its static load (where a real
+    /// tyre would be off the road; the linear one pulls on it), counted in whole steps.
+    pub airborne_s: PerWheel<f64>,
+    /// First time (s) any wheel left the road, or null.
+    pub first_liftoff_s: Option<f64>,
+    /// Each wheel's times off the road as [t_start, t_end] (s).
+    pub airborne_intervals: PerWheel<Vec<[f64; 2]>>,
+    /// End-stop hits and largest stop force (N) of the seat and each strut.
+    pub end_stops: EndStops,
+    /// End-stop hits of all elements.
+    pub end_stop_hits: u32,
+    /// Largest force of any end stop (N).
+    pub max_stop_force_n: f64,
 }
 
 impl RunSummary {
@@ -311,6 +587,7 @@ impl RunSummary {
         if let Some(w) = seat_comfort.crest_warning() {
             warnings.push(format!("seat: {w}"));
         }
+        let stops = summary.end_stops();
         Ok(Self {
             road: road.to_owned(),
             speed_kmh,
@@ -320,6 +597,13 @@ impl RunSummary {
             seat_comfort,
             seat_travel: summary.seat_travel().value,
             warnings,
+            tyre_contact: summary.tyre_contact(),
+            airborne_s: PerWheel::from_corners(summary.airborne_s()),
+            first_liftoff_s: summary.first_liftoff(),
+            airborne_intervals: PerWheel::from_corners(summary.airborne_intervals()),
+            end_stops: EndStops::from_array(stops),
+            end_stop_hits: stops.iter().map(|s| s.hits).sum(),
+            max_stop_force_n: stops.iter().map(|s| s.max_force_n).fold(0.0, f64::max),
         })
     }
 }

@@ -4,16 +4,26 @@
 //! a [`Response`](crate::pipeline::response::Response) stores rows, a
 //! [`Summary`](crate::pipeline::response::Summary) keeps peaks and comfort on the fly, so the
 //! paper's study need not store its 600 000 steps.
+//!
+//! The paper's linear model runs a premultiplied Newmark loop ([`Newmark`]). When the
+//! vehicle's [`Contact`] settings switch on tyres that can leave the road or end stops, the
+//! run takes the piecewise-linear path ([`PiecewiseNewmark`]): the same rows on the same grid
+//! t = n·dt, and every located switch handed to the observer as a [`ContactEvent`].
 
 use nalgebra::SMatrix;
 
 use crate::analysis::modes::Modes;
 use crate::error::InputError;
-use crate::model::assembly::{Assembly, Vec8};
+use crate::model::assembly::{Assembly, ElementKind, Vec8};
+use crate::model::contact::{Contact, TyreContact};
+use crate::model::piecewise::{
+    ElementState, Piecewise, element_column, stiffest, stop_rows, vehicle_elements,
+};
 use crate::model::vehicle::Vehicle;
 use crate::pipeline::scenario::{MAX_STEPS, SETTLE_TIME_S, STEPS_PER_PERIOD, Scenario};
 use crate::road::Road;
 use crate::solver::newmark::{Newmark, State};
+use crate::solver::nonlinear::{PiecewiseElement, PiecewiseNewmark};
 
 /// Number of columns of a response row.
 pub const NCOL: usize = 42;
@@ -82,12 +92,28 @@ pub fn column_index(name: &str) -> Option<usize> {
     COLUMNS.iter().position(|c| *c == name)
 }
 
+/// A located switch of a tyre's contact or of an end stop, inside a step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactEvent {
+    /// When (s); between the rows of its step.
+    pub t: f64,
+    /// The element: a tyre, the seat or a strut.
+    pub element: ElementKind,
+    /// The state left.
+    pub from: ElementState,
+    /// The state entered.
+    pub to: ElementState,
+}
+
 /// Receives the rows of a run, one per step, starting with t = 0.
 pub trait Observer {
     /// Called once before the first row, with the resolved plan.
     fn start(&mut self, _plan: &Plan) {}
     /// One row of [`COLUMNS`].
     fn observe(&mut self, row: &[f64; NCOL]);
+    /// A located switch (lift-off, landing, an end stop met or left), called before the row
+    /// that ends its step. Only runs with non-linear [`Contact`] settings have any.
+    fn switch(&mut self, _event: &ContactEvent) {}
 }
 
 impl<A: Observer, B: Observer> Observer for (A, B) {
@@ -98,6 +124,10 @@ impl<A: Observer, B: Observer> Observer for (A, B) {
     fn observe(&mut self, row: &[f64; NCOL]) {
         self.0.observe(row);
         self.1.observe(row);
+    }
+    fn switch(&mut self, event: &ContactEvent) {
+        self.0.switch(event);
+        self.1.switch(event);
     }
 }
 
@@ -118,6 +148,10 @@ pub struct Plan {
     pub static_tyre_loads: [f64; 4],
     /// Stretch row of the seat cushion: seat travel (m) = this · displacements.
     pub seat_stretch: [f64; 8],
+    /// Tyre contact and end stops of the run.
+    pub contact: Contact,
+    /// Stretch rows of the seat and the struts (fl, rl, fr, rr), which may carry end stops.
+    pub stop_stretch: [[f64; 8]; 5],
 }
 
 /// The automatic step (s): `STEPS_PER_PERIOD` steps per shortest natural period and per
@@ -134,7 +168,9 @@ pub fn automatic_duration(vehicle: &Vehicle, road: &Road, speed: f64) -> f64 {
     (end.max(0.0) + vehicle.wheelbase()) / speed + SETTLE_TIME_S
 }
 
-/// Resolves dt and the duration and checks them (step count, Newmark stability).
+/// Resolves dt and the duration and checks them (step count, Newmark stability). With end
+/// stops the automatic step and the stability limit follow the stiffest state (every stop
+/// engaged).
 pub fn plan(
     vehicle: &Vehicle,
     scenario: &Scenario,
@@ -142,8 +178,26 @@ pub fn plan(
     road: &Road,
 ) -> Result<Plan, InputError> {
     scenario.validate()?;
+    vehicle.contact.validate()?;
     let speed = scenario.speed_m_s();
-    let modes = Modes::of(asm);
+    let modes = if vehicle.contact.is_linear() {
+        Modes::of(asm)
+    } else {
+        Modes::of(&stiffest(asm, &vehicle.contact))
+    };
+    let static_tyre_loads = asm.static_tyre_loads();
+    if vehicle.contact.tyre_contact == TyreContact::Liftoff
+        && let Some(i) = static_tyre_loads.iter().position(|l| l.is_nan() || *l <= 0.0)
+    {
+        return Err(InputError::new(
+            "tyre_contact",
+            format!(
+                "liftoff needs every tyre loaded at rest; wheel_{} carries {:.1} N",
+                crate::model::vehicle::CORNERS[i],
+                static_tyre_loads[i]
+            ),
+        ));
+    }
     let dt = match scenario.dt {
         Some(dt) => dt,
         None => automatic_dt(&modes, road, speed),
@@ -185,8 +239,10 @@ pub fn plan(
         duration: steps as f64 * dt,
         speed,
         auto_dt: scenario.dt.is_none(),
-        static_tyre_loads: asm.static_tyre_loads(),
+        static_tyre_loads,
         seat_stretch: asm.elements[0].b.into(),
+        contact: vehicle.contact,
+        stop_stretch: stop_rows(asm).map(Into::into),
     })
 }
 
@@ -214,6 +270,10 @@ pub fn run<O: Observer>(
     let road = scenario.road.build()?;
     let asm = Assembly::new(vehicle);
     let plan = plan(vehicle, scenario, &asm, &road)?;
+    if !vehicle.contact.is_linear() {
+        run_piecewise(vehicle, scenario, &asm, &road, &plan, observer)?;
+        return Ok(plan);
+    }
     let nm = Newmark::with_parameters(asm.m, asm.c, asm.k, plan.dt, scenario.gamma, scenario.beta)?;
     // The load is K_g u + C_g u̇; premultiply by the Newmark load gain once.
     let gk: SMatrix<f64, 8, 4> = nm.load_gain() * asm.kg;
@@ -288,6 +348,87 @@ impl Loop<'_> {
     fn steps_avx2<O: Observer>(&self, s: &mut State<8>, row: &mut [f64; NCOL], observer: &mut O) {
         self.steps(s, row, observer);
     }
+}
+
+/// Road heights and rates at time `t`, stacked (fl, rl, fr, rr, then their rates): the
+/// inputs of the piecewise solver.
+#[inline(always)]
+fn stacked_inputs(road: &Road, t: f64, wheelbase: f64, speed: f64) -> nalgebra::SVector<f64, 8> {
+    let (u, ud) = wheel_inputs(road, speed * t, wheelbase, speed);
+    nalgebra::SVector::<f64, 8>::from([u[0], u[1], u[2], u[3], ud[0], ud[1], ud[2], ud[3]])
+}
+
+/// The run with tyres that can leave the road and end stops: the piecewise-linear Newmark
+/// solver, switches located inside each step and handed to the observer; rows on the grid.
+fn run_piecewise<O: Observer>(
+    vehicle: &Vehicle,
+    scenario: &Scenario,
+    asm: &Assembly,
+    road: &Road,
+    plan: &Plan,
+    observer: &mut O,
+) -> Result<(), InputError> {
+    let listed = vehicle_elements(vehicle, asm);
+    let kinds: Vec<ElementKind> = listed.iter().map(|(k, _)| *k).collect();
+    let elements: Vec<Piecewise<8, 8>> = listed.iter().map(|(_, e)| *e).collect();
+    let mut g = SMatrix::<f64, 8, 8>::zeros();
+    g.fixed_columns_mut::<4>(0).copy_from(&asm.kg);
+    g.fixed_columns_mut::<4>(4).copy_from(&asm.cg);
+    let (wheelbase, speed, dt) = (vehicle.wheelbase(), plan.speed, plan.dt);
+    let inputs = |t: f64| stacked_inputs(road, t, wheelbase, speed);
+    let mut s = State::<8>::rest();
+    let w0 = inputs(0.0);
+    let mut pn = PiecewiseNewmark::new(
+        asm.m,
+        asm.c,
+        asm.k,
+        g,
+        elements.clone(),
+        &s.d,
+        &s.v,
+        &w0,
+        dt,
+        scenario.gamma,
+        scenario.beta,
+    )?;
+    s.a = pn.acceleration(&s.d, &s.v, &w0);
+    let inertia = [asm.m[(0, 0)], asm.m[(1, 1)], asm.m[(2, 2)], asm.m[(3, 3)]];
+    let forces = ElementForces::new(asm);
+    let rows: Vec<Vec8> = elements.iter().map(|e| e.row()).collect();
+    let columns: Vec<usize> = kinds.iter().map(|k| element_column(*k)).collect();
+
+    observer.start(plan);
+    let mut row = [0.0; NCOL];
+    let fill = |row: &mut [f64; NCOL],
+                t: f64,
+                s: &State<8>,
+                w: &nalgebra::SVector<f64, 8>,
+                pieces: &[u8]| {
+        let u = [w[0], w[1], w[2], w[3]];
+        let ud = [w[4], w[5], w[6], w[7]];
+        fill_row(row, t, s, &u, &ud, &inertia, &forces);
+        for (i, e) in elements.iter().enumerate() {
+            let col = COL_ELEMENT + columns[i];
+            row[col] = e.column_force(pieces[i], rows[i].dot(&s.d), row[col]);
+        }
+    };
+    fill(&mut row, 0.0, &s, &w0, pn.pieces());
+    observer.observe(&row);
+    for n in 1..=plan.steps {
+        let t = n as f64 * dt;
+        let w1 = inputs(t);
+        pn.step(&mut s, (n - 1) as f64 * dt, &w1, inputs, |sw| {
+            observer.switch(&ContactEvent {
+                t: sw.t,
+                element: kinds[sw.element],
+                from: elements[sw.element].state(sw.from),
+                to: elements[sw.element].state(sw.to),
+            });
+        })?;
+        fill(&mut row, t, &s, &w1, pn.pieces());
+        observer.observe(&row);
+    }
+    Ok(())
 }
 
 #[inline(always)]

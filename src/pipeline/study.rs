@@ -5,6 +5,7 @@ use serde::Serialize;
 use crate::analysis::modes::Modes;
 use crate::error::InputError;
 use crate::model::assembly::Assembly;
+use crate::model::contact::Contact;
 use crate::model::vehicle::Vehicle;
 use crate::pipeline::response::{Response, RunSummary, Summary};
 use crate::pipeline::scenario::{PAPER_SPEEDS_KMH, Scenario};
@@ -37,6 +38,8 @@ pub struct Report {
     pub natural_frequencies_hz: Vec<f64>,
     /// One entry per road and speed: paper1 at the five speeds, then paper2.
     pub runs: Vec<RunSummary>,
+    /// The tyre contact and end-stop settings of the runs (beyond the paper).
+    pub contact: Contact,
 }
 
 /// The scenarios of the paper's study (paper1 then paper2, each at 60 … 180 km/h), with
@@ -67,6 +70,7 @@ pub fn run_study(vehicle: &Vehicle, scenarios: &[Scenario]) -> Result<Report, In
     Ok(Report {
         natural_frequencies_hz: modes.frequencies_hz(),
         runs,
+        contact: vehicle.contact,
     })
 }
 
