@@ -187,7 +187,9 @@ pub fn plan(
     };
     let static_tyre_loads = asm.static_tyre_loads();
     if vehicle.contact.tyre_contact == TyreContact::Liftoff
-        && let Some(i) = static_tyre_loads.iter().position(|l| l.is_nan() || *l <= 0.0)
+        && let Some(i) = static_tyre_loads
+            .iter()
+            .position(|l| l.is_nan() || *l <= 0.0)
     {
         return Err(InputError::new(
             "tyre_contact",

@@ -1,7 +1,10 @@
 //! Shared helpers of the validation tests: the paper's equations of motion typed as
 //! printed (with the MODEL.md typo corrections), a plain Jacobi eigen-solver and the
-//! closed-form road profiles. Nothing here calls the engine.
+//! closed-form road profiles; in [`physical`] the model with tyres that leave the road and end
+//! stops, with an event-located RK4 reference. Nothing here calls the engine.
 #![allow(dead_code)]
+
+pub mod physical;
 
 use std::f64::consts::PI;
 
