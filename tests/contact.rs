@@ -534,9 +534,9 @@ fn the_linear_tyres_airborne_time_is_what_the_warnings_said() {
     let (_, resp, s) = simulate(&Vehicle::paper(), &Scenario::default()).unwrap();
     assert_eq!(s.tyre_contact, TyreContact::Linear);
     let loads = physical::Model::new(&PAPER, &Physical::liftoff()).loads;
-    for c in 0..4 {
+    for (c, load) in loads.iter().enumerate() {
         let lifted = (0..resp.len())
-            .filter(|&i| resp.row(i)[COL_ELEMENT + 5 + c] > loads[c] * (1.0 + 1e-12))
+            .filter(|&i| resp.row(i)[COL_ELEMENT + 5 + c] > load * (1.0 + 1e-12))
             .count();
         let air = *s.airborne_s.get(c);
         assert!(

@@ -3,6 +3,8 @@
 //! equations (`super::paper_equations`) and the attachment geometry, integrated by classical
 //! RK4 with the contact state held fixed within each RK4 step and every switch located by
 //! bisection on the step length. Nothing here calls the engine.
+// Index loops read as the matrix algebra they type out.
+#![allow(clippy::needless_range_loop)]
 
 use super::{Geom, M8, PaperCar, paper_equations};
 
