@@ -1,10 +1,12 @@
-//! Criterion benchmarks of the engine: the bare 8-DOF Newmark step, one run, the paper study.
+//! Criterion benchmarks of the engine: the bare 8-DOF Newmark step, one run, the paper study;
+//! the same run and study with tyres that leave the road (`tyre_contact = liftoff`).
 
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use nalgebra::SVector;
 use ridelab::model::assembly::Assembly;
+use ridelab::model::contact::TyreContact;
 use ridelab::model::vehicle::Vehicle;
 use ridelab::pipeline::scenario::Scenario;
 use ridelab::pipeline::study::{paper_study, summarize};
@@ -61,5 +63,28 @@ fn runs(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, newmark_step, runs);
+/// The physical model beside the paper's: one run and the study with lift-off tyres.
+fn liftoff(c: &mut Criterion) {
+    let linear = Vehicle::paper();
+    let mut lift = Vehicle::paper();
+    lift.contact.tyre_contact = TyreContact::Liftoff;
+    let mut g = c.benchmark_group("liftoff");
+    g.sample_size(20);
+    let sc = Scenario::new(RoadSpec::new(RoadKind::Paper1), 60.0).with_dt(1e-4);
+    for (name, v) in [("linear", &linear), ("liftoff", &lift)] {
+        g.bench_function(format!("paper1_60kmh_dt1e-4_{name}"), |b| {
+            b.iter(|| summarize(black_box(v), &sc).map(|r| r.seat_comfort.vdv))
+        });
+    }
+    let auto = Scenario::new(RoadSpec::new(RoadKind::Paper1), 60.0);
+    g.bench_function("paper1_60kmh_auto_liftoff", |b| {
+        b.iter(|| summarize(black_box(&lift), &auto).map(|r| r.seat_comfort.vdv))
+    });
+    g.bench_function("paper_study_dt1e-4_liftoff", |b| {
+        b.iter(|| paper_study(black_box(&lift), Some(1e-4)).map(|r| r.runs.len()))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, newmark_step, runs, liftoff);
 criterion_main!(benches);

@@ -162,15 +162,20 @@ impl<const N: usize, const R: usize> Piecewise<N, R> {
         }
     }
 
-    /// The force the element's column reports (N, tension positive), given the linear
-    /// element's force `linear` at the same instant: a tyre off the road reports its static
-    /// load (it carries nothing: the dynamic force relative to static is +static load); a
-    /// stop adds its own force to the element it limits.
-    pub fn column_force(&self, piece: u8, s: f64, linear: f64) -> f64 {
+    /// The force the element's column reports (N, tension positive) at displacements `d`,
+    /// given the linear element's force `linear` at the same instant: a tyre off the road
+    /// reports its static load (it carries nothing: the dynamic force relative to static is
+    /// +static load); a stop adds its own force to the element it limits.
+    #[inline(always)]
+    pub fn column_force(&self, piece: u8, d: &SVector<f64, N>, linear: f64) -> f64 {
         match self {
             Piecewise::Tyre(t) if piece == AIRBORNE => t.static_load,
             Piecewise::Tyre(_) => linear,
-            Piecewise::Stop(st) => linear + st.force(s),
+            Piecewise::Stop(st) => {
+                let (b, d) = (&st.b.data.0[0], &d.data.0[0]);
+                let s = b.iter().zip(d).fold(0.0, |acc, (x, y)| acc + x * y);
+                linear + st.force(s)
+            }
         }
     }
 }

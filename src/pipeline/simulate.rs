@@ -23,7 +23,7 @@ use crate::model::vehicle::Vehicle;
 use crate::pipeline::scenario::{MAX_STEPS, SETTLE_TIME_S, STEPS_PER_PERIOD, Scenario};
 use crate::road::Road;
 use crate::solver::newmark::{Newmark, State};
-use crate::solver::nonlinear::{PiecewiseElement, PiecewiseNewmark};
+use crate::solver::nonlinear::PiecewiseNewmark;
 
 /// Number of columns of a response row.
 pub const NCOL: usize = 42;
@@ -394,43 +394,105 @@ fn run_piecewise<O: Observer>(
         scenario.beta,
     )?;
     s.a = pn.acceleration(&s.d, &s.v, &w0);
-    let inertia = [asm.m[(0, 0)], asm.m[(1, 1)], asm.m[(2, 2)], asm.m[(3, 3)]];
-    let forces = ElementForces::new(asm);
-    let rows: Vec<Vec8> = elements.iter().map(|e| e.row()).collect();
-    let columns: Vec<usize> = kinds.iter().map(|k| element_column(*k)).collect();
-
+    let lp = PiecewiseLoop {
+        road,
+        wheelbase,
+        inertia: [asm.m[(0, 0)], asm.m[(1, 1)], asm.m[(2, 2)], asm.m[(3, 3)]],
+        forces: ElementForces::new(asm),
+        columns: kinds.iter().map(|k| element_column(*k)).collect(),
+        kinds,
+        elements,
+        plan,
+    };
     observer.start(plan);
     let mut row = [0.0; NCOL];
-    let fill = |row: &mut [f64; NCOL],
-                t: f64,
-                s: &State<8>,
-                w: &nalgebra::SVector<f64, 8>,
-                pieces: &[u8]| {
+    lp.fill(&mut row, 0.0, &s, &w0, pn.pieces());
+    observer.observe(&row);
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU was just found to support AVX2, the only requirement of
+        // `steps_avx2` beyond those of `steps`.
+        return unsafe { lp.steps_avx2(&mut pn, &mut s, &mut row, observer) };
+    }
+    lp.steps(&mut pn, &mut s, &mut row, observer)
+}
+
+/// What the piecewise step loop reads: everything is fixed for the run.
+struct PiecewiseLoop<'a> {
+    road: &'a Road,
+    wheelbase: f64,
+    inertia: [f64; 4],
+    forces: ElementForces,
+    /// Per piecewise element: what it acts on, the element itself and the index of its
+    /// force column.
+    kinds: Vec<ElementKind>,
+    elements: Vec<Piecewise<8, 8>>,
+    columns: Vec<usize>,
+    plan: &'a Plan,
+}
+
+impl PiecewiseLoop<'_> {
+    /// Steps 1 ..= plan.steps: one piecewise Newmark step (its switches handed to the
+    /// observer) and one row each.
+    #[inline(always)]
+    fn steps<O: Observer>(
+        &self,
+        pn: &mut PiecewiseNewmark<8, 8, Piecewise<8, 8>>,
+        s: &mut State<8>,
+        row: &mut [f64; NCOL],
+        observer: &mut O,
+    ) -> Result<(), InputError> {
+        let (dt, speed) = (self.plan.dt, self.plan.speed);
+        let inputs = |t: f64| stacked_inputs(self.road, t, self.wheelbase, speed);
+        for n in 1..=self.plan.steps {
+            let t = n as f64 * dt;
+            let w1 = inputs(t);
+            pn.step(s, (n - 1) as f64 * dt, &w1, inputs, |sw| {
+                observer.switch(&ContactEvent {
+                    t: sw.t,
+                    element: self.kinds[sw.element],
+                    from: self.elements[sw.element].state(sw.from),
+                    to: self.elements[sw.element].state(sw.to),
+                });
+            })?;
+            self.fill(row, t, s, &w1, pn.pieces());
+            observer.observe(row);
+        }
+        Ok(())
+    }
+
+    /// The same loop compiled for AVX2 (no fused multiply-add: the results of
+    /// [`PiecewiseLoop::steps`] bit for bit).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn steps_avx2<O: Observer>(
+        &self,
+        pn: &mut PiecewiseNewmark<8, 8, Piecewise<8, 8>>,
+        s: &mut State<8>,
+        row: &mut [f64; NCOL],
+        observer: &mut O,
+    ) -> Result<(), InputError> {
+        self.steps(pn, s, row, observer)
+    }
+
+    /// One row: the linear row, then each piecewise element's column as it really is.
+    #[inline(always)]
+    fn fill(
+        &self,
+        row: &mut [f64; NCOL],
+        t: f64,
+        s: &State<8>,
+        w: &nalgebra::SVector<f64, 8>,
+        pieces: &[u8],
+    ) {
         let u = [w[0], w[1], w[2], w[3]];
         let ud = [w[4], w[5], w[6], w[7]];
-        fill_row(row, t, s, &u, &ud, &inertia, &forces);
-        for (i, e) in elements.iter().enumerate() {
-            let col = COL_ELEMENT + columns[i];
-            row[col] = e.column_force(pieces[i], rows[i].dot(&s.d), row[col]);
+        fill_row(row, t, s, &u, &ud, &self.inertia, &self.forces);
+        for (i, e) in self.elements.iter().enumerate() {
+            let col = COL_ELEMENT + self.columns[i];
+            row[col] = e.column_force(pieces[i], &s.d, row[col]);
         }
-    };
-    fill(&mut row, 0.0, &s, &w0, pn.pieces());
-    observer.observe(&row);
-    for n in 1..=plan.steps {
-        let t = n as f64 * dt;
-        let w1 = inputs(t);
-        pn.step(&mut s, (n - 1) as f64 * dt, &w1, inputs, |sw| {
-            observer.switch(&ContactEvent {
-                t: sw.t,
-                element: kinds[sw.element],
-                from: elements[sw.element].state(sw.from),
-                to: elements[sw.element].state(sw.to),
-            });
-        })?;
-        fill(&mut row, t, &s, &w1, pn.pieces());
-        observer.observe(&row);
     }
-    Ok(())
 }
 
 #[inline(always)]

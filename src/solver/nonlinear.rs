@@ -112,6 +112,45 @@ struct Linearised<const N: usize, const R: usize> {
     gf: SVector<f64, N>,
 }
 
+/// A stretch row by its non-zero entries (a tyre's is one wheel, a strut's four DOFs), so
+/// that the margin check of every step costs what the element touches.
+#[derive(Debug, Clone, Copy)]
+struct SparseRow<const N: usize> {
+    idx: [usize; N],
+    val: [f64; N],
+    len: usize,
+}
+
+impl<const N: usize> SparseRow<N> {
+    fn new(b: &SVector<f64, N>) -> Self {
+        let mut out = Self {
+            idx: [0; N],
+            val: [0.0; N],
+            len: 0,
+        };
+        for (j, &x) in b.iter().enumerate() {
+            if x != 0.0 {
+                out.idx[out.len] = j;
+                out.val[out.len] = x;
+                out.len += 1;
+            }
+        }
+        out
+    }
+
+    /// `b·d` and `b·v`.
+    #[inline(always)]
+    fn dot2(&self, d: &[f64; N], v: &[f64; N]) -> (f64, f64) {
+        let (mut s, mut sd) = (0.0, 0.0);
+        for k in 0..self.len.min(N) {
+            let j = self.idx[k];
+            s += self.val[k] * d[j];
+            sd += self.val[k] * v[j];
+        }
+        (s, sd)
+    }
+}
+
 /// Stretch and rate of one element at both ends of a (sub-)step, for the Hermite interpolant.
 #[derive(Debug, Clone, Copy, Default)]
 struct Ends {
@@ -178,6 +217,7 @@ pub struct PiecewiseNewmark<const N: usize, const R: usize, E> {
     g: SMatrix<f64, N, R>,
     elements: Vec<E>,
     rows: Vec<SVector<f64, N>>,
+    sparse: Vec<SparseRow<N>>,
     pieces: Vec<u8>,
     cache: Vec<(u64, Linearised<N, R>)>,
     current: usize,
@@ -218,11 +258,13 @@ impl<const N: usize, const R: usize, E: PiecewiseElement<N, R>> PiecewiseNewmark
             .zip(&rows)
             .map(|(e, b)| e.piece_at(b.dot(d), b.dot(v), w))
             .collect();
+        let sparse = rows.iter().map(SparseRow::new).collect();
         let mut out = Self {
             dt,
             gamma,
             beta,
             locate: true,
+            sparse,
             m,
             m_inv,
             c,
@@ -317,7 +359,10 @@ impl<const N: usize, const R: usize, E: PiecewiseElement<N, R>> PiecewiseNewmark
     /// and `inputs(t)` gives them at any instant inside it. Each located switch is handed to
     /// `on_switch`, in time order. Refused (the state is then left at the step's start) when
     /// the pieces do not settle within [`MAX_SWITCHES_PER_STEP`] switches.
-    #[inline]
+    ///
+    /// The fast path is inlined into the caller's loop (compiled for its target features);
+    /// the path with switches is not.
+    #[inline(always)]
     pub fn step<W, S>(
         &mut self,
         s: &mut State<N>,
@@ -334,8 +379,8 @@ impl<const N: usize, const R: usize, E: PiecewiseElement<N, R>> PiecewiseNewmark
         let mut trial = *s;
         {
             let lin = &self.cache[self.current].1;
-            let g = lin.gw * w1 + lin.gf;
-            lin.nm.step_premultiplied(&mut trial, &g);
+            lin.nm
+                .step_premultiplied(&mut trial, &affine(&lin.gw, w1, &lin.gf));
         }
         if self.all_inside(&trial, w1) {
             *s = trial;
@@ -347,11 +392,13 @@ impl<const N: usize, const R: usize, E: PiecewiseElement<N, R>> PiecewiseNewmark
     /// Whether every element ends the trial on its piece.
     #[inline(always)]
     fn all_inside(&self, trial: &State<N>, w1: &SVector<f64, R>) -> bool {
-        self.elements
-            .iter()
-            .zip(&self.rows)
-            .zip(&self.pieces)
-            .all(|((e, b), &p)| e.margin(p, b.dot(&trial.d), b.dot(&trial.v), w1) > 0.0)
+        let (d, v) = (&trial.d.data.0[0], &trial.v.data.0[0]);
+        let mut inside = true;
+        for ((e, row), &p) in self.elements.iter().zip(&self.sparse).zip(&self.pieces) {
+            let (s, sd) = row.dot2(d, v);
+            inside &= e.margin(p, s, sd, w1) > 0.0;
+        }
+        inside
     }
 
     /// The slow path: locate, sub-step, switch, go on, until the step's end.
@@ -544,6 +591,22 @@ impl<const N: usize, const R: usize, E: PiecewiseElement<N, R>> PiecewiseNewmark
             a: a1,
         })
     }
+}
+
+/// `a·x + b`, written over the column-major storage so that it inlines and vectorises.
+#[inline(always)]
+fn affine<const N: usize, const R: usize>(
+    a: &SMatrix<f64, N, R>,
+    x: &SVector<f64, R>,
+    b: &SVector<f64, N>,
+) -> SVector<f64, N> {
+    let mut y = b.data.0[0];
+    for (col, xj) in a.data.0.iter().zip(&x.data.0[0]) {
+        for (yi, aij) in y.iter_mut().zip(col) {
+            *yi += aij * xj;
+        }
+    }
+    SVector::from(y)
 }
 
 /// The fraction θ ∈ [0, 1] of a step of length `h` from `t` at which element `e` leaves
