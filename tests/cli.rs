@@ -384,3 +384,144 @@ fn unknown_or_missing_command_is_refused_on_one_line() {
     refused(&["frobnicate"], "command");
     refused(&[], "command");
 }
+
+#[test]
+fn report_with_tyres_that_leave_the_road_and_end_stops() {
+    // the paper's table keeps its 15 columns
+    let md = ok(&["report", "--format", "markdown"]);
+    let header = md.lines().find(|l| l.starts_with("| road")).unwrap();
+    assert_eq!(header.matches('|').count(), 16, "{header}");
+    assert!(!header.contains("air"));
+
+    let md = ok(&[
+        "report",
+        "--format",
+        "markdown",
+        "--set",
+        "tyre_contact=liftoff",
+    ]);
+    let rows: Vec<&str> = md.lines().filter(|l| l.starts_with('|')).collect();
+    assert_eq!(rows.len(), 12, "{md}");
+    for col in ["air fl s", "air rl s", "air fr s", "air rr s"] {
+        assert!(rows[0].contains(col), "{}", rows[0]);
+    }
+    assert!(!rows[0].contains("stop hits"));
+    let ncell = rows[0].matches('|').count();
+    assert!(rows[2..].iter().all(|r| r.matches('|').count() == ncell));
+    assert!(md.contains("tyre_contact = liftoff"));
+    // the front wheels of paper1 at 60 km/h are off the road for about 0.1 s
+    let cells: Vec<&str> = rows[2].split('|').map(str::trim).collect();
+    let air_fl: f64 = cells[16].parse().unwrap();
+    assert!((0.08..0.12).contains(&air_fl), "{}", rows[2]);
+    assert!(!md.contains("not physical"), "{md}");
+
+    let table = ok(&[
+        "report",
+        "--set",
+        "tyre_contact=liftoff",
+        "--set",
+        "seat_stroke=0.01",
+    ]);
+    assert!(
+        table.contains("stop hits") && table.contains("max stop N"),
+        "{table}"
+    );
+    assert!(table.contains("seat meets its end stop"), "{table}");
+
+    let json: serde_json::Value = serde_json::from_str(&ok(&[
+        "report",
+        "--format",
+        "json",
+        "--set",
+        "tyre_contact=liftoff",
+        "--set",
+        "susp_stroke=0.03",
+    ]))
+    .unwrap();
+    assert_eq!(json["contact"]["tyre_contact"], "liftoff");
+    let run = &json["runs"][0];
+    assert_eq!(run["tyre_contact"], "liftoff");
+    for w in ["wheel_fl", "wheel_rl", "wheel_fr", "wheel_rr"] {
+        let total = run["airborne_s"][w].as_f64().unwrap();
+        let sum: f64 = run["airborne_intervals"][w]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|i| i[1].as_f64().unwrap() - i[0].as_f64().unwrap())
+            .sum();
+        assert!((total - sum).abs() < 1e-12, "{w}");
+    }
+    assert!(run["first_liftoff_s"].as_f64().unwrap() > 0.3);
+    let mut hits = 0;
+    for e in ["seat", "susp_fl", "susp_rl", "susp_fr", "susp_rr"] {
+        hits += run["end_stops"][e]["hits"].as_u64().unwrap();
+        assert!(run["end_stops"][e]["max_force_n"].is_number());
+    }
+    assert!(hits > 0);
+    assert_eq!(run["end_stop_hits"].as_u64().unwrap(), hits);
+    assert!(run["max_stop_force_n"].as_f64().unwrap() > 0.0);
+    // paper2 at 60 km/h never lifts
+    assert!(json["runs"][5]["first_liftoff_s"].is_null());
+
+    // the linear run's airborne time is what its warnings say
+    let lin: serde_json::Value =
+        serde_json::from_str(&ok(&["report", "--format", "json"])).unwrap();
+    let r0 = &lin["runs"][0];
+    assert_eq!(r0["tyre_contact"], "linear");
+    let w = r0["warnings"][0].as_str().unwrap();
+    assert!(w.contains("set tyre_contact=liftoff"), "{w}");
+    let air = r0["airborne_s"]["wheel_fl"].as_f64().unwrap();
+    assert!(
+        w.contains(&format!("({air:.4} s airborne in all)")),
+        "{w} / {air}"
+    );
+}
+
+#[test]
+fn simulate_with_liftoff_keeps_the_csv_schema() {
+    let csv = ok(&[
+        "simulate",
+        "--set",
+        "tyre_contact=liftoff",
+        "--dt",
+        "1e-3",
+        "--out",
+        "-",
+    ]);
+    let mut lines = csv.lines();
+    assert_eq!(lines.next().unwrap().split(',').count(), 42);
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    for (i, r) in rows.iter().enumerate() {
+        assert_eq!(r.len(), 42);
+        assert!(
+            (r[0] - i as f64 * 1e-3).abs() < 1e-12,
+            "rows stay on the grid"
+        );
+    }
+    // off the road a tyre carries nothing: its dynamic force is its static load, the most
+    // its column ever reads
+    let col = 38; // force_tire_fl
+    let max = rows.iter().map(|r| r[col]).fold(f64::MIN, f64::max);
+    let at_max = rows.iter().filter(|r| r[col] == max).count();
+    assert!(at_max > 50, "{at_max} rows carry the static load {max} N");
+}
+
+#[test]
+fn bad_contact_settings_are_refused() {
+    refused(&["report", "--set", "tyre_contact=sticky"], "tyre_contact");
+    refused(&["simulate", "--set", "seat_stroke=0"], "seat_stroke");
+    refused(&["simulate", "--set", "seat_stroke=-0.01"], "seat_stroke");
+    refused(&["simulate", "--set", "susp_stroke=abc"], "susp_stroke");
+    refused(&["simulate", "--set", "k_seat_stop=0"], "k_seat_stop");
+    refused(&["simulate", "--set", "k_susp_stop=nan"], "k_susp_stop");
+    // `none` clears a stroke
+    ok(&[
+        "params",
+        "--set",
+        "seat_stroke=0.01",
+        "--set",
+        "seat_stroke=none",
+    ]);
+}
