@@ -6,9 +6,9 @@
 //!
 //! | module | what |
 //! |--------|------|
-//! | [`model`] | the vehicle's parameters and the elements that assemble M, C, K |
+//! | [`model`] | the vehicle's parameters, the elements that assemble M, C, K, and beyond the paper tyres that leave the road and end stops |
 //! | [`road`] | road profiles under the two wheel tracks |
-//! | [`solver`] | the Newmark integrator |
+//! | [`solver`] | the Newmark integrator, linear and piecewise-linear (switches located) |
 //! | [`pipeline`] | scenario, run loop, results, the paper's study |
 //! | [`analysis`] | ISO 2631-1 comfort, modes, frequency response, seat-tuning map |
 //! | [`error`] | the one input error type, naming the field |

@@ -29,6 +29,12 @@ use crate::solver::nonlinear::PiecewiseNewmark;
 pub const NCOL: usize = 42;
 
 /// Column names of a response row (the CLI's CSV header). SI units, radians.
+///
+/// Element forces are tension positive. `force_tire_*` is the tyre's dynamic force relative
+/// to static, `k_t(z_w − u) + c_t(ż_w − u̇)` while it touches the road (the paper's linear tyre
+/// always); a lift-off tyre off the road reads +its static load (it carries nothing).
+/// `force_seat` and `force_susp_*` are the whole force the element transmits, its end stop's
+/// force included.
 pub const COLUMNS: [&str; NCOL] = [
     "t",
     "x_seat",
