@@ -5,6 +5,7 @@ use std::fmt::Write as _;
 use std::io::Write;
 
 use crate::error::InputError;
+use crate::model::contact::TyreContact;
 use crate::pipeline::response::RunSummary;
 use crate::pipeline::study::{Report, paper_study};
 use crate::settings::{Key, Value};
@@ -74,6 +75,19 @@ pub fn report_table(report: &Report, markdown: bool) -> String {
         s,
         "RideLab — the paper's study (peak |value| of each quantity; seat comfort per ISO 2631-1)"
     );
+    if !report.contact.is_linear() {
+        let c = &report.contact;
+        let stroke = |x: Option<f64>| x.map_or_else(|| "none".to_owned(), |v| format!("{v} m"));
+        let _ = writeln!(
+            s,
+            "tyre_contact = {}, seat_stroke = {} (k_seat_stop {} N/m), susp_stroke = {} (k_susp_stop {} N/m)",
+            c.tyre_contact.name(),
+            stroke(c.seat_stroke),
+            c.k_seat_stop,
+            stroke(c.susp_stroke),
+            c.k_susp_stop
+        );
+    }
     let _ = writeln!(
         s,
         "natural frequencies (Hz): {}",
@@ -90,9 +104,13 @@ pub fn report_table(report: &Report, markdown: bool) -> String {
     s
 }
 
-/// The column headers and one row of cells per run.
+/// The column headers and one row of cells per run. Beyond the paper: the time off the road
+/// per wheel with lift-off tyres, the end-stop figures with strokes; the paper's linear table
+/// stays as it was.
 fn study_rows(report: &Report) -> (Vec<&'static str>, Vec<Vec<String>>) {
-    let headers = vec![
+    let liftoff = report.contact.tyre_contact == TyreContact::Liftoff;
+    let stops = report.contact.seat_stroke.is_some() || report.contact.susp_stroke.is_some();
+    let mut headers = vec![
         "road",
         "km/h",
         "seat mm",
@@ -109,13 +127,19 @@ fn study_rows(report: &Report) -> (Vec<&'static str>, Vec<Vec<String>>) {
         "class (a_w)",
         "paper's peak class",
     ];
+    if liftoff {
+        headers.extend(["air fl s", "air rl s", "air fr s", "air rr s"]);
+    }
+    if stops {
+        headers.extend(["stop hits", "max stop N"]);
+    }
     let rows = report
         .runs
         .iter()
         .map(|r| {
             let pk = |n: &str| r.peaks.get(n).map_or(f64::NAN, |p| p.value);
             let c = &r.seat_comfort;
-            vec![
+            let mut row = vec![
                 r.road.clone(),
                 format!("{:.0}", r.speed_kmh),
                 format!("{:.2}", pk("x_seat") * 1e3),
@@ -131,7 +155,15 @@ fn study_rows(report: &Report) -> (Vec<&'static str>, Vec<Vec<String>>) {
                 format!("{:.3}", c.vdv),
                 c.class.label().to_owned(),
                 c.peak_class.label().to_owned(),
-            ]
+            ];
+            if liftoff {
+                row.extend((0..4).map(|i| format!("{:.4}", r.airborne_s.get(i))));
+            }
+            if stops {
+                row.push(r.end_stop_hits.to_string());
+                row.push(format!("{:.0}", r.max_stop_force_n));
+            }
+            row
         })
         .collect();
     (headers, rows)
