@@ -635,3 +635,47 @@ fn contact_settings_are_validated_by_the_vehicle_and_the_run() {
     assert!(paper["seat_stroke"].is_null() && paper["susp_stroke"].is_null());
     assert_eq!(paper["k_seat_stop"], 100_000.0);
 }
+
+#[test]
+fn end_stop_intervals_bracket_the_rows_beyond_the_stroke() {
+    let c = seat_stops();
+    let stroke = c.seat_stroke.unwrap();
+    let v = with_contact(c);
+    let sc = Scenario::new(RoadSpec::new(RoadKind::Paper1), 60.0);
+    let (_, resp, summary) = simulate(&v, &sc).unwrap();
+    let spans = &summary.end_stop_intervals.seat;
+    assert_eq!(spans.len() as u32, summary.end_stops.seat.hits);
+    assert!(
+        !spans.is_empty(),
+        "the 0.1 m bump at 60 km/h drives the seat onto its stops"
+    );
+    for w in spans.windows(2) {
+        assert!(w[0][1] <= w[1][0], "intervals in order, apart: {spans:?}");
+    }
+    // The seat's travel, from MODEL.md's stretch row typed with the paper's geometry:
+    // z_p − z_f + (L_f − L_psf) θ − (L_l − L_psl) φ.
+    let g = PAPER.g;
+    let travel = |r: &[f64]| {
+        r[COL_X] - r[COL_X + 1] + (g.lf - g.lpsf) * r[COL_X + 2] - (g.ll - g.lpsl) * r[COL_X + 3]
+    };
+    let tol = 1e-6;
+    for i in 0..resp.len() {
+        let r = resp.row(i);
+        let (t, s) = (r[0], travel(r).abs());
+        let inside = spans.iter().any(|[a, b]| *a < t && t < *b);
+        let near = spans
+            .iter()
+            .any(|[a, b]| (t - a).abs() < summary.dt || (t - b).abs() < summary.dt);
+        if inside {
+            assert!(
+                s >= stroke - tol,
+                "t = {t}: travel {s} inside a stop interval"
+            );
+        } else if !near {
+            assert!(
+                s <= stroke + tol,
+                "t = {t}: travel {s} beyond the stroke outside one"
+            );
+        }
+    }
+}

@@ -190,6 +190,45 @@ impl<T> PerWheel<T> {
     }
 }
 
+/// One value per end-stop element, serialised as `{seat, susp_fl, susp_rl, susp_fr, susp_rr}`.
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+pub struct PerStop<T> {
+    /// The seat's end stops.
+    pub seat: T,
+    /// The front-left strut's bump and rebound stops.
+    pub susp_fl: T,
+    /// The rear-left strut's.
+    pub susp_rl: T,
+    /// The front-right strut's.
+    pub susp_fr: T,
+    /// The rear-right strut's.
+    pub susp_rr: T,
+}
+
+impl<T> PerStop<T> {
+    /// From values in the order of [`STOP_NAMES`].
+    pub fn from_array([seat, susp_fl, susp_rl, susp_fr, susp_rr]: [T; 5]) -> Self {
+        Self {
+            seat,
+            susp_fl,
+            susp_rl,
+            susp_fr,
+            susp_rr,
+        }
+    }
+
+    /// The value of element `i` in the order of [`STOP_NAMES`] (0 = seat, 1 = susp_fl, …).
+    pub fn get(&self, i: usize) -> &T {
+        match i {
+            0 => &self.seat,
+            1 => &self.susp_fl,
+            2 => &self.susp_rl,
+            3 => &self.susp_fr,
+            _ => &self.susp_rr,
+        }
+    }
+}
+
 /// End-stop figures per element, serialised as `{seat, susp_fl, susp_rl, susp_fr, susp_rr}`.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct EndStops {
@@ -251,6 +290,8 @@ pub struct Summary {
     air_open: [Option<f64>; 4],
     air: [Vec<[f64; 2]>; 4],
     stops: [StopStats; 5],
+    stop_open: [Option<f64>; 5],
+    stop_spans: [Vec<[f64; 2]>; 5],
     stop_stroke: [Option<f64>; 5],
     stop_k: [f64; 5],
     stop_stretch: [[f64; 8]; 5],
@@ -281,6 +322,8 @@ impl Summary {
             air_open: [None; 4],
             air: Default::default(),
             stops: [StopStats::default(); 5],
+            stop_open: [None; 5],
+            stop_spans: Default::default(),
             stop_stroke: [None; 5],
             stop_k: [0.0; 5],
             stop_stretch: [[0.0; 8]; 5],
@@ -328,6 +371,18 @@ impl Summary {
         for (o, open) in out.iter_mut().zip(self.air_open) {
             if let Some(t0) = open {
                 o.push([t0, end]);
+            }
+        }
+        out
+    }
+
+    /// Intervals [start, end] (s) each end stop was engaged (located switches), in the order
+    /// of [`STOP_NAMES`]; one still engaged at the end of the run ends there.
+    pub fn end_stop_intervals(&self) -> [Vec<[f64; 2]>; 5] {
+        let mut out = self.stop_spans.clone();
+        for (o, open) in out.iter_mut().zip(self.stop_open) {
+            if let Some(t0) = open {
+                o.push([t0, self.last_t]);
             }
         }
         out
@@ -504,10 +559,15 @@ impl Observer for Summary {
                 }
             },
             kind => {
-                if let Some(i) = stop_index(kind)
-                    && event.from == ElementState::Free
-                {
-                    self.stops[i].hits += 1;
+                if let Some(i) = stop_index(kind) {
+                    if event.from == ElementState::Free {
+                        self.stops[i].hits += 1;
+                        self.stop_open[i].get_or_insert(event.t);
+                    } else if event.to == ElementState::Free
+                        && let Some(t0) = self.stop_open[i].take()
+                    {
+                        self.stop_spans[i].push([t0, event.t]);
+                    }
                 }
             }
         }
@@ -564,6 +624,8 @@ pub struct RunSummary {
     pub airborne_intervals: PerWheel<Vec<[f64; 2]>>,
     /// End-stop hits and largest stop force (N) of the seat and each strut.
     pub end_stops: EndStops,
+    /// When each end stop was engaged, as [t_start, t_end] (s) per element.
+    pub end_stop_intervals: PerStop<Vec<[f64; 2]>>,
     /// End-stop hits of all elements.
     pub end_stop_hits: u32,
     /// Largest force of any end stop (N).
@@ -602,6 +664,7 @@ impl RunSummary {
             first_liftoff_s: summary.first_liftoff(),
             airborne_intervals: PerWheel::from_corners(summary.airborne_intervals()),
             end_stops: EndStops::from_array(stops),
+            end_stop_intervals: PerStop::from_array(summary.end_stop_intervals()),
             end_stop_hits: stops.iter().map(|s| s.hits).sum(),
             max_stop_force_n: stops.iter().map(|s| s.max_force_n).fold(0.0, f64::max),
         })
