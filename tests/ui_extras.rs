@@ -10,8 +10,10 @@ use egui_kittest::kittest::Queryable;
 use proptest::prelude::*;
 use ridelab::analysis::tune::TuneSettings;
 use ridelab::app::extras::{
-    Extras, ExtrasAction, car::G_HEIGHT, car_pose, cell_at, cell_rect, estimate_speed,
+    CarView, ContactMarks, Extras, ExtrasAction, car::G_HEIGHT, car_pose, cell_at, cell_rect,
+    estimate_speed,
 };
+use ridelab::model::contact::TyreContact;
 use ridelab::model::vehicle::{Param, Vehicle};
 use ridelab::pipeline::response::Response;
 use ridelab::pipeline::scenario::Scenario;
@@ -393,4 +395,49 @@ proptest! {
         prop_assert!(rect.expand(1e-3).contains_rect(c));
         prop_assert_eq!(cell_at(rect, grid, c.center()), Some((i, j)));
     }
+}
+
+#[test]
+fn the_animation_shows_a_wheel_in_the_air_and_the_seat_on_its_stop() {
+    let mut vehicle = Vehicle::paper();
+    vehicle.contact.tyre_contact = TyreContact::Liftoff;
+    vehicle.contact.seat_stroke = Some(0.01);
+    let (_, response, summary) = simulate(&vehicle, &Scenario::default()).expect("run");
+    let flight = summary.airborne_intervals.wheel_fl[0];
+    let stop = summary.end_stop_intervals.seat[0];
+    let marks = ContactMarks::of(&summary);
+    let mut h = Harness::builder()
+        .with_size(vec2(1100.0, 700.0))
+        .build_ui_state(
+            |ui, s: &mut CarState| {
+                let mut t = s.time_s;
+                s.extras.car_ui(ui, &s.vehicle, &s.response, &mut t);
+                s.time_s = t;
+            },
+            CarState {
+                extras: {
+                    let mut car = CarView::default();
+                    car.marks = marks;
+                    Extras {
+                        car,
+                        ..Extras::default()
+                    }
+                },
+                vehicle,
+                response,
+                time_s: 0.5 * (flight[0] + flight[1]),
+            },
+        );
+    h.step();
+    let pose = h.state().extras.car.last_pose().expect("drawn");
+    assert!(pose.airborne[0], "wheel_fl flies during {flight:?}");
+    h.state_mut().time_s = 0.5 * (stop[0] + stop[1]);
+    h.step();
+    let pose = h.state().extras.car.last_pose().expect("drawn");
+    assert!(pose.seat_at_stop, "the seat is on its stop during {stop:?}");
+    // Before the bump: on the road, off the stops.
+    h.state_mut().time_s = 0.05;
+    h.step();
+    let pose = h.state().extras.car.last_pose().expect("drawn");
+    assert!(!pose.airborne.iter().any(|a| *a) && !pose.seat_at_stop);
 }

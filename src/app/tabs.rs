@@ -34,6 +34,7 @@ pub(super) fn show(app: &mut RideLabApp, tab: Tab, ui: &mut Ui) {
         Tab::Animation => match app.current().cloned() {
             Some(run) => {
                 let mut t = app.time_s;
+                app.tabs.car.marks = super::extras::ContactMarks::of(&run.summary);
                 app.tabs.car_ui(ui, &vehicle, &run.response, &mut t);
                 app.set_time_s(t);
             }

@@ -5,8 +5,9 @@ use egui::{
     Align2, Color32, FontId, Pos2, Rect, Sense, Shape, Stroke, StrokeKind, Vec2, pos2, vec2,
 };
 
+use crate::model::contact::TyreContact;
 use crate::model::vehicle::{NDOF, Vehicle};
-use crate::pipeline::response::Response;
+use crate::pipeline::response::{Response, RunSummary};
 use crate::pipeline::simulate::{COL_ROAD, COL_X, NCOL};
 
 /// Wheel radius of the drawing (m).
@@ -38,6 +39,10 @@ pub struct CarPose {
     pub seat_z: f64,
     /// Drawn heights of the wheel centres (m), corner order fl, rl, fr, rr.
     pub wheel_z: [f64; 4],
+    /// Whether each wheel is off the road at this time (lift-off tyres), corner order.
+    pub airborne: [bool; 4],
+    /// Whether the seat is on one of its end stops at this time.
+    pub seat_at_stop: bool,
 }
 
 impl CarPose {
@@ -53,6 +58,8 @@ impl CarPose {
             body_z: G_HEIGHT + q[1],
             seat_z: SEAT_HEIGHT + q[0],
             wheel_z: [0, 1, 2, 3].map(|i| WHEEL_RADIUS + q[4 + i]),
+            airborne: [false; 4],
+            seat_at_stop: false,
         }
     }
 
@@ -60,6 +67,41 @@ impl CarPose {
     /// above G at rest (MODEL.md signs: z_f − ahead·θ + left·φ).
     pub fn body_point(&self, ahead: f64, left: f64, dz: f64) -> f64 {
         self.body_z + dz - ahead * self.q[2] + left * self.q[3]
+    }
+}
+
+/// When the run's wheels were off the road and its seat on its stops: the engine's located
+/// intervals ([`RunSummary::airborne_intervals`], [`RunSummary::end_stop_intervals`]), for the
+/// animation to show.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ContactMarks {
+    /// Each wheel's [start, end] times off the road (s), corner order.
+    pub airborne: [Vec<[f64; 2]>; 4],
+    /// The seat's [start, end] times on its end stops (s).
+    pub seat_stop: Vec<[f64; 2]>,
+}
+
+impl ContactMarks {
+    /// The marks of a run. With the paper's linear tyre the wheels never leave the road
+    /// (their "airborne" intervals are where a real tyre would have), so none are marked.
+    pub fn of(summary: &RunSummary) -> Self {
+        let airborne = if summary.tyre_contact == TyreContact::Liftoff {
+            [0, 1, 2, 3].map(|i| summary.airborne_intervals.get(i).clone())
+        } else {
+            Default::default()
+        };
+        Self {
+            airborne,
+            seat_stop: summary.end_stop_intervals.seat.clone(),
+        }
+    }
+
+    /// Marks `pose` (at its time) with what is off the road or on a stop.
+    pub fn apply(&self, pose: &mut CarPose) {
+        let t = pose.time_s;
+        let within = |spans: &[[f64; 2]]| spans.iter().any(|[a, b]| *a <= t && t <= *b);
+        pose.airborne = [0, 1, 2, 3].map(|i| within(&self.airborne[i]));
+        pose.seat_at_stop = within(&self.seat_stop);
     }
 }
 
@@ -259,6 +301,8 @@ pub(crate) struct Palette {
     pub damper: Color32,
     pub seat: Color32,
     pub person: Color32,
+    /// A wheel in the air, a seat on its stop.
+    pub alert: Color32,
 }
 
 impl Palette {
@@ -284,6 +328,7 @@ impl Palette {
                 Color32::from_rgb(30, 110, 160)
             },
             seat: Color32::from_rgb(170, 80, 160),
+            alert: Color32::from_rgb(213, 94, 0),
             person: if dark {
                 Color32::from_gray(210)
             } else {
@@ -352,10 +397,24 @@ pub(crate) fn draw_side(
     let (f, r) = (v.l_front, v.l_rear);
     let xr = (-(r + 1.1), f + 1.2);
     let fr = Frame::fit(rect, xr, (-0.25, 1.75));
-    let thin = Stroke::new(1.5, pal.line);
-    let left = v.l_left;
+    side_road(painter, &fr, xr, road, pal);
+    side_body(painter, &fr, v, pose, pal);
+    let spring_w = fr.len(0.09).max(6.0);
+    for (corner, x) in [(0usize, f), (1usize, -r)] {
+        side_wheel(painter, &fr, v, pose, pal, corner, x, spring_w);
+    }
+    side_seat(painter, &fr, v, pose, pal, spring_w);
+    fr
+}
 
-    // Road: filled strips under the profile.
+/// The road profile over `xr` (m ahead of G), filled below.
+fn side_road(
+    painter: &egui::Painter,
+    fr: &Frame,
+    xr: (f64, f64),
+    road: &dyn Fn(f64) -> f64,
+    pal: &Palette,
+) {
     let n = 160;
     let xs: Vec<f64> = (0..=n)
         .map(|i| xr.0 + (xr.1 - xr.0) * i as f64 / n as f64)
@@ -372,9 +431,13 @@ pub(crate) fn draw_side(
     }
     let profile: Vec<Pos2> = xs.iter().zip(&zs).map(|(&x, &z)| fr.p(x, z)).collect();
     painter.add(Shape::line(profile, Stroke::new(2.0, pal.line)));
+}
 
-    // Body: lower box and cabin, each convex, filled, then outlined.
-    let bp = |x: f64, dz: f64| fr.p(x, pose.body_point(x, left, dz));
+/// The body (lower box and cabin, each convex, filled, then outlined) and G.
+fn side_body(painter: &egui::Painter, fr: &Frame, v: &Vehicle, pose: &CarPose, pal: &Palette) {
+    let (f, r) = (v.l_front, v.l_rear);
+    let thin = Stroke::new(1.5, pal.line);
+    let bp = |x: f64, dz: f64| fr.p(x, pose.body_point(x, v.l_left, dz));
     let lower = [
         (-r - 0.8, -0.32),
         (f + 0.9, -0.32),
@@ -393,36 +456,69 @@ pub(crate) fn draw_side(
         painter.add(Shape::convex_polygon(pts.clone(), pal.body, Stroke::NONE));
         painter.add(Shape::closed_line(pts, thin));
     }
-    // G.
-    mark_g(painter, fr.p(0.0, pose.body_point(0.0, left, 0.0)), pal);
+    mark_g(painter, fr.p(0.0, pose.body_point(0.0, v.l_left, 0.0)), pal);
+}
 
-    // Suspensions and wheels (fl at +L_f, rl at −L_R).
-    let spring_w = fr.len(0.09).max(6.0);
-    for (corner, x) in [(0usize, f), (1usize, -r)] {
-        let wz = pose.wheel_z[corner];
-        let top = pose.body_point(x, left, -FLOOR_BELOW_G);
-        spring(
-            painter,
-            fr.p(x - 0.08, top),
-            fr.p(x - 0.08, wz),
-            spring_w,
-            Stroke::new(1.5, pal.spring),
+/// One suspension and its wheel at `x` m ahead of G; a wheel off the road is marked.
+#[allow(clippy::too_many_arguments)]
+fn side_wheel(
+    painter: &egui::Painter,
+    fr: &Frame,
+    v: &Vehicle,
+    pose: &CarPose,
+    pal: &Palette,
+    corner: usize,
+    x: f64,
+    spring_w: f32,
+) {
+    let thin = Stroke::new(1.5, pal.line);
+    let wz = pose.wheel_z[corner];
+    let top = pose.body_point(x, v.l_left, -FLOOR_BELOW_G);
+    spring(
+        painter,
+        fr.p(x - 0.08, top),
+        fr.p(x - 0.08, wz),
+        spring_w,
+        Stroke::new(1.5, pal.spring),
+    );
+    damper(
+        painter,
+        fr.p(x + 0.08, top),
+        fr.p(x + 0.08, wz),
+        spring_w * 0.8,
+        Stroke::new(1.5, pal.damper),
+    );
+    let c = fr.p(x, wz);
+    let tyre = if pose.airborne[corner] {
+        pal.alert
+    } else {
+        pal.line
+    };
+    painter.circle_stroke(c, fr.len(WHEEL_RADIUS), Stroke::new(3.0, tyre));
+    painter.circle_stroke(c, fr.len(WHEEL_RADIUS * 0.55), thin);
+    painter.circle_filled(c, 3.0, pal.line);
+    if pose.airborne[corner] {
+        painter.text(
+            c + vec2(0.0, fr.len(WHEEL_RADIUS) + 4.0),
+            Align2::CENTER_TOP,
+            "in the air",
+            FontId::proportional(12.0),
+            pal.alert,
         );
-        damper(
-            painter,
-            fr.p(x + 0.08, top),
-            fr.p(x + 0.08, wz),
-            spring_w * 0.8,
-            Stroke::new(1.5, pal.damper),
-        );
-        let c = fr.p(x, wz);
-        painter.circle_stroke(c, fr.len(WHEEL_RADIUS), Stroke::new(3.0, pal.line));
-        painter.circle_stroke(c, fr.len(WHEEL_RADIUS * 0.55), thin);
-        painter.circle_filled(c, 3.0, pal.line);
     }
+}
 
-    // Seat: base on the floor, cushion spring and damper, cushion, backrest, passenger.
-    let xs_ = f - v.seat_from_front;
+/// The seat: base on the floor, cushion spring and damper, cushion, backrest, passenger; a
+/// seat on its stop is marked.
+fn side_seat(
+    painter: &egui::Painter,
+    fr: &Frame,
+    v: &Vehicle,
+    pose: &CarPose,
+    pal: &Palette,
+    spring_w: f32,
+) {
+    let xs_ = v.l_front - v.seat_from_front;
     let ys_ = v.l_left - v.seat_from_left;
     let base = pose.body_point(xs_, ys_, -FLOOR_BELOW_G);
     let cushion = pose.seat_z;
@@ -447,11 +543,25 @@ pub(crate) fn draw_side(
     let cushion_rect =
         Rect::from_two_pos(fr.p(xs_ - 0.22, cushion), fr.p(xs_ + 0.22, cushion + 0.06));
     painter.rect_filled(cushion_rect, 2.0, pal.seat);
+    if pose.seat_at_stop {
+        painter.rect_stroke(
+            cushion_rect,
+            2.0,
+            Stroke::new(3.0, pal.alert),
+            StrokeKind::Outside,
+        );
+        painter.text(
+            cushion_rect.right_center() + vec2(6.0, 0.0),
+            Align2::LEFT_CENTER,
+            "seat at its stop",
+            FontId::proportional(12.0),
+            pal.alert,
+        );
+    }
     let back0 = fr.p(xs_ - 0.22, cushion + 0.06);
     let back1 = fr.p(xs_ - 0.3, cushion + 0.6);
     painter.line_segment([back0, back1], Stroke::new(fr.len(0.05).max(3.0), pal.seat));
-    draw_person_side(painter, &fr, xs_, cushion + 0.06, pal.person);
-    fr
+    draw_person_side(painter, fr, xs_, cushion + 0.06, pal.person);
 }
 
 /// A seated passenger seen from the side, hips at (x, z), facing +x.
@@ -522,8 +632,13 @@ pub(crate) fn draw_rear(
             fr.p(-y, wz),
             Vec2::new(fr.len(0.22), fr.len(2.0 * WHEEL_RADIUS)),
         );
-        painter.rect_filled(rect, 3.0, pal.line.gamma_multiply(0.6));
-        painter.rect_stroke(rect, 3.0, Stroke::new(2.0, pal.line), StrokeKind::Middle);
+        let tyre = if pose.airborne[corner] {
+            pal.alert
+        } else {
+            pal.line
+        };
+        painter.rect_filled(rect, 3.0, tyre.gamma_multiply(0.6));
+        painter.rect_stroke(rect, 3.0, Stroke::new(2.0, tyre), StrokeKind::Middle);
     }
 
     // Seat and passenger at the seat's lateral position.
@@ -575,6 +690,8 @@ pub struct CarView {
     speed: Option<((usize, u64, u64), Option<f64>)>,
     /// The last drawn pose (for tests and the caller).
     last_pose: Option<CarPose>,
+    /// Lift-offs and seat end-stop contacts of the run shown (set by the caller).
+    pub marks: ContactMarks,
 }
 
 impl Default for CarView {
@@ -585,6 +702,7 @@ impl Default for CarView {
             exaggeration: 10.0,
             speed: None,
             last_pose: None,
+            marks: ContactMarks::default(),
         }
     }
 }
@@ -667,7 +785,8 @@ impl CarView {
             ui.ctx().request_repaint();
         }
 
-        let pose = car_pose(vehicle, response, *time_s, self.exaggeration);
+        let mut pose = car_pose(vehicle, response, *time_s, self.exaggeration);
+        self.marks.apply(&mut pose);
         self.last_pose = Some(pose);
         let speed = self.speed_of(response, vehicle.wheelbase());
 
@@ -699,37 +818,52 @@ impl CarView {
         draw_side(&painter, side, vehicle, &pose, &road, &pal);
         draw_rear(&painter, rear, vehicle, &pose, &pal);
 
-        let font = FontId::proportional(13.0);
-        painter.text(
-            rect.left_top() + vec2(8.0, 6.0),
-            Align2::LEFT_TOP,
-            format!("motions × {}", fmt_factor(e)),
-            font.clone(),
-            pal.line,
-        );
-        let speed_txt = speed.map_or_else(String::new, |v| format!("   ≈ {:.0} km/h", v * 3.6));
-        painter.text(
-            rect.left_top() + vec2(8.0, 24.0),
-            Align2::LEFT_TOP,
-            format!("t = {t:.3} s{speed_txt}"),
-            font.clone(),
-            pal.line,
-        );
-        painter.text(
-            side.center_top() + vec2(0.0, 2.0),
-            Align2::CENTER_TOP,
-            "side (from the left)",
-            FontId::proportional(11.0),
-            pal.line,
-        );
-        painter.text(
-            rear.center_top() + vec2(0.0, 2.0),
-            Align2::CENTER_TOP,
-            "rear (rear axle)",
-            FontId::proportional(11.0),
-            pal.line,
-        );
+        view_labels(&painter, rect, side, rear, &pal, e, t, speed);
     }
+}
+
+/// The factor, the time and speed, and the views' titles.
+#[allow(clippy::too_many_arguments)]
+fn view_labels(
+    painter: &egui::Painter,
+    rect: Rect,
+    side: Rect,
+    rear: Rect,
+    pal: &Palette,
+    e: f64,
+    t: f64,
+    speed: Option<f64>,
+) {
+    let font = FontId::proportional(13.0);
+    painter.text(
+        rect.left_top() + vec2(8.0, 6.0),
+        Align2::LEFT_TOP,
+        format!("motions × {}", fmt_factor(e)),
+        font.clone(),
+        pal.line,
+    );
+    let speed_txt = speed.map_or_else(String::new, |v| format!("   ≈ {:.0} km/h", v * 3.6));
+    painter.text(
+        rect.left_top() + vec2(8.0, 24.0),
+        Align2::LEFT_TOP,
+        format!("t = {t:.3} s{speed_txt}"),
+        font.clone(),
+        pal.line,
+    );
+    painter.text(
+        side.center_top() + vec2(0.0, 2.0),
+        Align2::CENTER_TOP,
+        "side (from the left)",
+        FontId::proportional(11.0),
+        pal.line,
+    );
+    painter.text(
+        rear.center_top() + vec2(0.0, 2.0),
+        Align2::CENTER_TOP,
+        "rear (rear axle)",
+        FontId::proportional(11.0),
+        pal.line,
+    );
 }
 
 /// The exaggeration as written on screen: "10", "2.5".

@@ -11,7 +11,7 @@ pub mod frf;
 pub mod modes;
 pub mod tune;
 
-pub use car::{CarPose, CarView, car_pose, estimate_speed, interpolate_row};
+pub use car::{CarPose, CarView, ContactMarks, car_pose, estimate_speed, interpolate_row};
 pub use frf::FrfView;
 pub use modes::ModesView;
 pub use tune::{TuneView, cell_at, cell_rect};
