@@ -1,6 +1,6 @@
 //! Criterion benchmarks of the engine: the bare 8-DOF Newmark step, one run, the paper study;
 //! the same run and study with tyres that leave the road (`tyre_contact = liftoff`); the
-//! assessment of a phone record.
+//! assessment of a phone record; building the ISO 8608 road.
 
 use std::hint::black_box;
 
@@ -126,5 +126,21 @@ fn records(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, newmark_step, runs, liftoff, records);
+/// Building the ISO 8608 road (inverse FFT of both tracks, then Hermite samples): once per run
+/// and per seat-tuning-map cell.
+fn roads(c: &mut Criterion) {
+    let mut g = c.benchmark_group("road");
+    for length in [100.0, 1000.0] {
+        let spec = RoadSpec {
+            road_length: length,
+            ..RoadSpec::new(RoadKind::Random)
+        };
+        g.bench_function(format!("iso8608_build_{length:.0}m"), |b| {
+            b.iter(|| black_box(&spec).build().map(|r| r.shortest_feature()))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, newmark_step, runs, liftoff, records, roads);
 criterion_main!(benches);
