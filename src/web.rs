@@ -22,6 +22,7 @@
 //! | `study(dt)` | JSON string of the paper study computed here (`dt` omitted = automatic) |
 //! | `notices()` | JSON array of the notices shown on the page |
 //! | `lastRunMs()` | wall time (ms, `performance.now()`) of the last run of the current scenario |
+//! | `layout()` | JSON string of the last frame's arrangement: `{mode, present, touch, tab, screen, regions: {controls, plots, readout}}`, each region `{x, y, width, height}` in CSS px or `null` when hidden ([`RideLabApp::layout_json`]) |
 //! | `widgetRect(text)` | Promise of the screen rectangle (CSS px) of the widget labelled `text`, from the next frame's layout |
 //! | `version` | the crate version |
 
@@ -136,6 +137,7 @@ fn perform(shared: &SharedRc, requests: Vec<PlatformRequest>) {
                 contents,
             } => download(&filename, &mime, &contents),
             PlatformRequest::OpenFile => open_file(shared),
+            PlatformRequest::SavePicture { filename } => save_picture(shared, filename),
         };
         if let Err(e) = result {
             warn(&format!("RideLab: {e}"));
@@ -189,14 +191,19 @@ fn copy_to_clipboard(text: &str) -> Result<(), String> {
 
 /// A Blob, an object URL and a temporary `<a download>`.
 fn download(filename: &str, mime: &str, contents: &str) -> Result<(), String> {
-    let w = window().ok_or("no window")?;
-    let document = w.document().ok_or("no document")?;
     let parts = js_sys::Array::of1(&JsValue::from_str(contents));
     let options = web_sys::BlobPropertyBag::new();
     options.set_type(mime);
     let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options)
         .map_err(|e| js_err("could not make the file", e))?;
-    let url = web_sys::Url::create_object_url_with_blob(&blob)
+    offer_blob(&blob, filename)
+}
+
+/// Offers `blob` for download as `filename` (an object URL and a temporary `<a download>`).
+fn offer_blob(blob: &web_sys::Blob, filename: &str) -> Result<(), String> {
+    let w = window().ok_or("no window")?;
+    let document = w.document().ok_or("no document")?;
+    let url = web_sys::Url::create_object_url_with_blob(blob)
         .map_err(|e| js_err("could not make the file", e))?;
     let a: web_sys::HtmlAnchorElement = document
         .create_element("a")
@@ -216,6 +223,77 @@ fn download(filename: &str, mime: &str, contents: &str) -> Result<(), String> {
     });
     let _ = w.set_timeout_with_callback_and_timeout_and_arguments_0(revoke.unchecked_ref(), 10_000);
     Ok(())
+}
+
+/// "Save picture": eframe's screenshot of the next frame (read back from WebGL right after it
+/// is painted, so the canvas needs no `preserveDrawingBuffer`), drawn into a 2D canvas and
+/// offered as a PNG (`canvas.toBlob`: the browser encodes it).
+fn save_picture(shared: &SharedRc, filename: String) -> Result<(), String> {
+    let ctx = shared.borrow().ctx.clone().ok_or("no egui context yet")?;
+    ctx.request_screenshot(move |image| {
+        if let Err(e) = offer_png(&image, &filename) {
+            warn(&format!("RideLab: could not save the picture: {e}"));
+        }
+    });
+    ctx.request_repaint();
+    Ok(())
+}
+
+/// Encodes `image` as a PNG through a 2D canvas and offers it as `filename`.
+fn offer_png(image: &egui::ColorImage, filename: &str) -> Result<(), String> {
+    let [w, h] = image.size;
+    let (w, h) = (
+        u32::try_from(w).map_err(|_| "picture too wide")?,
+        u32::try_from(h).map_err(|_| "picture too high")?,
+    );
+    let document = window().and_then(|w| w.document()).ok_or("no document")?;
+    let canvas: web_sys::HtmlCanvasElement = document
+        .create_element("canvas")
+        .map_err(|e| js_err("picture", e))?
+        .dyn_into()
+        .map_err(|_| "picture: not a <canvas>")?;
+    canvas.set_width(w);
+    canvas.set_height(h);
+    let g: web_sys::CanvasRenderingContext2d = canvas
+        .get_context("2d")
+        .map_err(|e| js_err("picture", e))?
+        .ok_or("picture: no 2D context")?
+        .dyn_into()
+        .map_err(|_| "picture: not a 2D context")?;
+    // The frame is opaque, so egui's premultiplied RGBA is the canvas's plain RGBA.
+    let data = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
+        wasm_bindgen::Clamped(image.as_raw()),
+        w,
+        h,
+    )
+    .map_err(|e| js_err("picture", e))?;
+    g.put_image_data(&data, 0.0, 0.0)
+        .map_err(|e| js_err("picture", e))?;
+    let filename = filename.to_owned();
+    let on_blob =
+        Closure::once_into_js(
+            move |blob: JsValue| match blob.dyn_into::<web_sys::Blob>() {
+                Ok(blob) => {
+                    if let Err(e) = offer_blob(&blob, &filename) {
+                        warn(&format!("RideLab: could not save the picture: {e}"));
+                    }
+                }
+                Err(_) => warn("RideLab: could not save the picture: the browser made no PNG"),
+            },
+        );
+    canvas
+        .to_blob_with_type(on_blob.unchecked_ref(), "image/png")
+        .map_err(|e| js_err("picture", e))
+}
+
+/// Whether the screen is a touch screen: `navigator.maxTouchPoints > 0` or a coarse pointer.
+fn touch_screen() -> bool {
+    let Some(w) = window() else { return false };
+    w.navigator().max_touch_points() > 0
+        || w.match_media("(pointer: coarse)")
+            .ok()
+            .flatten()
+            .is_some_and(|m| m.matches())
 }
 
 /// A hidden `<input type=file>`; the chosen file's text reaches the app on the next frame.
@@ -514,6 +592,13 @@ fn install_handle(shared: &SharedRc) -> Result<(), String> {
     let sh = Rc::clone(shared);
     put_fn(
         &h,
+        "layout",
+        Closure::<dyn Fn() -> String>::new(move || sh.borrow().app.layout_json()),
+    );
+
+    let sh = Rc::clone(shared);
+    put_fn(
+        &h,
         "tuneProgress",
         Closure::<dyn Fn() -> f64>::new(move || sh.borrow().app.tune_progress()),
     );
@@ -667,6 +752,7 @@ fn restore_app() -> RideLabApp {
     let saved = local_storage().and_then(|s| s.get_item(STORAGE_KEY).ok().flatten());
     let mut app = RideLabApp::from_settings(saved.as_deref());
     app.set_clock(now_ms);
+    app.set_touch_screen(touch_screen());
     let hash = window()
         .and_then(|w| w.location().hash().ok())
         .unwrap_or_default();

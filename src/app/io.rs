@@ -36,8 +36,33 @@ impl RideLabApp {
     /// accepts ([`Settings::apply`]). Every entry left out gets a notice naming it and saying
     /// why, and the address is rewritten without it. An empty hash (`""` or `"#"`) changes
     /// nothing, so the glue may call this on every load.
+    ///
+    /// `present=1` (or `present=0`) is a view setting, not a model one: it is taken out here,
+    /// before the settings codec, and turns presentation mode on (off). A link of view entries
+    /// only (`#present=1`) changes only the view, like an empty hash.
     pub fn apply_hash(&mut self, hash: &str) {
         let body = hash.trim().trim_start_matches('#');
+        if body.trim().is_empty() {
+            return;
+        }
+        let (present, model) = split_present(body);
+        let mut view_errors = Vec::new();
+        match present.as_deref().map(str::trim) {
+            None => {}
+            Some("1" | "true" | "on" | "") => self.set_present(true),
+            Some("0" | "false" | "off") => self.set_present(false),
+            Some(other) => view_errors.push(format!(
+                "present={other} (present takes 1 or 0; presentation mode unchanged)"
+            )),
+        }
+        for e in &view_errors {
+            self.notice(format!("Link: ignored {e}"));
+        }
+        if !view_errors.is_empty() {
+            // Rewrite the address without the ignored entry.
+            self.hash_dirty = true;
+        }
+        let body = model.as_str();
         if body.trim().is_empty() {
             return;
         }
@@ -73,20 +98,35 @@ impl RideLabApp {
     }
 
     /// The requests for the platform since the last call (downloads, clipboard, file
-    /// picker, and `SaveSettings` + `SetHash` when the settings changed).
+    /// picker, and `SaveSettings` + `SetHash` when the settings changed, `SetHash` alone
+    /// when presentation mode was turned on or off).
     pub fn take_outbox(&mut self) -> Vec<PlatformRequest> {
         if self.settings_dirty {
             self.settings_dirty = false;
+            self.hash_dirty = false;
             let s = self.settings_string();
-            let hash = if s.is_empty() {
-                String::new()
-            } else {
-                format!("#{s}")
-            };
             self.outbox.push(PlatformRequest::SaveSettings(s));
-            self.outbox.push(PlatformRequest::SetHash(hash));
+            self.outbox
+                .push(PlatformRequest::SetHash(self.address_hash()));
+        } else if self.hash_dirty {
+            self.hash_dirty = false;
+            self.outbox
+                .push(PlatformRequest::SetHash(self.address_hash()));
         }
         std::mem::take(&mut self.outbox)
+    }
+
+    /// The page address's hash: the settings, and `present=1` while presenting (`""` for the
+    /// defaults outside presentation mode).
+    pub fn address_hash(&self) -> String {
+        let mut s = self.settings_string();
+        if self.present() {
+            if !s.is_empty() {
+                s.push('&');
+            }
+            s.push_str("present=1");
+        }
+        if s.is_empty() { s } else { format!("#{s}") }
     }
 
     /// The platform delivers a file the user opened ([`PlatformRequest::OpenFile`]).
@@ -136,7 +176,8 @@ impl RideLabApp {
     }
 
     /// "Copy link": the hash of the current settings, for the platform to prefix with the
-    /// page address.
+    /// page address. Presentation mode stays out: students following the teacher's link get
+    /// the ordinary view.
     pub(super) fn copy_link(&mut self) {
         let s = self.settings_string();
         let hash = if s.is_empty() {
@@ -149,9 +190,21 @@ impl RideLabApp {
 
     /// The download name of the current run's CSV, e.g. `ridelab-paper1-60kmh.csv`.
     pub fn csv_filename(&self) -> String {
+        self.run_filename("csv")
+    }
+
+    /// The name of a file about the current run: `ridelab-<road>-<speed>kmh.<ext>`.
+    pub fn run_filename(&self, ext: &str) -> String {
         let sc = &self.settings.scenario;
         let speed = super::format_sig(sc.speed_kmh, 6).replace('.', "_");
-        format!("ridelab-{}-{speed}kmh.csv", sc.road.name())
+        format!("ridelab-{}-{speed}kmh.{ext}", sc.road.name())
+    }
+
+    /// "Save picture": asks the platform for a PNG of the next frame, named after the run
+    /// (`ridelab-paper1-60kmh.png`).
+    pub fn save_picture(&mut self) {
+        let filename = self.run_filename("png");
+        self.outbox.push(PlatformRequest::SavePicture { filename });
     }
 
     /// "Download CSV": the current run, the CLI's columns.
@@ -177,6 +230,23 @@ impl RideLabApp {
             contents: self.settings.vehicle.to_json(),
         });
     }
+}
+
+/// Splits the `present` entry (the last one wins) off a hash body: (its value, the rest).
+fn split_present(body: &str) -> (Option<String>, String) {
+    let mut present = None;
+    let mut rest = Vec::new();
+    for entry in body.split('&') {
+        let (name, value) = entry.split_once('=').unwrap_or((entry, ""));
+        let name = crate::settings::query::decode(name).unwrap_or_default();
+        if name.trim() == "present" {
+            present =
+                Some(crate::settings::query::decode(value).unwrap_or_else(|_| value.to_owned()));
+        } else {
+            rest.push(entry);
+        }
+    }
+    (present, rest.join("&"))
 }
 
 /// Applies a settings string with the page's step limit; every refusal, in order.

@@ -1,5 +1,6 @@
-//! The egui interface of RideLab: inputs on the left, the paper's four time histories in the
-//! middle, the comfort readout on the right, and the platform boundary for the browser glue.
+//! The egui interface of RideLab: inputs, the paper's four time histories, the comfort readout
+//! — arranged for the screen by [`layout`] (phone, tablet, laptop, projector, presentation
+//! mode) — and the platform boundary for the browser glue.
 //!
 //! It depends on `egui`, `egui_plot` and the engine only, so native tests drive it headless
 //! with `egui_kittest`; the `eframe::App` glue lives in `crate::web` (wasm32 only) and talks
@@ -16,6 +17,7 @@ pub mod decimate;
 pub mod extras;
 mod handle;
 mod io;
+pub mod layout;
 mod panel;
 mod plots;
 mod readout;
@@ -65,6 +67,12 @@ pub enum PlatformRequest {
     /// Open a file picker (accept `.json` parameter files and `.csv` road profiles) and
     /// hand the chosen file to [`RideLabApp::file_opened`].
     OpenFile,
+    /// Download a PNG picture of the app as it is drawn (the frame after this request),
+    /// named `filename` (e.g. `ridelab-paper1-60kmh.png`).
+    SavePicture {
+        /// Suggested file name.
+        filename: String,
+    },
 }
 
 /// What the central plots show.
@@ -139,6 +147,18 @@ impl Tab {
             Tab::About => "About the model",
         }
     }
+
+    /// The tab's title on a phone (the full title on hover).
+    pub fn short_label(self) -> &'static str {
+        match self {
+            Tab::TimeHistories => "Time",
+            Tab::TuningMap => "Tuning",
+            Tab::FrequencyResponse => "FRF",
+            Tab::Modes => "Modes",
+            Tab::Animation => "Animation",
+            Tab::About => "About",
+        }
+    }
 }
 
 /// Which part of the settings a "Reset" button restores.
@@ -171,9 +191,10 @@ pub struct RideLabApp {
     edits: HashMap<Key, String>,
     outbox: Vec<PlatformRequest>,
     settings_dirty: bool,
+    hash_dirty: bool,
     clock: Option<fn() -> f64>,
     next_id: u64,
-    styled: bool,
+    layout: layout::ViewState,
     plot_cache: decimate::PlotCache,
     tabs: tabs::TabViews,
 }
@@ -196,9 +217,10 @@ impl Default for RideLabApp {
             edits: HashMap::new(),
             outbox: Vec::new(),
             settings_dirty: false,
+            hash_dirty: false,
             clock: None,
             next_id: 1,
-            styled: false,
+            layout: layout::ViewState::default(),
             plot_cache: decimate::PlotCache::default(),
             tabs: tabs::TabViews::default(),
         }
@@ -209,65 +231,9 @@ impl Default for RideLabApp {
 pub const TITLE: &str = "RideLab — 8-DOF ride simulator (Newmark average acceleration, ISO 2631-1)";
 
 impl RideLabApp {
-    /// Draw the whole interface into `ui`: top bar and notices, inputs on the left, readout
-    /// on the right, plots (or another tab) in the middle.
+    /// Draw the whole interface into `ui`, arranged for its width ([`layout`]).
     pub fn ui(&mut self, ui: &mut egui::Ui) {
-        theme::apply_once(ui.ctx(), &mut self.styled);
-        self.ensure_run();
-        self.step_study(ui.ctx());
-        egui::Panel::top("ridelab_top").show(ui, |ui| self.top_bar(ui));
-        egui::Panel::left("ridelab_inputs")
-            .resizable(true)
-            .default_size(500.0)
-            .min_size(360.0)
-            .show(ui, |ui| panel::show(self, ui));
-        egui::Panel::right("ridelab_readout")
-            .resizable(true)
-            .default_size(380.0)
-            .min_size(300.0)
-            .show(ui, |ui| readout::show(self, ui));
-        egui::CentralPanel::default().show(ui, |ui| self.central(ui));
-    }
-
-    fn top_bar(&mut self, ui: &mut egui::Ui) {
-        ui.add_space(4.0);
-        ui.horizontal_wrapped(|ui| {
-            ui.heading(TITLE);
-        });
-        ui.horizontal_wrapped(|ui| {
-            if ui
-                .button("Copy link")
-                .on_hover_text("Copy a link to these settings")
-                .clicked()
-            {
-                self.copy_link();
-            }
-            if ui
-                .button("Download CSV")
-                .on_hover_text("The current run, every column of `ridelab run` (SI units, rad)")
-                .clicked()
-            {
-                self.download_csv();
-            }
-            if ui
-                .button("Download parameters")
-                .on_hover_text("The vehicle as JSON, as `ridelab params` prints it")
-                .clicked()
-            {
-                self.download_parameters();
-            }
-            if ui
-                .button("Open parameters…")
-                .on_hover_text(
-                    "Open a parameters JSON file (or a road profile CSV: x,z_left[,z_right])",
-                )
-                .clicked()
-            {
-                self.outbox.push(PlatformRequest::OpenFile);
-            }
-        });
-        self.notice_area(ui);
-        ui.add_space(2.0);
+        layout::show(self, ui);
     }
 
     fn notice_area(&mut self, ui: &mut egui::Ui) {
@@ -292,23 +258,6 @@ impl RideLabApp {
         }
         if self.notices.len() > 1 && ui.button("Dismiss all notices").clicked() {
             self.notices.clear();
-        }
-    }
-
-    fn central(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal_wrapped(|ui| {
-            for tab in Tab::ALL {
-                ui.selectable_value(
-                    &mut self.tab,
-                    tab,
-                    egui::RichText::new(tab.label()).strong(),
-                );
-            }
-        });
-        ui.separator();
-        match self.tab {
-            Tab::TimeHistories => plots::show(self, ui),
-            other => tabs::show(self, other, ui),
         }
     }
 

@@ -1,7 +1,11 @@
-//! The left panel: the inputs, grouped and collapsible, each with its unit, a slider and a
-//! typed field, a "Reset" per group and "Paper defaults" at the top. Every change goes
-//! through [`RideLabApp::set`] with a typed key and value; a refusal is shown in red under its
-//! group.
+//! The controls (a side panel, or the phone's sheet): the inputs, grouped and collapsible,
+//! each with its unit, a slider and a typed field, a "Reset" per group and "Paper defaults" at
+//! the top; the speed first. Every change goes through [`RideLabApp::set`] with a typed key
+//! and value; a refusal is shown in red under its group.
+//!
+//! A panel wide enough ([`GRID_FROM`]) lays each input out on one grid row (name, slider,
+//! field, unit); a narrower one (phone, laptop) stacks it: name, field and unit, then the
+//! slider across the whole width, so that a finger has room.
 
 use egui::{CollapsingHeader, RichText, Slider, SliderClamping, TextEdit, Ui};
 
@@ -13,14 +17,45 @@ use crate::settings::{Key, Value};
 
 /// Width of the name column.
 const NAME_W: f32 = 140.0;
+/// Width of the name when the rows are stacked.
+const NAME_W_STACKED: f32 = 120.0;
 /// Width of a typed field.
 const FIELD_W: f32 = 90.0;
+/// Narrowest panel (points) that lays an input out on one grid row.
+pub const GRID_FROM: f32 = 430.0;
+
+/// Lays rows out in a four-column grid, or one under the other when `stacked`.
+fn rows<R>(
+    stacked: bool,
+    ui: &mut Ui,
+    id: impl egui::AsIdSalt,
+    add: impl FnOnce(&mut Ui) -> R,
+) -> R {
+    if stacked {
+        ui.vertical(add).inner
+    } else {
+        egui::Grid::new(id)
+            .num_columns(4)
+            .spacing([8.0, 6.0])
+            .show(ui, add)
+            .inner
+    }
+}
+
+/// An empty grid cell (nothing when stacked).
+fn filler(app: &RideLabApp, ui: &mut Ui) {
+    if !app.layout.stacked_rows {
+        ui.label("");
+    }
+}
 
 /// Draws the panel.
 pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
     egui::ScrollArea::vertical()
+        .id_salt("ridelab_controls_scroll")
         .auto_shrink([false, false])
         .show(ui, |ui| {
+            app.layout.stacked_rows = ui.available_width() < GRID_FROM;
             ui.add_space(4.0);
             ui.horizontal(|ui| {
                 if ui
@@ -33,6 +68,10 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
                 ui.label(RichText::new("Drag a slider or type a value, then Enter.").small());
             });
             ui.add_space(4.0);
+            CollapsingHeader::new(RichText::new("Speed").strong())
+                .id_salt("speed")
+                .default_open(true)
+                .show(ui, |ui| speed_group(app, ui));
             let groups = [
                 (Group::Seat, "Seat", true),
                 (Group::Front, "Front suspension", true),
@@ -55,10 +94,6 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
                 .id_salt("road")
                 .default_open(true)
                 .show(ui, |ui| road_group(app, ui));
-            CollapsingHeader::new(RichText::new("Speed").strong())
-                .id_salt("speed")
-                .default_open(true)
-                .show(ui, |ui| speed_group(app, ui));
             CollapsingHeader::new(RichText::new("Advanced (integrator)").strong())
                 .id_salt("advanced")
                 .default_open(false)
@@ -68,10 +103,11 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
 
 fn vehicle_group(app: &mut RideLabApp, ui: &mut Ui, group: Group) {
     let infos: Vec<_> = PARAMETERS.iter().filter(|p| p.group == group).collect();
-    egui::Grid::new(("vgrid", format!("{group:?}")))
-        .num_columns(4)
-        .spacing([8.0, 6.0])
-        .show(ui, |ui| {
+    rows(
+        app.layout.stacked_rows,
+        ui,
+        ("vgrid", format!("{group:?}")),
+        |ui| {
             for info in &infos {
                 number_row(
                     app,
@@ -83,7 +119,8 @@ fn vehicle_group(app: &mut RideLabApp, ui: &mut Ui, group: Group) {
                 );
                 ui.end_row();
             }
-        });
+        },
+    );
     let names: Vec<Key> = infos.iter().map(|p| Key::Param(p.param)).collect();
     if group == Group::Geometry {
         let v = &app.settings.vehicle;
@@ -113,7 +150,8 @@ fn group_title(g: Group) -> &'static str {
     }
 }
 
-/// One row: name (hover: meaning), slider (if a range is given), typed field, unit.
+/// One row: name (hover: meaning), slider (if a range is given), typed field, unit; stacked:
+/// name, field and unit, then the slider across the width.
 fn number_row(
     app: &mut RideLabApp,
     ui: &mut Ui,
@@ -123,7 +161,37 @@ fn number_row(
     slider: Option<((f64, f64), bool)>,
 ) {
     let name = key.name();
-    let label = name_label(ui, name, meaning);
+    if app.layout.stacked_rows {
+        ui.horizontal(|ui| {
+            let label = name_label(app, ui, name, meaning);
+            text_field(app, ui, key, label.id, FIELD_W);
+            ui.label(RichText::new(unit).small());
+        });
+        if slider.is_some() {
+            ui.scope(|ui| {
+                ui.spacing_mut().slider_width = (ui.available_width() - 12.0).max(80.0);
+                slider_widget(app, ui, key, unit, meaning, slider);
+            });
+        }
+        ui.add_space(4.0);
+        return;
+    }
+    let label = name_label(app, ui, name, meaning);
+    slider_widget(app, ui, key, unit, meaning, slider);
+    text_field(app, ui, key, label.id, FIELD_W);
+    ui.label(RichText::new(unit).small());
+}
+
+/// The slider of setting `key` over `slider`'s range (an empty cell without one).
+fn slider_widget(
+    app: &mut RideLabApp,
+    ui: &mut Ui,
+    key: Key,
+    unit: &str,
+    meaning: &str,
+    slider: Option<((f64, f64), bool)>,
+) {
+    let name = key.name();
     let current: f64 = app
         .settings
         .get(key)
@@ -146,21 +214,23 @@ fn number_row(
                 let _ = app.set(key, Value::Number(v));
             }
         }
-        _ => {
-            ui.label("");
-        }
+        _ => filler(app, ui),
     }
-    text_field(app, ui, key, label.id, FIELD_W);
-    ui.label(RichText::new(unit).small());
 }
 
 /// The name of a setting, left-aligned in a fixed-width cell, its meaning on hover.
-fn name_label(ui: &mut Ui, name: &str, meaning: &str) -> egui::Response {
+fn name_label(app: &RideLabApp, ui: &mut Ui, name: &str, meaning: &str) -> egui::Response {
+    let w = if app.layout.stacked_rows {
+        NAME_W_STACKED
+    } else {
+        NAME_W
+    };
+    let h = ui.spacing().interact_size.y.max(22.0);
     ui.allocate_ui_with_layout(
-        egui::vec2(NAME_W, 22.0),
+        egui::vec2(w, h),
         egui::Layout::left_to_right(egui::Align::Center),
         |ui| {
-            ui.set_min_width(NAME_W);
+            ui.set_min_width(w);
             ui.label(RichText::new(name).monospace().strong())
         },
     )
@@ -180,7 +250,7 @@ fn text_field(app: &mut RideLabApp, ui: &mut Ui, key: Key, label: egui::Id, widt
     let mut text = app.edits.get(&key).cloned().unwrap_or(shown);
     let r = ui
         .add_sized(
-            [width, 22.0],
+            [width, ui.spacing().interact_size.y.max(22.0)],
             TextEdit::singleline(&mut text).id_salt(("field", key.name())),
         )
         .labelled_by(label);
@@ -264,20 +334,17 @@ fn road_group(app: &mut RideLabApp, ui: &mut Ui) {
     });
     ui.label(RichText::new(kind.description()).small().italics());
     let params: Vec<RoadParam> = app.settings.scenario.road.settings().to_vec();
-    egui::Grid::new("road_grid")
-        .num_columns(4)
-        .spacing([8.0, 6.0])
-        .show(ui, |ui| {
-            for p in &params {
-                let key = Key::RoadParam(*p);
-                if let Some((range, log, meaning)) = road_setting_info(kind, *p) {
-                    number_row(app, ui, key, "m", meaning, Some((range, log)));
-                } else {
-                    choice_row(app, ui, key);
-                }
-                ui.end_row();
+    rows(app.layout.stacked_rows, ui, "road_grid", |ui| {
+        for p in &params {
+            let key = Key::RoadParam(*p);
+            if let Some((range, log, meaning)) = road_setting_info(kind, *p) {
+                number_row(app, ui, key, "m", meaning, Some((range, log)));
+            } else {
+                choice_row(app, ui, key);
             }
-        });
+            ui.end_row();
+        }
+    });
     if kind == RoadKind::Measured {
         let n = app
             .settings
@@ -338,6 +405,14 @@ fn options(key: Key) -> Vec<(Value, &'static str)> {
 /// A row for a setting with a fixed set of values (side, ISO class, coherence) or a
 /// free text (seed).
 fn choice_row(app: &mut RideLabApp, ui: &mut Ui, key: Key) {
+    if app.layout.stacked_rows {
+        ui.horizontal(|ui| choice_cells(app, ui, key));
+    } else {
+        choice_cells(app, ui, key);
+    }
+}
+
+fn choice_cells(app: &mut RideLabApp, ui: &mut Ui, key: Key) {
     let name = key.name();
     let meaning = match key {
         Key::RoadParam(RoadParam::Side) => "which wheel track the feature lies on",
@@ -348,13 +423,13 @@ fn choice_row(app: &mut RideLabApp, ui: &mut Ui, key: Key) {
         Key::RoadParam(RoadParam::Seed) => "random road seed (whole number)",
         _ => "",
     };
-    let label = name_label(ui, name, meaning);
+    let label = name_label(app, ui, name, meaning);
     let current = app.settings.get(key);
     let options = options(key);
     if options.is_empty() {
-        ui.label("");
+        filler(app, ui);
         text_field(app, ui, key, label.id, FIELD_W);
-        ui.label("");
+        filler(app, ui);
         return;
     }
     let shown = current.map(|v| v.text(key)).unwrap_or_default();
@@ -375,8 +450,8 @@ fn choice_row(app: &mut RideLabApp, ui: &mut Ui, key: Key) {
     {
         let _ = app.set(key, v);
     }
-    ui.label("");
-    ui.label("");
+    filler(app, ui);
+    filler(app, ui);
 }
 
 /// Tyre contact (the paper's linear tyre or lift-off) and the seat and strut end stops.
@@ -400,35 +475,32 @@ fn contact_group(app: &mut RideLabApp, ui: &mut Ui) {
             }
         }
     });
-    egui::Grid::new("contact_grid")
-        .num_columns(4)
-        .spacing([8.0, 6.0])
-        .show(ui, |ui| {
-            for (stroke, k_stop, what) in [
-                (Key::SeatStroke, Key::KSeatStop, "seat"),
-                (Key::SuspStroke, Key::KSuspStop, "each strut"),
-            ] {
-                optional_row(
-                    app,
-                    ui,
-                    stroke,
-                    "m",
-                    &format!("{what}: travel from static, each way, before the end stop"),
-                    "none",
-                    0.05,
-                );
-                ui.end_row();
-                number_row(
-                    app,
-                    ui,
-                    k_stop,
-                    "N/m",
-                    &format!("{what}: end-stop stiffness"),
-                    Some(((1e4, 1e7), true)),
-                );
-                ui.end_row();
-            }
-        });
+    rows(app.layout.stacked_rows, ui, "contact_grid", |ui| {
+        for (stroke, k_stop, what) in [
+            (Key::SeatStroke, Key::KSeatStop, "seat"),
+            (Key::SuspStroke, Key::KSuspStop, "each strut"),
+        ] {
+            optional_row(
+                app,
+                ui,
+                stroke,
+                "m",
+                &format!("{what}: travel from static, each way, before the end stop"),
+                "none",
+                0.05,
+            );
+            ui.end_row();
+            number_row(
+                app,
+                ui,
+                k_stop,
+                "N/m",
+                &format!("{what}: end-stop stiffness"),
+                Some(((1e4, 1e7), true)),
+            );
+            ui.end_row();
+        }
+    });
     errors_for(
         app,
         ui,
@@ -457,7 +529,23 @@ fn optional_row(
     word: &str,
     start: f64,
 ) {
-    let label = name_label(ui, key.name(), meaning);
+    if app.layout.stacked_rows {
+        ui.horizontal(|ui| optional_cells(app, ui, key, unit, meaning, word, start));
+    } else {
+        optional_cells(app, ui, key, unit, meaning, word, start);
+    }
+}
+
+fn optional_cells(
+    app: &mut RideLabApp,
+    ui: &mut Ui,
+    key: Key,
+    unit: &str,
+    meaning: &str,
+    word: &str,
+    start: f64,
+) {
+    let label = name_label(app, ui, key.name(), meaning);
     let unset = app.settings.get(key) == Some(Value::Unset);
     let mut ticked = unset;
     if ui.checkbox(&mut ticked, word).changed() {
@@ -479,20 +567,17 @@ fn optional_row(
 }
 
 fn speed_group(app: &mut RideLabApp, ui: &mut Ui) {
-    egui::Grid::new("speed_grid")
-        .num_columns(4)
-        .spacing([8.0, 6.0])
-        .show(ui, |ui| {
-            number_row(
-                app,
-                ui,
-                Key::SpeedKmh,
-                "km/h",
-                "vehicle speed, constant",
-                Some(((10.0, 200.0), false)),
-            );
-            ui.end_row();
-        });
+    rows(app.layout.stacked_rows, ui, "speed_grid", |ui| {
+        number_row(
+            app,
+            ui,
+            Key::SpeedKmh,
+            "km/h",
+            "vehicle speed, constant",
+            Some(((10.0, 200.0), false)),
+        );
+        ui.end_row();
+    });
     errors_for(app, ui, &[Key::SpeedKmh]);
     if ui.button("Reset speed").clicked() {
         app.reset(ResetScope::Speed);
@@ -500,42 +585,39 @@ fn speed_group(app: &mut RideLabApp, ui: &mut Ui) {
 }
 
 fn advanced_group(app: &mut RideLabApp, ui: &mut Ui) {
-    egui::Grid::new("adv_grid")
-        .num_columns(4)
-        .spacing([8.0, 6.0])
-        .show(ui, |ui| {
-            for (key, meaning) in [
-                (
-                    Key::Dt,
-                    "time step: auto (50 steps per shortest period and road feature) or a value",
-                ),
-                (
-                    Key::Duration,
-                    "simulated time: auto (rear axle clears the road + 3 s) or a value",
-                ),
-            ] {
-                optional_row(app, ui, key, "s", meaning, "auto", 1e-3);
-                ui.end_row();
-            }
-            number_row(
-                app,
-                ui,
-                Key::Gamma,
-                "",
-                "Newmark γ (½: average acceleration; > ½ adds numerical damping)",
-                Some(((0.5, 1.0), false)),
-            );
+    rows(app.layout.stacked_rows, ui, "adv_grid", |ui| {
+        for (key, meaning) in [
+            (
+                Key::Dt,
+                "time step: auto (50 steps per shortest period and road feature) or a value",
+            ),
+            (
+                Key::Duration,
+                "simulated time: auto (rear axle clears the road + 3 s) or a value",
+            ),
+        ] {
+            optional_row(app, ui, key, "s", meaning, "auto", 1e-3);
             ui.end_row();
-            number_row(
-                app,
-                ui,
-                Key::Beta,
-                "",
-                "Newmark β (¼: average acceleration, unconditionally stable)",
-                Some(((0.01, 0.5), false)),
-            );
-            ui.end_row();
-        });
+        }
+        number_row(
+            app,
+            ui,
+            Key::Gamma,
+            "",
+            "Newmark γ (½: average acceleration; > ½ adds numerical damping)",
+            Some(((0.5, 1.0), false)),
+        );
+        ui.end_row();
+        number_row(
+            app,
+            ui,
+            Key::Beta,
+            "",
+            "Newmark β (¼: average acceleration, unconditionally stable)",
+            Some(((0.01, 0.5), false)),
+        );
+        ui.end_row();
+    });
     if let Some(run) = app.current() {
         ui.label(
             RichText::new(format!(

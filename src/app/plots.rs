@@ -1,9 +1,11 @@
 //! The "Time histories" tab: the paper's four panels (seat, body, pitch, roll) in a 2×2
-//! grid with linked time axes and cursors, the view selector, the paper-study overlay,
-//! the ISO 2631-1 comfort bands on accelerations, and the road under the four wheels.
+//! grid (or one column on a phone) with linked time axes and cursors, the view selector, the
+//! paper-study overlay, the ISO 2631-1 comfort bands on accelerations, and the road under the
+//! four wheels. One shared legend above the panels and one beside the road plot's title:
+//! no legend inside a plot, so none hides a curve.
 
 use egui::{Color32, RichText, Ui, Vec2b};
-use egui_plot::{Corner, Legend, Line, LineStyle, Plot, Span, VLine};
+use egui_plot::{Line, LineStyle, Plot, Span, VLine};
 
 use super::runs::RunData;
 use super::{RideLabApp, View, theme};
@@ -48,39 +50,22 @@ fn quantity(view: View, dof: usize) -> &'static str {
     crate::pipeline::simulate::COLUMNS[col]
 }
 
+/// How the tab is laid out.
+#[derive(Debug, Clone, Copy)]
+pub struct Arrangement {
+    /// One column of full-width panels in a vertical scroll (a phone); plots do not pan or
+    /// zoom, so that a finger's drag scrolls the column.
+    pub column: bool,
+    /// The row of view selector, paper-study toggle and pin (off in presentation mode, whose
+    /// bar has the view selector).
+    pub header: bool,
+}
+
 /// Draws the tab.
-pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
-    ui.horizontal_wrapped(|ui| {
-        ui.label(RichText::new("Show").strong());
-        for v in View::ALL {
-            ui.selectable_value(&mut app.view, v, v.label());
-        }
-        ui.separator();
-        ui.checkbox(&mut app.study_mode, "Paper study: 60 … 180 km/h")
-            .on_hover_text("Overlay the paper's five speeds on the current road (figures 4–11)");
-        if let Some((done, all)) = app.study_progress()
-            && done < all
-        {
-            ui.spinner();
-            ui.label(format!("computing {done}/{all}…"));
-        }
-        ui.separator();
-        if app.baseline.is_some() {
-            if ui
-                .button("Unpin")
-                .on_hover_text("Remove the baseline")
-                .clicked()
-            {
-                app.unpin_baseline();
-            }
-        } else if ui
-            .button("Pin as baseline")
-            .on_hover_text("Keep this run drawn dashed and show the changes against it")
-            .clicked()
-        {
-            app.pin_baseline();
-        }
-    });
+pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui, arrangement: Arrangement) {
+    if arrangement.header {
+        header(app, ui, arrangement.column);
+    }
     let Some(run) = app.current().cloned() else {
         if let Some(e) = app.run_error() {
             ui.colored_label(theme::ERROR, format!("The engine refused this run — {e}"));
@@ -89,31 +74,202 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
     };
     let live_ids = live_ids(app);
     app.plot_cache.retain(&live_ids);
+    legend(ui, &legend_entries(app, &run));
+    let link = egui::Id::unique("ridelab_time_link");
+    let clicked = if arrangement.column {
+        column(app, ui, &run, link)
+    } else {
+        grid(app, ui, &run, link)
+    };
+    if let Some(t) = clicked {
+        app.set_time_s(t);
+    }
+}
 
+/// The view selector, the paper-study toggle and the baseline pin.
+fn header(app: &mut RideLabApp, ui: &mut Ui, compact: bool) {
+    ui.horizontal_wrapped(|ui| {
+        if compact {
+            egui::ComboBox::from_id_salt("ridelab_view")
+                .selected_text(app.view.label())
+                .show_ui(ui, |ui| {
+                    for v in View::ALL {
+                        ui.selectable_value(&mut app.view, v, v.label());
+                    }
+                });
+        } else {
+            ui.label(RichText::new("Show").strong());
+            for v in View::ALL {
+                ui.selectable_value(&mut app.view, v, v.label());
+            }
+            ui.separator();
+        }
+        let study_label = if compact {
+            "Paper speeds"
+        } else {
+            "Paper study: 60 … 180 km/h"
+        };
+        ui.checkbox(&mut app.study_mode, study_label)
+            .on_hover_text("Overlay the paper's five speeds on the current road (figures 4–11)");
+        if let Some((done, all)) = app.study_progress()
+            && done < all
+        {
+            ui.spinner();
+            ui.label(format!("computing {done}/{all}…"));
+        }
+        if !compact {
+            ui.separator();
+        }
+        let (pin, unpin) = if compact {
+            ("Pin", "Unpin")
+        } else {
+            ("Pin as baseline", "Unpin")
+        };
+        if app.baseline.is_some() {
+            if ui
+                .button(unpin)
+                .on_hover_text("Remove the baseline")
+                .clicked()
+            {
+                app.unpin_baseline();
+            }
+        } else if ui
+            .button(pin)
+            .on_hover_text("Keep this run drawn dashed and show the changes against it")
+            .clicked()
+        {
+            app.pin_baseline();
+        }
+    });
+}
+
+/// One entry of a shared legend.
+struct LegendEntry {
+    label: String,
+    color: Color32,
+    dashed: bool,
+    strong: bool,
+}
+
+/// The curves of the four panels: the baseline, then the five speeds (the current one
+/// strong) or the live run.
+fn legend_entries(app: &RideLabApp, run: &RunData) -> Vec<LegendEntry> {
+    let mut entries = Vec::new();
+    if let Some(b) = &app.baseline {
+        entries.push(LegendEntry {
+            label: format!("baseline ({})", b.label),
+            color: theme::BASELINE,
+            dashed: true,
+            strong: false,
+        });
+    }
+    if app.study_mode {
+        let now = run.settings.scenario.speed_kmh;
+        for (i, v) in crate::pipeline::scenario::PAPER_SPEEDS_KMH
+            .iter()
+            .enumerate()
+        {
+            entries.push(LegendEntry {
+                label: format!("{v:.0} km/h"),
+                color: theme::SPEEDS[i % theme::SPEEDS.len()],
+                dashed: false,
+                strong: (v - now).abs() < 1e-9,
+            });
+        }
+    } else {
+        entries.push(LegendEntry {
+            label: format!(
+                "{} km/h",
+                super::format_sig(run.settings.scenario.speed_kmh, 4)
+            ),
+            color: theme::LIVE,
+            dashed: false,
+            strong: true,
+        });
+    }
+    entries
+}
+
+/// A row of coloured swatches and labels (wraps on a narrow screen).
+fn legend(ui: &mut Ui, entries: &[LegendEntry]) {
+    ui.horizontal_wrapped(|ui| legend_items(ui, entries));
+}
+
+fn legend_items(ui: &mut Ui, entries: &[LegendEntry]) {
+    for e in entries {
+        // Swatch and label stay together when the row wraps.
+        ui.horizontal(|ui| {
+            ui.spacing_mut().item_spacing.x = 4.0;
+            swatch(ui, e.color, e.dashed, e.strong);
+            let text = RichText::new(e.label.as_str()).color(theme::TEXT);
+            ui.label(if e.strong { text.strong() } else { text });
+        });
+        ui.add_space(6.0);
+    }
+}
+
+/// A short line in a curve's colour (dashed for a dashed curve).
+fn swatch(ui: &mut Ui, color: Color32, dashed: bool, strong: bool) {
+    let (rect, _) = ui.allocate_exact_size(egui::vec2(24.0, 12.0), egui::Sense::hover());
+    let y = rect.center().y;
+    let stroke = egui::Stroke::new(if strong { 4.0 } else { 3.0 }, color);
+    let ends = [egui::pos2(rect.left(), y), egui::pos2(rect.right(), y)];
+    if dashed {
+        ui.painter()
+            .extend(egui::Shape::dashed_line(&ends, stroke, 5.0, 3.0));
+    } else {
+        ui.painter().line_segment(ends, stroke);
+    }
+}
+
+/// The legend of the road plot: the four wheels (rear ones dashed, as drawn).
+fn road_entries() -> Vec<LegendEntry> {
+    ["fl", "rl", "fr", "rr"]
+        .iter()
+        .enumerate()
+        .map(|(i, corner)| LegendEntry {
+            label: format!("road_{corner}"),
+            color: theme::WHEELS[i],
+            dashed: i % 2 == 1,
+            strong: false,
+        })
+        .collect()
+}
+
+/// The road plot's title with its legend beside it.
+fn road_title(ui: &mut Ui) {
+    ui.horizontal_wrapped(|ui| {
+        ui.label(RichText::new("Road under the wheels [mm]").strong());
+        ui.add_space(8.0);
+        legend_items(ui, &road_entries());
+    });
+}
+
+/// The panel's title: `Seat vertical — x_seat [mm]`.
+fn panel_title(app: &RideLabApp, ui: &mut Ui, dof: usize) {
+    let (title, _, _) = PANELS[dof];
+    let (_, _, unit) = column_of(app.view, dof);
+    ui.label(RichText::new(format!("{title} — {} [{unit}]", quantity(app.view, dof))).strong());
+}
+
+/// The 2×2 grid and the road under it, sized to the space left; returns the time clicked.
+fn grid(app: &mut RideLabApp, ui: &mut Ui, run: &RunData, link: egui::Id) -> Option<f64> {
     let avail = ui.available_size();
     let gap = ui.spacing().item_spacing;
-    let title_h = 22.0;
-    let road_h = (avail.y * 0.22).clamp(120.0, 260.0);
-    let panel_h = ((avail.y - road_h - 3.0 * title_h - 4.0 * gap.y) / 2.0).max(140.0);
-    let panel_w = ((avail.x - gap.x) / 2.0).max(200.0);
-    let link = egui::Id::unique("ridelab_time_link");
+    let title_h = ui.text_style_height(&egui::TextStyle::Body) + 4.0;
+    let road_h = (avail.y * 0.22).clamp(110.0, 260.0);
+    let panel_h = ((avail.y - road_h - 3.0 * title_h - 4.0 * gap.y) / 2.0).max(120.0);
+    let panel_w = ((avail.x - gap.x) / 2.0).max(160.0);
     let mut clicked_t = None;
-
     for row in 0..2 {
         ui.horizontal(|ui| {
             for col in 0..2 {
-                let (title, dof, _) = PANELS[row * 2 + col];
+                let dof = PANELS[row * 2 + col].1;
                 ui.allocate_ui(egui::vec2(panel_w, panel_h + title_h), |ui| {
                     ui.vertical(|ui| {
-                        let (_, _, unit) = column_of(app.view, dof);
-                        ui.label(
-                            RichText::new(format!(
-                                "{title} — {} [{unit}]",
-                                quantity(app.view, dof)
-                            ))
-                            .strong(),
-                        );
-                        if let Some(t) = panel(app, ui, &run, dof, panel_w, panel_h, link) {
+                        panel_title(app, ui, dof);
+                        let shape = PlotShape::fixed(panel_w, panel_h);
+                        if let Some(t) = panel(app, ui, run, dof, shape, link) {
                             clicked_t = Some(t);
                         }
                     });
@@ -121,15 +277,39 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
             }
         });
     }
-    ui.label(
-        RichText::new("Road under the wheels — road_fl, road_rl, road_fr, road_rr [mm]").strong(),
-    );
-    if let Some(t) = road_plot(app, ui, &run, avail.x, road_h, link) {
+    road_title(ui);
+    let shape = PlotShape::fixed(avail.x, road_h);
+    if let Some(t) = road_plot(app, ui, run, shape, link) {
         clicked_t = Some(t);
     }
-    if let Some(t) = clicked_t {
-        app.set_time_s(t);
-    }
+    clicked_t
+}
+
+/// The four panels and the road one under the other, full width, in a vertical scroll (a
+/// phone); returns the time tapped.
+fn column(app: &mut RideLabApp, ui: &mut Ui, run: &RunData, link: egui::Id) -> Option<f64> {
+    let visible_h = ui.available_height();
+    let mut clicked_t = None;
+    egui::ScrollArea::vertical()
+        .id_salt("ridelab_plot_column")
+        .auto_shrink([false, false])
+        .show(ui, |ui| {
+            let w = ui.available_width();
+            // About two and a half panels on the first screen, never too flat to read.
+            let h = (visible_h / 2.4).clamp(150.0, 300.0);
+            for (_, dof, _) in PANELS {
+                panel_title(app, ui, dof);
+                if let Some(t) = panel(app, ui, run, dof, PlotShape::scrolling(w, h), link) {
+                    clicked_t = Some(t);
+                }
+                ui.add_space(4.0);
+            }
+            road_title(ui);
+            if let Some(t) = road_plot(app, ui, run, PlotShape::scrolling(w, h), link) {
+                clicked_t = Some(t);
+            }
+        });
+    clicked_t
 }
 
 /// The ids of the runs on screen (for the plot cache).
@@ -151,38 +331,65 @@ fn live_ids(app: &RideLabApp) -> Vec<u64> {
     ids
 }
 
-fn base_plot(
-    id: (&'static str, usize),
+/// A plot's size and whether it pans and zooms.
+#[derive(Debug, Clone, Copy)]
+struct PlotShape {
     w: f32,
     h: f32,
+    /// In a scrolling column: only clicks (taps move the time cursor); drags scroll.
+    scrolling: bool,
+}
+
+impl PlotShape {
+    fn fixed(w: f32, h: f32) -> Self {
+        Self {
+            w,
+            h,
+            scrolling: false,
+        }
+    }
+
+    fn scrolling(w: f32, h: f32) -> Self {
+        Self {
+            w,
+            h,
+            scrolling: true,
+        }
+    }
+}
+
+fn base_plot(
+    id: (&'static str, usize),
+    shape: PlotShape,
     link: egui::Id,
     unit: &str,
 ) -> Plot<'static> {
-    Plot::new(id)
-        .width(w)
-        .height(h)
-        .legend(
-            Legend::default()
-                .position(Corner::RightTop)
-                .follow_insertion_order(true),
-        )
+    let plot = Plot::new(id)
+        .width(shape.w)
+        .height(shape.h)
         .link_axis(link, Vec2b::new(true, false))
         .link_cursor(link, Vec2b::new(true, false))
         .x_axis_label("t [s]")
         .y_axis_label(unit.to_owned())
         .allow_scroll(false)
-        .y_axis_min_width(48.0)
+        .y_axis_min_width(48.0);
+    if shape.scrolling {
+        plot.allow_drag(false)
+            .allow_zoom(false)
+            .allow_boxed_zoom(false)
+            .sense(egui::Sense::click())
+    } else {
+        plot
+    }
 }
 
 /// One of the four panels; returns the time clicked, if any.
-#[allow(clippy::too_many_arguments)]
 fn panel(
     app: &mut RideLabApp,
     ui: &mut Ui,
     run: &RunData,
     dof: usize,
-    w: f32,
-    h: f32,
+    shape: PlotShape,
     link: egui::Id,
 ) -> Option<f64> {
     let view = app.view;
@@ -203,13 +410,16 @@ fn panel(
         None
     };
     if let Some(study) = &study {
+        let now = run.settings.scenario.speed_kmh;
         for (i, (v, r)) in study.runs.iter().enumerate() {
             if let Some(Ok(r)) = r {
                 let pts = app.plot_cache.get(r.id, &r.response, col, scale);
+                // The current speed (stepped in presentation mode) drawn strongest.
+                let width = if (v - now).abs() < 1e-9 { 3.0 } else { 1.8 };
                 lines.push(
                     Line::new(format!("{v:.0} km/h"), pts)
                         .color(theme::SPEEDS[i % theme::SPEEDS.len()])
-                        .width(1.8),
+                        .width(width),
                 );
             }
         }
@@ -229,7 +439,7 @@ fn panel(
     }
     let bands = view == View::Acceleration && dof < 2;
     let time_s = app.time_s;
-    let resp = base_plot(("ridelab_panel", dof), w, h, link, unit).show(ui, |pui| {
+    let resp = base_plot(("ridelab_panel", dof), shape, link, unit).show(ui, |pui| {
         if bands {
             for (i, (lo, hi, _)) in BANDS.iter().enumerate() {
                 let fill = band_fill(i);
@@ -294,8 +504,7 @@ fn road_plot(
     app: &mut RideLabApp,
     ui: &mut Ui,
     run: &RunData,
-    w: f32,
-    h: f32,
+    shape: PlotShape,
     link: egui::Id,
 ) -> Option<f64> {
     let mut lines = Vec::new();
@@ -316,7 +525,7 @@ fn road_plot(
         );
     }
     let time_s = app.time_s;
-    base_plot(("ridelab_road", 0), w, h, link, "mm")
+    base_plot(("ridelab_road", 0), shape, link, "mm")
         .show(ui, |pui| lines_and_cursor(pui, lines, time_s))
         .inner
 }

@@ -1,9 +1,12 @@
-//! The right panel: the run's figures — peaks, ISO 2631-1 comfort of the seat (colour-coded),
+//! The readout: the run's figures — peaks, ISO 2631-1 comfort of the seat (colour-coded),
 //! the paper's peak reading, seat travel, natural frequencies, warnings — and, with a pinned
-//! baseline, the change of each figure (Δ and %).
+//! baseline, the change of each figure (Δ and %). In full (a side panel, or the phone's
+//! sheet), as a condensed strip under the plots (class, a_w, VDV, the main peaks), or as the
+//! big comfort line of presentation mode.
 
 use egui::{RichText, Ui};
 
+use super::layout::Mode;
 use super::{RideLabApp, format_sig, theme};
 use crate::pipeline::response::RunSummary;
 
@@ -251,6 +254,123 @@ fn body(app: &mut RideLabApp, ui: &mut Ui) {
             ui.add(egui::Label::new(RichText::new(w.as_str()).color(theme::WARN)).wrap());
         }
     }
+}
+
+/// The main peaks of the condensed strip (indices in [`FIGURES`]): seat and body
+/// displacement, pitch, seat acceleration.
+const MAIN_PEAKS: [usize; 4] = [0, 1, 2, 6];
+
+/// The condensed readout under the plots (phone, tablet): the comfort class with a_w and VDV,
+/// then the main peaks, and a button for all the figures.
+pub(super) fn strip(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
+    ui.add_space(2.0);
+    let Some(run) = app.current().cloned() else {
+        if let Some(e) = app.run_error() {
+            ui.add(
+                egui::Label::new(
+                    RichText::new(format!("The engine refused this run — {e}")).color(theme::ERROR),
+                )
+                .wrap(),
+            );
+        }
+        return;
+    };
+    let s = &run.summary;
+    let c = &s.seat_comfort;
+    let color = theme::class_color(c.class);
+    ui.horizontal_wrapped(|ui| {
+        let (rect, _) = ui.allocate_exact_size(egui::vec2(6.0, 22.0), egui::Sense::hover());
+        ui.painter().rect_filled(rect, 2.0, color);
+        ui.label(
+            RichText::new(format!(
+                "a_w {} m/s² — {}",
+                format_sig(c.aw_rms, 3),
+                c.class.label()
+            ))
+            .strong()
+            .color(color),
+        );
+        ui.label(RichText::new(format!("VDV {} m/s^1.75", format_sig(c.vdv, 3))).strong());
+    });
+    ui.horizontal_wrapped(|ui| {
+        let sc = &run.settings.scenario;
+        ui.label(
+            RichText::new(format!(
+                "{} at {} km/h, peaks:",
+                sc.road.name(),
+                format_sig(sc.speed_kmh, 4)
+            ))
+            .small(),
+        );
+        for i in MAIN_PEAKS {
+            let f = &FIGURES[i];
+            ui.label(
+                RichText::new(format!(
+                    "{} {} {}",
+                    f.label
+                        .replace(" displacement", "")
+                        .replace(" acceleration", " acc."),
+                    format_sig((f.get)(s), 3),
+                    f.unit
+                ))
+                .monospace(),
+            );
+        }
+        if !s.warnings.is_empty() {
+            ui.label(
+                RichText::new(format!("{} warning(s)", s.warnings.len()))
+                    .small()
+                    .color(theme::WARN),
+            );
+        }
+        let more = if mode == Mode::Phone {
+            "All figures"
+        } else {
+            "Readout panel"
+        };
+        if ui
+            .button(more)
+            .on_hover_text("Every peak, comfort figure and natural frequency")
+            .clicked()
+        {
+            app.set_readout_open(true);
+        }
+    });
+    ui.add_space(2.0);
+}
+
+/// Presentation mode's big comfort line: speed, a_w and its class, VDV, the paper's reading.
+pub(super) fn comfort_line(app: &mut RideLabApp, ui: &mut Ui) {
+    let Some(run) = app.current().cloned() else {
+        if let Some(e) = app.run_error() {
+            ui.colored_label(theme::ERROR, format!("The engine refused this run — {e}"));
+        }
+        return;
+    };
+    let c = &run.summary.seat_comfort;
+    let color = theme::class_color(c.class);
+    let big = ui.text_style_height(&egui::TextStyle::Heading) * 1.1;
+    ui.horizontal_wrapped(|ui| {
+        ui.label(
+            RichText::new(format!(
+                "Seat: a_w = {} m/s² — {}",
+                format_sig(c.aw_rms, 3),
+                c.class.label()
+            ))
+            .size(big)
+            .strong()
+            .color(color),
+        );
+        ui.label(
+            RichText::new(format!("VDV {} m/s^1.75", format_sig(c.vdv, 3)))
+                .size(big * 0.8)
+                .strong(),
+        );
+        ui.label(
+            RichText::new(format!("(paper's peak reading: {})", c.peak_class.label()))
+                .color(theme::class_color(c.peak_class)),
+        );
+    });
 }
 
 /// "Δ +1.23 (+4.5 %)".

@@ -47,37 +47,68 @@ pub fn class_color(c: ComfortClass) -> Color32 {
     }
 }
 
-/// Sets the light theme and the type sizes once per context.
-pub fn apply_once(ctx: &egui::Context, done: &mut bool) {
-    if *done {
+/// What the style depends on: a touch screen (finger-sized targets) and presentation mode
+/// (larger type).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Look {
+    /// Targets about 44 CSS px high (Apple's and Google's guidance for a fingertip).
+    pub touch: bool,
+    /// Type about 1.35× larger, for the back of a classroom.
+    pub present: bool,
+}
+
+/// Height (points = CSS px) of buttons, tabs, sliders and fields on a touch screen.
+pub const TOUCH_TARGET: f32 = 44.0;
+
+/// Sets the light theme and the type sizes and spacing of `look`, when `look` differs from the
+/// one applied last (`applied`).
+pub fn apply(ctx: &egui::Context, look: Look, applied: &mut Option<Look>) {
+    if *applied == Some(look) {
         return;
     }
-    *done = true;
-    ctx.set_theme(egui::Theme::Light);
+    if applied.is_none() {
+        ctx.set_theme(egui::Theme::Light);
+    }
+    *applied = Some(look);
+    let k = if look.present { 1.35 } else { 1.0 };
     ctx.all_styles_mut(|style| {
         style.text_styles = [
             (
                 TextStyle::Heading,
-                FontId::new(24.0, FontFamily::Proportional),
+                FontId::new(24.0 * k, FontFamily::Proportional),
             ),
-            (TextStyle::Body, FontId::new(16.0, FontFamily::Proportional)),
+            (
+                TextStyle::Body,
+                FontId::new(16.0 * k, FontFamily::Proportional),
+            ),
             (
                 TextStyle::Button,
-                FontId::new(16.0, FontFamily::Proportional),
+                FontId::new(16.0 * k, FontFamily::Proportional),
             ),
             (
                 TextStyle::Monospace,
-                FontId::new(15.0, FontFamily::Monospace),
+                FontId::new(15.0 * k, FontFamily::Monospace),
             ),
             (
                 TextStyle::Small,
-                FontId::new(13.0, FontFamily::Proportional),
+                FontId::new(13.0 * k, FontFamily::Proportional),
             ),
         ]
         .into();
-        style.spacing.item_spacing = egui::vec2(8.0, 6.0);
-        style.spacing.button_padding = egui::vec2(8.0, 4.0);
-        style.spacing.slider_width = 150.0;
-        style.spacing.interact_size.y = 24.0;
+        style.spacing = egui::style::Spacing::default();
+        let s = &mut style.spacing;
+        s.item_spacing = egui::vec2(8.0, 6.0);
+        s.slider_width = 150.0;
+        if look.touch {
+            s.button_padding = egui::vec2(12.0, 8.0);
+            s.interact_size.y = TOUCH_TARGET;
+            s.slider_rail_height = 10.0;
+            s.icon_width = 22.0;
+            s.icon_width_inner = 12.0;
+            s.scroll.bar_width = 12.0;
+        } else {
+            s.button_padding = egui::vec2(8.0, 4.0);
+            s.interact_size.y = 24.0 * k.min(1.2);
+        }
     });
 }
