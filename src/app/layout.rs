@@ -8,9 +8,9 @@
 //!
 //! | mode | width | controls | readout | plots |
 //! |------|-------|----------|---------|-------|
-//! | phone | < 700 | a sheet from the bottom (58 % of the height), opened by "Controls" | a condensed strip under the plots (class, a_w, VDV, main peaks); "All figures" opens the full readout in the sheet | one column, full width, scrolling |
+//! | phone | < 700 | a sheet from the bottom (half the height), opened by "Controls" | a condensed strip under the plots (class, a_w, VDV, main peaks); "All figures" opens the full readout in the sheet | one column, full width, scrolling |
 //! | tablet | 700 – 1099 | left panel (340 px), hidden until "Controls" | the strip under the plots; "Readout" opens the full right panel (300 px) | 2 × 2 grid + road |
-//! | laptop | 1100 – 1599 | left panel (330 px), shown; "Controls" hides it | right panel (280 px), shown; "Readout" hides it | 2 × 2 grid + road |
+//! | laptop | 1100 – 1599 | left panel (320 px), shown; "Controls" hides it | right panel (270 px), shown; "Readout" hides it | 2 × 2 grid + road |
 //! | projector | ≥ 1600 | left panel (500 px), shown | right panel (380 px), shown | 2 × 2 grid + road |
 //!
 //! Presentation mode (`#present=1`, or "Present") hides the controls behind "Controls" and the
@@ -84,7 +84,7 @@ impl Mode {
     fn controls_width(self) -> (f32, f32) {
         match self {
             Mode::Phone | Mode::Tablet => (340.0, 300.0),
-            Mode::Laptop => (330.0, 300.0),
+            Mode::Laptop => (320.0, 290.0),
             Mode::Projector => (500.0, 360.0),
         }
     }
@@ -93,7 +93,7 @@ impl Mode {
     fn readout_width(self) -> (f32, f32) {
         match self {
             Mode::Phone | Mode::Tablet => (300.0, 260.0),
-            Mode::Laptop => (280.0, 250.0),
+            Mode::Laptop => (270.0, 240.0),
             Mode::Projector => (380.0, 300.0),
         }
     }
@@ -317,7 +317,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
     let controls = app.controls_open();
     let full_readout = app.readout_open() && !present;
     if mode == Mode::Phone {
-        let sheet_h = (screen.height() * 0.58).round();
+        let sheet_h = (screen.height() * 0.5).round();
         if controls {
             let r = sheet(
                 app,
@@ -481,7 +481,9 @@ fn view_buttons(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
     }
     if ui
         .button(RichText::new("Present").strong())
-        .on_hover_text("Presentation mode: large plots and text; ← / → step the speed")
+        .on_hover_text(
+            "Presentation mode: large plots and text; the left and right arrow keys step the speed",
+        )
         .clicked()
     {
         app.set_present(true);
@@ -540,7 +542,8 @@ fn file_buttons(app: &mut RideLabApp, ui: &mut Ui) {
     }
 }
 
-/// Presentation mode's bar: exit, the speed stepper, the plotted quantity, controls, picture.
+/// Presentation mode's bar, one row on a projector: exit, the speed stepper, the tab and the
+/// plotted quantity (menus, to leave the height to the plots), controls, picture.
 fn present_bar(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
     ui.horizontal_wrapped(|ui| {
         if ui
@@ -549,13 +552,10 @@ fn present_bar(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
         {
             app.set_present(false);
         }
-        if mode != Mode::Phone {
-            ui.heading("RideLab");
-        }
         ui.separator();
         if ui
-            .button(RichText::new("◀").strong())
-            .on_hover_text("Slower: the paper's speed below (key ←)")
+            .button(RichText::new("Slower").strong())
+            .on_hover_text("The paper's speed below (left arrow key)")
             .clicked()
         {
             app.step_speed(false);
@@ -568,19 +568,40 @@ fn present_bar(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
             .heading(),
         );
         if ui
-            .button(RichText::new("▶").strong())
-            .on_hover_text("Faster: the paper's speed above (key →)")
+            .button(RichText::new("Faster").strong())
+            .on_hover_text("The paper's speed above (right arrow key)")
             .clicked()
         {
             app.step_speed(true);
         }
         ui.separator();
+        let tab_label = ui.label("Tab");
+        egui::ComboBox::from_id_salt("ridelab_present_tab")
+            .selected_text(if mode == Mode::Phone {
+                app.tab.short_label()
+            } else {
+                app.tab.label()
+            })
+            .show_ui(ui, |ui| {
+                for tab in Tab::ALL {
+                    ui.selectable_value(&mut app.tab, tab, tab.label());
+                }
+            })
+            .response
+            .labelled_by(tab_label.id);
         if app.tab == Tab::TimeHistories {
-            for view in View::ALL {
-                ui.selectable_value(&mut app.view, view, view.label());
-            }
-            ui.separator();
+            let view_label = ui.label("Show");
+            egui::ComboBox::from_id_salt("ridelab_present_view")
+                .selected_text(app.view.label())
+                .show_ui(ui, |ui| {
+                    for view in View::ALL {
+                        ui.selectable_value(&mut app.view, view, view.label());
+                    }
+                })
+                .response
+                .labelled_by(view_label.id);
         }
+        ui.separator();
         let controls = app.controls_open();
         if toggle(ui, controls, "Controls", "Show or hide the inputs") {
             app.set_controls_open(!controls);
@@ -591,18 +612,21 @@ fn present_bar(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
 
 /// The tabs, then the tab's view; records the plots' region.
 fn central(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
-    ui.horizontal_wrapped(|ui| {
-        for tab in Tab::ALL {
-            let text = if mode == Mode::Phone {
-                tab.short_label()
-            } else {
-                tab.label()
-            };
-            ui.selectable_value(&mut app.tab, tab, RichText::new(text).strong())
-                .on_hover_text(tab.label());
-        }
-    });
-    ui.separator();
+    if !app.layout.present {
+        // (Presentation mode has them in a menu of its bar.)
+        ui.horizontal_wrapped(|ui| {
+            for tab in Tab::ALL {
+                let text = if mode == Mode::Phone {
+                    tab.short_label()
+                } else {
+                    tab.label()
+                };
+                ui.selectable_value(&mut app.tab, tab, RichText::new(text).strong())
+                    .on_hover_text(tab.label());
+            }
+        });
+        ui.separator();
+    }
     let area = ui
         .available_rect_before_wrap()
         .intersect(app.layout.regions.screen);

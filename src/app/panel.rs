@@ -57,7 +57,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
         .show(ui, |ui| {
             app.layout.stacked_rows = ui.available_width() < GRID_FROM;
             ui.add_space(4.0);
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 if ui
                     .button(RichText::new("Paper defaults").strong())
                     .on_hover_text("Table I of the paper, paper road 1 at 60 km/h, automatic dt")

@@ -90,13 +90,16 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui, arrangement: Arrangement) 
 fn header(app: &mut RideLabApp, ui: &mut Ui, compact: bool) {
     ui.horizontal_wrapped(|ui| {
         if compact {
+            let label = ui.label(RichText::new("Show").strong());
             egui::ComboBox::from_id_salt("ridelab_view")
                 .selected_text(app.view.label())
                 .show_ui(ui, |ui| {
                     for v in View::ALL {
                         ui.selectable_value(&mut app.view, v, v.label());
                     }
-                });
+                })
+                .response
+                .labelled_by(label.id);
         } else {
             ui.label(RichText::new("Show").strong());
             for v in View::ALL {

@@ -123,7 +123,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
 
 fn body(app: &mut RideLabApp, ui: &mut Ui) {
     ui.add_space(4.0);
-    ui.heading("Readout");
+    ui.heading("Run figures");
     let Some(run) = app.current().cloned() else {
         if let Some(e) = app.run_error() {
             ui.add(
@@ -339,7 +339,7 @@ pub(super) fn strip(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
     ui.add_space(2.0);
 }
 
-/// Presentation mode's big comfort line: speed, a_w and its class, VDV, the paper's reading.
+/// Presentation mode's big comfort line: a_w and its class, VDV, the paper's reading.
 pub(super) fn comfort_line(app: &mut RideLabApp, ui: &mut Ui) {
     let Some(run) = app.current().cloned() else {
         if let Some(e) = app.run_error() {
@@ -349,7 +349,7 @@ pub(super) fn comfort_line(app: &mut RideLabApp, ui: &mut Ui) {
     };
     let c = &run.summary.seat_comfort;
     let color = theme::class_color(c.class);
-    let big = ui.text_style_height(&egui::TextStyle::Heading) * 1.1;
+    let big = ui.text_style_height(&egui::TextStyle::Heading);
     ui.horizontal_wrapped(|ui| {
         ui.label(
             RichText::new(format!(
@@ -362,12 +362,12 @@ pub(super) fn comfort_line(app: &mut RideLabApp, ui: &mut Ui) {
             .color(color),
         );
         ui.label(
-            RichText::new(format!("VDV {} m/s^1.75", format_sig(c.vdv, 3)))
-                .size(big * 0.8)
+            RichText::new(format!("· VDV {} m/s^1.75", format_sig(c.vdv, 3)))
+                .size(big * 0.85)
                 .strong(),
         );
         ui.label(
-            RichText::new(format!("(paper's peak reading: {})", c.peak_class.label()))
+            RichText::new(format!("· paper's peak reading: {}", c.peak_class.label()))
                 .color(theme::class_color(c.peak_class)),
         );
     });
