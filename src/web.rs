@@ -77,6 +77,9 @@ struct WebApp {
 
 impl eframe::App for WebApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        if fit_canvas_buffer() {
+            ui.ctx().request_repaint();
+        }
         let (requests, rect_requests) = {
             let mut sh = self.shared.borrow_mut();
             for (name, text) in std::mem::take(&mut sh.opened) {
@@ -94,6 +97,37 @@ impl eframe::App for WebApp {
                 let _ = r.resolve.call1(&JsValue::NULL, &answer);
             }
         }
+    }
+}
+
+/// Sizes the canvas's drawing buffer to its CSS box × `devicePixelRatio` when the two
+/// disagree by more than a pixel; returns whether it did. Chromium's device emulation (DevTools'
+/// device mode, the headless phone tests) reports `devicePixelContentBoxSize` in CSS px,
+/// ignoring the emulated ratio, so eframe would give a 390 px phone at ratio 3 a 390-pixel
+/// buffer and egui would lay it out as 130 points, three times too large. A no-op where the
+/// browser reports the device pixels.
+fn fit_canvas_buffer() -> bool {
+    let Some(w) = window() else { return false };
+    let Some(canvas) = w
+        .document()
+        .and_then(|d| d.get_element_by_id(CANVAS_ID))
+        .and_then(|c| c.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+    else {
+        return false;
+    };
+    let dpr = w.device_pixel_ratio();
+    let r = canvas.get_bounding_client_rect();
+    let (want_w, want_h) = ((r.width() * dpr).round(), (r.height() * dpr).round());
+    if !(want_w >= 1.0 && want_h >= 1.0 && want_w < 1e5 && want_h < 1e5) {
+        return false;
+    }
+    let (want_w, want_h) = (want_w as u32, want_h as u32);
+    if canvas.width().abs_diff(want_w) > 1 || canvas.height().abs_diff(want_h) > 1 {
+        canvas.set_width(want_w);
+        canvas.set_height(want_h);
+        true
+    } else {
+        false
     }
 }
 

@@ -449,3 +449,43 @@ fn layout_json_gives_the_regions_in_css_px() {
     let json: serde_json::Value = serde_json::from_str(&h.state().layout_json()).unwrap();
     assert_eq!(json["tab"], "Seat tuning map");
 }
+
+/// Every widget drawn (label, button, slider, plot, …) starts and ends inside the screen's
+/// width: nothing is cut at the right edge (vertically, scrolled content may run on).
+fn nothing_past_the_edges(h: &Harness<'_, RideLabApp>, w: f32, what: &str) {
+    use egui_kittest::kittest::{By, NodeT};
+    let nodes: Vec<_> = h.query_all(By::new()).collect();
+    assert!(nodes.len() > 30, "{what}: only {} nodes", nodes.len());
+    for n in nodes {
+        let Some(b) = n.accesskit_node().bounding_box() else {
+            continue;
+        };
+        let r = Rect::from_min_max(
+            pos2(b.x0 as f32, b.y0 as f32),
+            pos2(b.x1 as f32, b.y1 as f32),
+        );
+        if r.width() <= 0.0 || r.height() <= 0.0 {
+            continue;
+        }
+        assert!(
+            r.min.x >= -0.5 && r.max.x <= w + 0.5,
+            "{what}: {:?} \"{}\" at {r:?} crosses the screen's edge (width {w})",
+            n.accesskit_node().role(),
+            n.accesskit_node().label().unwrap_or_default()
+        );
+    }
+}
+
+#[test]
+fn nothing_is_cut_at_the_right_edge_of_a_phone_or_a_tablet() {
+    for (w, ht) in [(390.0, 844.0), (360.0, 740.0), (768.0, 1024.0)] {
+        let mut app = RideLabApp::default();
+        app.set_touch_screen(true);
+        let mut h = harness_at(w, ht, app);
+        h.run_steps(10);
+        nothing_past_the_edges(&h, w, &format!("{w}x{ht}"));
+        h.get_by_label("Controls").click();
+        h.run_steps(3);
+        nothing_past_the_edges(&h, w, &format!("{w}x{ht} with the controls"));
+    }
+}

@@ -424,7 +424,7 @@ fn speed_keys(app: &mut RideLabApp, ctx: &egui::Context) {
 
 /// A toggle button: drawn selected while `on`; returns whether it was clicked.
 fn toggle(ui: &mut Ui, on: bool, text: &str, hover: &str) -> bool {
-    ui.selectable_label(on, RichText::new(text).strong())
+    ui.add(egui::Button::selectable(on, RichText::new(text).strong()).frame_when_inactive(true))
         .on_hover_text(hover)
         .clicked()
 }
@@ -610,18 +610,51 @@ fn present_bar(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
     });
 }
 
+/// The tabs' titles: the full ones if they fit on one row, else the medium ones, else (and
+/// always on a phone) the short ones.
+fn tab_labels(ui: &Ui, mode: Mode) -> fn(Tab) -> &'static str {
+    if mode == Mode::Phone {
+        return Tab::short_label;
+    }
+    let font = egui::TextStyle::Button.resolve(ui.style());
+    let pad = 2.0 * ui.spacing().button_padding.x + ui.spacing().item_spacing.x;
+    let row = |label: fn(Tab) -> &'static str| -> f32 {
+        Tab::ALL
+            .iter()
+            .map(|t| {
+                let galley = ui.painter().layout_no_wrap(
+                    label(*t).to_owned(),
+                    font.clone(),
+                    egui::Color32::BLACK,
+                );
+                // Strong text is a little wider than the regular one measured here.
+                galley.size().x * 1.06 + pad
+            })
+            .sum()
+    };
+    let room = ui.available_width();
+    if row(Tab::label) <= room {
+        Tab::label
+    } else if row(Tab::medium_label) <= room {
+        Tab::medium_label
+    } else {
+        Tab::short_label
+    }
+}
+
 /// The tabs, then the tab's view; records the plots' region.
 fn central(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
     if !app.layout.present {
         // (Presentation mode has them in a menu of its bar.)
+        let label = tab_labels(ui, mode);
         ui.horizontal_wrapped(|ui| {
+            if mode == Mode::Phone {
+                // Six short tabs on one row of a 390 px phone.
+                ui.spacing_mut().button_padding.x = 6.0;
+                ui.spacing_mut().item_spacing.x = 4.0;
+            }
             for tab in Tab::ALL {
-                let text = if mode == Mode::Phone {
-                    tab.short_label()
-                } else {
-                    tab.label()
-                };
-                ui.selectable_value(&mut app.tab, tab, RichText::new(text).strong())
+                ui.selectable_value(&mut app.tab, tab, RichText::new(label(tab)).strong())
                     .on_hover_text(tab.label());
             }
         });

@@ -148,6 +148,15 @@ impl Tab {
         }
     }
 
+    /// The tab's title where the full ones do not fit on one row (the full title on hover).
+    pub fn medium_label(self) -> &'static str {
+        match self {
+            Tab::TuningMap => "Tuning map",
+            Tab::About => "About",
+            other => other.label(),
+        }
+    }
+
     /// The tab's title on a phone (the full title on hover).
     pub fn short_label(self) -> &'static str {
         match self {
@@ -155,7 +164,7 @@ impl Tab {
             Tab::TuningMap => "Tuning",
             Tab::FrequencyResponse => "FRF",
             Tab::Modes => "Modes",
-            Tab::Animation => "Animation",
+            Tab::Animation => "Animate",
             Tab::About => "About",
         }
     }

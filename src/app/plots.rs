@@ -108,7 +108,7 @@ fn header(app: &mut RideLabApp, ui: &mut Ui, compact: bool) {
             ui.separator();
         }
         let study_label = if compact {
-            "Paper speeds"
+            "5 speeds"
         } else {
             "Paper study: 60 … 180 km/h"
         };
@@ -200,29 +200,42 @@ fn legend(ui: &mut Ui, entries: &[LegendEntry]) {
 
 fn legend_items(ui: &mut Ui, entries: &[LegendEntry]) {
     for e in entries {
-        // Swatch and label stay together when the row wraps.
-        ui.horizontal(|ui| {
-            ui.spacing_mut().item_spacing.x = 4.0;
-            swatch(ui, e.color, e.dashed, e.strong);
-            let text = RichText::new(e.label.as_str()).color(theme::TEXT);
-            ui.label(if e.strong { text.strong() } else { text });
-        });
-        ui.add_space(6.0);
+        legend_item(ui, e);
     }
 }
 
-/// A short line in a curve's colour (dashed for a dashed curve).
-fn swatch(ui: &mut Ui, color: Color32, dashed: bool, strong: bool) {
-    let (rect, _) = ui.allocate_exact_size(egui::vec2(24.0, 12.0), egui::Sense::hover());
+/// One swatch and its label, allocated as one piece so that a wrapping row moves them to the
+/// next line together (a nested horizontal layout would not wrap).
+fn legend_item(ui: &mut Ui, e: &LegendEntry) {
+    let text = RichText::new(e.label.as_str()).color(theme::TEXT);
+    let text = if e.strong { text.strong() } else { text };
+    let galley = egui::WidgetText::from(text).into_galley(
+        ui,
+        Some(egui::TextWrapMode::Extend),
+        f32::INFINITY,
+        egui::TextStyle::Body,
+    );
+    let (swatch_w, gap, after) = (24.0, 4.0, 6.0);
+    let size = egui::vec2(
+        swatch_w + gap + galley.size().x + after,
+        galley.size().y.max(12.0),
+    );
+    let (rect, response) = ui.allocate_exact_size(size, egui::Sense::hover());
+    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, galley.text()));
     let y = rect.center().y;
-    let stroke = egui::Stroke::new(if strong { 4.0 } else { 3.0 }, color);
-    let ends = [egui::pos2(rect.left(), y), egui::pos2(rect.right(), y)];
-    if dashed {
+    let stroke = egui::Stroke::new(if e.strong { 4.0 } else { 3.0 }, e.color);
+    let ends = [
+        egui::pos2(rect.left(), y),
+        egui::pos2(rect.left() + swatch_w, y),
+    ];
+    if e.dashed {
         ui.painter()
             .extend(egui::Shape::dashed_line(&ends, stroke, 5.0, 3.0));
     } else {
         ui.painter().line_segment(ends, stroke);
     }
+    let pos = egui::pos2(rect.left() + swatch_w + gap, y - galley.size().y / 2.0);
+    ui.painter().galley(pos, galley, theme::TEXT);
 }
 
 /// The legend of the road plot: the four wheels (rear ones dashed, as drawn).

@@ -260,8 +260,28 @@ fn body(app: &mut RideLabApp, ui: &mut Ui) {
 /// displacement, pitch, seat acceleration.
 const MAIN_PEAKS: [usize; 4] = [0, 1, 2, 6];
 
+/// A label kept whole: a wrapping row moves it to the next line rather than breaking it,
+/// unless it is wider than the whole row.
+fn whole(ui: &mut Ui, text: RichText) -> egui::Response {
+    let width = egui::WidgetText::from(text.clone())
+        .into_galley(
+            ui,
+            Some(egui::TextWrapMode::Extend),
+            f32::INFINITY,
+            egui::TextStyle::Body,
+        )
+        .size()
+        .x;
+    let mode = if width <= ui.max_rect().width() {
+        egui::TextWrapMode::Extend
+    } else {
+        egui::TextWrapMode::Wrap
+    };
+    ui.add(egui::Label::new(text).wrap_mode(mode))
+}
+
 /// The condensed readout under the plots (phone, tablet): the comfort class with a_w and VDV,
-/// then the main peaks, and a button for all the figures.
+/// then the main peaks of the run shown, and a button for all the figures.
 pub(super) fn strip(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
     ui.add_space(2.0);
     let Some(run) = app.current().cloned() else {
@@ -279,9 +299,11 @@ pub(super) fn strip(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
     let c = &s.seat_comfort;
     let color = theme::class_color(c.class);
     ui.horizontal_wrapped(|ui| {
-        let (rect, _) = ui.allocate_exact_size(egui::vec2(6.0, 22.0), egui::Sense::hover());
+        ui.spacing_mut().item_spacing.y = 2.0;
+        let (rect, _) = ui.allocate_exact_size(egui::vec2(6.0, 20.0), egui::Sense::hover());
         ui.painter().rect_filled(rect, 2.0, color);
-        ui.label(
+        whole(
+            ui,
             RichText::new(format!(
                 "a_w {} m/s² — {}",
                 format_sig(c.aw_rms, 3),
@@ -290,35 +312,34 @@ pub(super) fn strip(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
             .strong()
             .color(color),
         );
-        ui.label(RichText::new(format!("VDV {} m/s^1.75", format_sig(c.vdv, 3))).strong());
+        whole(
+            ui,
+            RichText::new(format!("VDV {} m/s^1.75", format_sig(c.vdv, 3))).strong(),
+        );
     });
     ui.horizontal_wrapped(|ui| {
+        ui.spacing_mut().item_spacing.y = 2.0;
         let sc = &run.settings.scenario;
-        ui.label(
-            RichText::new(format!(
-                "{} at {} km/h, peaks:",
-                sc.road.name(),
-                format_sig(sc.speed_kmh, 4)
-            ))
-            .small(),
+        whole(
+            ui,
+            RichText::new(format!("{} km/h:", format_sig(sc.speed_kmh, 4))).small(),
         );
         for i in MAIN_PEAKS {
             let f = &FIGURES[i];
-            ui.label(
-                RichText::new(format!(
-                    "{} {} {}",
-                    f.label
-                        .replace(" displacement", "")
-                        .replace(" acceleration", " acc."),
-                    format_sig((f.get)(s), 3),
-                    f.unit
-                ))
-                .monospace(),
+            let name = f
+                .label
+                .replace(" displacement", "")
+                .replace(" acceleration", " acc.");
+            whole(
+                ui,
+                RichText::new(format!("{name} {} {}", format_sig((f.get)(s), 3), f.unit)).small(),
             );
         }
         if !s.warnings.is_empty() {
-            ui.label(
-                RichText::new(format!("{} warning(s)", s.warnings.len()))
+            let n = s.warnings.len();
+            whole(
+                ui,
+                RichText::new(format!("{n} warning{}", if n == 1 { "" } else { "s" }))
                     .small()
                     .color(theme::WARN),
             );
@@ -351,7 +372,8 @@ pub(super) fn comfort_line(app: &mut RideLabApp, ui: &mut Ui) {
     let color = theme::class_color(c.class);
     let big = ui.text_style_height(&egui::TextStyle::Heading);
     ui.horizontal_wrapped(|ui| {
-        ui.label(
+        whole(
+            ui,
             RichText::new(format!(
                 "Seat: a_w = {} m/s² — {}",
                 format_sig(c.aw_rms, 3),
@@ -361,12 +383,14 @@ pub(super) fn comfort_line(app: &mut RideLabApp, ui: &mut Ui) {
             .strong()
             .color(color),
         );
-        ui.label(
+        whole(
+            ui,
             RichText::new(format!("· VDV {} m/s^1.75", format_sig(c.vdv, 3)))
                 .size(big * 0.85)
                 .strong(),
         );
-        ui.label(
+        whole(
+            ui,
             RichText::new(format!("· paper's peak reading: {}", c.peak_class.label()))
                 .color(theme::class_color(c.peak_class)),
         );

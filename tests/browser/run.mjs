@@ -2,14 +2,16 @@
 //
 // Run: `RIDELAB_NO_BUILD=1 node tests/browser/run.mjs` (scripts/test.sh does, after scripts/build-web.sh), or
 // `node tests/browser/run.mjs` (builds dist/ first with scripts/build-web.sh unless RIDELAB_NO_BUILD=1).
-// Env: RIDELAB_DIST (default dist), CHROMIUM (default /usr/bin/chromium), RIDELAB_SKIP_SMOKE=1 (skip smoke.mjs).
+// Env: RIDELAB_DIST (default dist), CHROMIUM (default /usr/bin/chromium), RIDELAB_SKIP_SMOKE=1 (skip smoke.mjs),
+// RIDELAB_SKIP_LAYOUT=1 (skip layout.mjs).
 //
 // Prints one `ok  `/`FAIL` line per check, figures as `figure: …` lines, and finally `N passed, M failed`;
 // exits non-zero on any failure. Screenshots and figures.json land in tests/browser/artifacts/ (gitignored).
 //
 // It first runs smoke.mjs (served from a sub-path: loading message, error box, panic box, service worker and
-// its versioned cache, offline start, cache replacement by a new build) as a child process on its own free
-// port and counts its checks, then checks the app through `window.ridelab` and the canvas itself.
+// its versioned cache, offline start, cache replacement by a new build) and layout.mjs (phone, tablet, laptop,
+// projector and presentation mode through `layout()`, touch input, Save picture) as child processes, each on its
+// own free port, and counts their checks, then checks the app through `window.ridelab` and the canvas itself.
 import { execFileSync, spawn } from "node:child_process";
 import { existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import { createServer } from "node:net";
@@ -94,30 +96,35 @@ const wasmName = readdirSync(dist).find((f) => f.endsWith(".wasm"));
 const wasmBytes = readFileSync(join(dist, wasmName));
 figure("wasm size", { file: wasmName, raw_bytes: wasmBytes.length, gzip9_bytes: gzipSync(wasmBytes, { level: 9 }).length });
 
-// --- 1. the smoke test (its own server, sub-path, browser profile) --------------------------------------
-if (process.env.RIDELAB_SKIP_SMOKE !== "1") {
-  const smokePort = await freePort();
+// --- 1. the smoke and layout tests (each its own server and browser) -----------------------------------------
+async function child(script, prefix, portVar) {
+  const childPort = await freePort();
   const out = await new Promise((ok) => {
-    const child = spawn(process.execPath, [join(here, "smoke.mjs")], {
-      env: { ...process.env, RIDELAB_SMOKE_PORT: String(smokePort), RIDELAB_DIST: dist },
+    const proc = spawn(process.execPath, [join(here, script)], {
+      env: { ...process.env, [portVar]: String(childPort), RIDELAB_DIST: dist },
       stdio: ["ignore", "pipe", "inherit"],
     });
     let text = "";
-    child.stdout.on("data", (d) => (text += d));
-    child.on("exit", (code) => ok({ text, code }));
+    proc.stdout.on("data", (d) => (text += d));
+    proc.on("exit", (code) => ok({ text, code }));
   });
   let counted = 0;
   for (const line of out.text.split("\n")) {
     const m = /^(ok  |FAIL) (.*)$/.exec(line);
     if (m) {
       counted++;
-      check(`smoke: ${m[2]}`, m[1] === "ok  ");
+      check(`${prefix}: ${m[2]}`, m[1] === "ok  ");
+    } else if (line.startsWith("figure: ")) {
+      const f = /^figure: (.*?): (.*)$/.exec(line);
+      if (f) figure(`${prefix}: ${f[1]}`, (() => { try { return JSON.parse(f[2]); } catch { return f[2]; } })());
     } else if (line.startsWith("timing") || line.startsWith("offline timing")) {
-      console.log(`smoke ${line}`);
+      console.log(`${prefix} ${line}`);
     }
   }
-  check("smoke: smoke.mjs ran and exited 0", out.code === 0 && counted > 0, `exit ${out.code}, ${counted} checks`);
+  check(`${prefix}: ${script} ran and exited 0`, out.code === 0 && counted > 0, `exit ${out.code}, ${counted} checks`);
 }
+if (process.env.RIDELAB_SKIP_SMOKE !== "1") await child("smoke.mjs", "smoke", "RIDELAB_SMOKE_PORT");
+if (process.env.RIDELAB_SKIP_LAYOUT !== "1") await child("layout.mjs", "layout", "RIDELAB_LAYOUT_PORT");
 
 // --- 2. this file's checks: one server at a random free port on 127.0.0.1 ----------------------------------
 const port = await freePort();
@@ -414,7 +421,7 @@ try {
   check("… and it is saved at once", /k_seat=11000/.test(await page.evaluate(() => localStorage.getItem("ridelab.settings"))));
 
   // 2h''. the other tabs: the seat-tuning map computed progressively (timed), then a look at each
-  await clickButton(page, "Seat tuning map");
+  await clickButton(page, "Tuning map"); // "Seat tuning map", or "Tuning map" where the full titles do not fit
   const tuneStart = Date.now();
   await page.waitForFunction(() => window.ridelab.tuneProgress() >= 1, null, { timeout: 120000, polling: 50 }).catch(() => {});
   const tuneMs = Date.now() - tuneStart;
@@ -423,7 +430,7 @@ try {
   await page.screenshot({ path: join(artifacts, "tab-tuning-map.png") });
   check("the seat-tuning map (32 x 32) completes across frames without freezing the page", tuneDone >= 1, `progress ${tuneDone}`);
   figure("seat-tuning map 32 x 32 in the page, tab click to complete (ms)", tuneMs);
-  for (const [tab, shot] of [["Frequency response", "tab-frf.png"], ["Modes", "tab-modes.png"], ["Animation", "tab-animation.png"], ["About the model", "tab-about.png"], ["Time histories", "tab-time.png"]]) {
+  for (const [tab, shot] of [["Frequency response", "tab-frf.png"], ["Modes", "tab-modes.png"], ["Animation", "tab-animation.png"], ["About", "tab-about.png"], ["Time histories", "tab-time.png"]]) {
     await clickButton(page, tab);
     await page.waitForTimeout(400);
     const png = await page.screenshot({ path: join(artifacts, shot) });
