@@ -265,6 +265,11 @@ fn legends_are_shared_above_the_plots_and_none_is_inside_one() {
             "legend above the panels"
         );
     }
+    assert!(h.query_by_label_contains("(now)").is_none());
+    // A speed off the paper's five (a slider dragged) is drawn over them, and named.
+    h.state_mut().set_value("speed_kmh", "75").unwrap();
+    h.run_steps(10);
+    assert_eq!(h.get_all_by_label("75 km/h (now)").count(), 1);
     let road = h.get_by_label("Road under the wheels [mm]").rect();
     for corner in ["fl", "rl", "fr", "rr"] {
         let labels: Vec<Rect> = h
@@ -471,7 +476,10 @@ fn nothing_past_the_edges(h: &Harness<'_, RideLabApp>, w: f32, what: &str) {
             r.min.x >= -0.5 && r.max.x <= w + 0.5,
             "{what}: {:?} \"{}\" at {r:?} crosses the screen's edge (width {w})",
             n.accesskit_node().role(),
-            n.accesskit_node().label().unwrap_or_default()
+            n.accesskit_node()
+                .label()
+                .or(n.accesskit_node().value())
+                .unwrap_or_default()
         );
     }
 }
@@ -487,5 +495,31 @@ fn nothing_is_cut_at_the_right_edge_of_a_phone_or_a_tablet() {
         h.get_by_label("Controls").click();
         h.run_steps(3);
         nothing_past_the_edges(&h, w, &format!("{w}x{ht} with the controls"));
+    }
+}
+
+#[test]
+fn every_tab_fits_a_phone_a_tablet_and_a_laptop() {
+    for (w, ht, touch) in [
+        (390.0, 844.0, true),
+        (768.0, 1024.0, true),
+        (1280.0, 720.0, false),
+    ] {
+        let mut app = quiet();
+        app.set_touch_screen(touch);
+        let mut h = harness_at(w, ht, app);
+        h.run();
+        for t in Tab::ALL {
+            // The title that fits the width: full, medium or short.
+            let title = [t.label(), t.medium_label(), t.short_label()]
+                .into_iter()
+                .find(|l| h.query_by_label(l).is_some())
+                .unwrap_or_else(|| panic!("{w}: no tab {}", t.label()));
+            h.get_by_label(title).click();
+            // Some views compute over several frames (the tuning map) or animate: step, not settle.
+            h.run_steps(4);
+            assert_eq!(h.state().tab(), t);
+            nothing_past_the_edges(&h, w, &format!("{w}x{ht} {}", t.label()));
+        }
     }
 }

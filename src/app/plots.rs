@@ -74,7 +74,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui, arrangement: Arrangement) 
     };
     let live_ids = live_ids(app);
     app.plot_cache.retain(&live_ids);
-    legend(ui, &legend_entries(app, &run));
+    legend(ui, &legend_entries(app, &run, arrangement.column));
     let link = egui::Id::unique("ridelab_time_link");
     let clicked = if arrangement.column {
         column(app, ui, &run, link)
@@ -155,8 +155,8 @@ struct LegendEntry {
 }
 
 /// The curves of the four panels: the baseline, then the five speeds (the current one
-/// strong) or the live run.
-fn legend_entries(app: &RideLabApp, run: &RunData) -> Vec<LegendEntry> {
+/// strong) or the live run. `compact` (a phone): the unit once, after the last speed.
+fn legend_entries(app: &RideLabApp, run: &RunData, compact: bool) -> Vec<LegendEntry> {
     let mut entries = Vec::new();
     if let Some(b) = &app.baseline {
         entries.push(LegendEntry {
@@ -168,15 +168,26 @@ fn legend_entries(app: &RideLabApp, run: &RunData) -> Vec<LegendEntry> {
     }
     if app.study_mode {
         let now = run.settings.scenario.speed_kmh;
-        for (i, v) in crate::pipeline::scenario::PAPER_SPEEDS_KMH
-            .iter()
-            .enumerate()
-        {
+        let speeds = crate::pipeline::scenario::PAPER_SPEEDS_KMH;
+        for (i, v) in speeds.iter().enumerate() {
+            let unit = if compact && i + 1 < speeds.len() {
+                ""
+            } else {
+                " km/h"
+            };
             entries.push(LegendEntry {
-                label: format!("{v:.0} km/h"),
+                label: format!("{v:.0}{unit}"),
                 color: theme::SPEEDS[i % theme::SPEEDS.len()],
                 dashed: false,
                 strong: (v - now).abs() < 1e-9,
+            });
+        }
+        if !is_paper_speed(now) {
+            entries.push(LegendEntry {
+                label: current_label(now),
+                color: theme::CURRENT,
+                dashed: false,
+                strong: true,
             });
         }
     } else {
@@ -193,9 +204,30 @@ fn legend_entries(app: &RideLabApp, run: &RunData) -> Vec<LegendEntry> {
     entries
 }
 
+/// Whether `speed` (km/h) is one of the paper's five.
+fn is_paper_speed(speed: f64) -> bool {
+    crate::pipeline::scenario::PAPER_SPEEDS_KMH
+        .iter()
+        .any(|v| (v - speed).abs() < 1e-9)
+}
+
+/// The legend name of the run shown when its speed is not one of the paper's.
+fn current_label(speed: f64) -> String {
+    format!("{} km/h (now)", super::format_sig(speed, 4))
+}
+
 /// A row of coloured swatches and labels (wraps on a narrow screen).
 fn legend(ui: &mut Ui, entries: &[LegendEntry]) {
-    ui.horizontal_wrapped(|ui| legend_items(ui, entries));
+    text_rows(ui, |ui| legend_items(ui, entries));
+}
+
+/// A wrapping row of text only: its lines as high as the text, not as a (touch-sized) button.
+fn text_rows<R>(ui: &mut Ui, add: impl FnOnce(&mut Ui) -> R) -> R {
+    ui.scope(|ui| {
+        ui.spacing_mut().interact_size.y = 0.0;
+        ui.horizontal_wrapped(add).inner
+    })
+    .inner
 }
 
 fn legend_items(ui: &mut Ui, entries: &[LegendEntry]) {
@@ -254,7 +286,7 @@ fn road_entries() -> Vec<LegendEntry> {
 
 /// The road plot's title with its legend beside it.
 fn road_title(ui: &mut Ui) {
-    ui.horizontal_wrapped(|ui| {
+    text_rows(ui, |ui| {
         ui.label(RichText::new("Road under the wheels [mm]").strong());
         ui.add_space(8.0);
         legend_items(ui, &road_entries());
@@ -438,6 +470,15 @@ fn panel(
                         .width(width),
                 );
             }
+        }
+        if !is_paper_speed(now) {
+            // A speed off the paper's five (a slider dragged): the run shown, on top.
+            let pts = app.plot_cache.get(run.id, &run.response, col, scale);
+            lines.push(
+                Line::new(current_label(now), pts)
+                    .color(theme::CURRENT)
+                    .width(2.6),
+            );
         }
     } else {
         let pts = app.plot_cache.get(run.id, &run.response, col, scale);

@@ -298,6 +298,9 @@ pub(super) fn strip(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
     let s = &run.summary;
     let c = &s.seat_comfort;
     let color = theme::class_color(c.class);
+    // Rows as high as their text (the button alone keeps its touch-sized height).
+    let button_h = ui.spacing().interact_size.y;
+    ui.spacing_mut().interact_size.y = 0.0;
     ui.horizontal_wrapped(|ui| {
         ui.spacing_mut().item_spacing.y = 2.0;
         let (rect, _) = ui.allocate_exact_size(egui::vec2(6.0, 20.0), egui::Sense::hover());
@@ -349,6 +352,7 @@ pub(super) fn strip(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
         } else {
             "Readout panel"
         };
+        ui.spacing_mut().interact_size.y = button_h;
         if ui
             .button(more)
             .on_hover_text("Every peak, comfort figure and natural frequency")

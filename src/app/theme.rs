@@ -15,6 +15,8 @@ pub const ERROR: Color32 = Color32::from_rgb(190, 20, 20);
 pub const NOTICE_FILL: Color32 = Color32::from_rgb(255, 244, 225);
 /// The live run.
 pub const LIVE: Color32 = Color32::from_rgb(0, 114, 178);
+/// The run shown over the paper study when its speed is none of the paper's five.
+pub const CURRENT: Color32 = Color32::from_rgb(20, 20, 24);
 /// The pinned baseline (dashed).
 pub const BASELINE: Color32 = Color32::from_rgb(110, 110, 110);
 /// The time scrubber.

@@ -230,10 +230,23 @@ fn sketch(ui: &mut egui::Ui) {
 
 /// Monospaced block of text.
 fn code(ui: &mut egui::Ui, text: &str) {
-    ui.add(
-        egui::Label::new(egui::RichText::new(text).monospace())
-            .wrap_mode(egui::TextWrapMode::Extend),
-    );
+    let text = egui::RichText::new(text).monospace();
+    // Lines kept whole where they fit; wrapped on a narrow screen (a phone) rather than cut.
+    let width = egui::WidgetText::from(text.clone())
+        .into_galley(
+            ui,
+            Some(egui::TextWrapMode::Extend),
+            f32::INFINITY,
+            egui::TextStyle::Monospace,
+        )
+        .size()
+        .x;
+    let mode = if width <= ui.available_width() {
+        egui::TextWrapMode::Extend
+    } else {
+        egui::TextWrapMode::Wrap
+    };
+    ui.add(egui::Label::new(text).wrap_mode(mode));
 }
 
 /// Draws the whole page.
@@ -253,19 +266,32 @@ pub fn ui(ui: &mut egui::Ui) {
             ui.label("M, C and K come out symmetric by construction; the paper's equations (1)–(8) are recovered term by term. Front wheels meet the road at x = v·t, the rear ones L_f + L_R later. Integration: Newmark average acceleration (γ = ½, β = ¼), unconditionally stable, no numerical damping.");
 
             ui.heading("The parameters");
-            egui::Grid::new("extras_about_params").striped(true).num_columns(4).show(ui, |ui| {
-                for h in ["name", "unit", "what it is", "effect"] {
-                    ui.strong(h);
-                }
-                ui.end_row();
-                for p in PARAMETERS {
-                    ui.monospace(p.name);
-                    ui.label(p.unit);
-                    ui.label(p.meaning);
-                    ui.add(egui::Label::new(effect(p.name)).wrap());
+            if ui.available_width() >= 600.0 {
+                egui::Grid::new("extras_about_params").striped(true).num_columns(4).show(ui, |ui| {
+                    for h in ["name", "unit", "what it is", "effect"] {
+                        ui.strong(h);
+                    }
                     ui.end_row();
+                    for p in PARAMETERS {
+                        ui.monospace(p.name);
+                        ui.label(p.unit);
+                        ui.label(p.meaning);
+                        ui.add(egui::Label::new(effect(p.name)).wrap());
+                        ui.end_row();
+                    }
+                });
+            } else {
+                // A phone: one parameter after the other instead of a four-column table.
+                for p in PARAMETERS {
+                    ui.horizontal_wrapped(|ui| {
+                        ui.monospace(egui::RichText::new(p.name).strong());
+                        ui.label(format!("[{}]", p.unit));
+                        ui.label(p.meaning);
+                    });
+                    ui.add(egui::Label::new(egui::RichText::new(effect(p.name)).small()).wrap());
+                    ui.add_space(4.0);
                 }
-            });
+            }
 
             ui.heading("Where RideLab departs from the paper");
             for item in [

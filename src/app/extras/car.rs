@@ -646,18 +646,21 @@ impl CarView {
             for (rate, text) in [(1.0, "×1"), (0.25, "×0.25"), (0.1, "×0.1")] {
                 ui.selectable_value(&mut self.rate, rate, text);
             }
-            ui.separator();
+        });
+        // The sliders on their own lines, their rails as long as a phone's width allows.
+        ui.scope(|ui| {
+            ui.spacing_mut().slider_width = (ui.available_width() - 170.0).clamp(80.0, 150.0);
             ui.add(
                 egui::Slider::new(&mut self.exaggeration, 1.0..=100.0)
                     .logarithmic(true)
                     .text("exaggeration"),
             );
+            ui.add(
+                egui::Slider::new(time_s, 0.0..=duration)
+                    .text("time (s)")
+                    .max_decimals(3),
+            );
         });
-        ui.add(
-            egui::Slider::new(time_s, 0.0..=duration)
-                .text("time (s)")
-                .max_decimals(3),
-        );
         if self.playing {
             let dt = f64::from(ui.input(|i| i.stable_dt)).min(0.1);
             *time_s += dt * self.rate;

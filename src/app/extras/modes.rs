@@ -112,7 +112,7 @@ impl ModesView {
                 Some(i)
             };
         }
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.add(
                 egui::Slider::new(&mut self.amplitude, 0.02..=0.5)
                     .text("drawn amplitude (m)")

@@ -322,7 +322,7 @@ impl TuneView {
     }
 
     fn progress_row(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let done = self.is_done();
             let p = self.progress() as f32;
             let text = if done {
@@ -332,7 +332,8 @@ impl TuneView {
             } else {
                 format!("cancelled at {:.0} %", p * 100.0)
             };
-            ui.add(egui::ProgressBar::new(p).text(text).desired_width(260.0));
+            let bar_w = ui.available_width().min(260.0);
+            ui.add(egui::ProgressBar::new(p).text(text).desired_width(bar_w));
             if ui.button("Restart").clicked()
                 && let Some(key) = self.key.clone()
             {
