@@ -192,6 +192,13 @@ fn a_tablet_gives_the_plots_most_of_the_width_and_opens_the_panels_on_demand() {
         controls.max.x <= r.plots.unwrap().min.x + 1.0,
         "controls on the left"
     );
+    // Squeezed below 560 px the panels go one under the other (a scrolling column).
+    let seat = h.get_by_label("Seat vertical — x_seat [mm]").rect();
+    let body = h.get_by_label("Body vertical — x_body [mm]").rect();
+    assert!(
+        body.min.y > seat.max.y + 100.0,
+        "seat {seat:?}, body {body:?}"
+    );
     h.get_by_label("Readout").click();
     h.run();
     let r = h.state().regions();

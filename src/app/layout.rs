@@ -13,6 +13,9 @@
 //! | laptop | 1100 – 1599 | left panel (320 px), shown; "Controls" hides it | right panel (270 px), shown; "Readout" hides it | 2 × 2 grid + road |
 //! | projector | ≥ 1600 | left panel (500 px), shown | right panel (380 px), shown | 2 × 2 grid + road |
 //!
+//! Wherever the central area is narrower than [`COLUMN_BELOW`] (560 px: a tablet with its
+//! controls open, a side panel dragged wide) the plots go into one scrolling column too.
+//!
 //! Presentation mode (`#present=1`, or "Present") hides the controls behind "Controls" and the
 //! readout panel, puts the big comfort line above the plots, enlarges the type by 1.35 and
 //! steps the speed with ← / → through the paper's speeds (60, 90, 120, 150, 180 km/h).
@@ -495,7 +498,7 @@ fn view_buttons(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
 
 fn save_picture_button(app: &mut RideLabApp, ui: &mut Ui) {
     if ui
-        .button("Save picture")
+        .button(RichText::new("Save picture").strong())
         .on_hover_text("Download a PNG of what is on the screen, named after the run")
         .clicked()
     {
@@ -642,6 +645,9 @@ fn tab_labels(ui: &Ui, mode: Mode) -> fn(Tab) -> &'static str {
     }
 }
 
+/// Narrowest central area (CSS px) that gets the 2 × 2 grid; narrower, one scrolling column.
+pub const COLUMN_BELOW: f32 = 560.0;
+
 /// The tabs, then the tab's view; records the plots' region.
 fn central(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
     if !app.layout.present {
@@ -667,7 +673,9 @@ fn central(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
     match app.tab {
         Tab::TimeHistories => {
             let arrangement = plots::Arrangement {
-                column: mode == Mode::Phone,
+                // A phone, or a central area squeezed by the side panels (a tablet with its
+                // controls open): one scrolling column rather than four cramped panels.
+                column: mode == Mode::Phone || area.width() < COLUMN_BELOW,
                 header: !app.layout.present,
             };
             plots::show(app, ui, arrangement);

@@ -146,12 +146,16 @@ fn header(app: &mut RideLabApp, ui: &mut Ui, compact: bool) {
     });
 }
 
-/// One entry of a shared legend.
-struct LegendEntry {
-    label: String,
-    color: Color32,
-    dashed: bool,
-    strong: bool,
+/// One entry of a shared legend (drawn outside the plots by [`legend`]).
+pub(crate) struct LegendEntry {
+    /// The curve's name.
+    pub label: String,
+    /// Its colour.
+    pub color: Color32,
+    /// Drawn dashed.
+    pub dashed: bool,
+    /// Drawn bold (the current speed).
+    pub strong: bool,
 }
 
 /// The curves of the four panels: the baseline, then the five speeds (the current one
@@ -217,7 +221,7 @@ fn current_label(speed: f64) -> String {
 }
 
 /// A row of coloured swatches and labels (wraps on a narrow screen).
-fn legend(ui: &mut Ui, entries: &[LegendEntry]) {
+pub(crate) fn legend(ui: &mut Ui, entries: &[LegendEntry]) {
     text_rows(ui, |ui| legend_items(ui, entries));
 }
 

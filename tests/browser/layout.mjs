@@ -173,24 +173,33 @@ try {
     const hint = await rect(page, "Drag a slider or type");
     const before = await rect(page, "Paper defaults");
     if (hint?.label && before?.label) {
+      // (Headless Chromium: about one first swipe in three after the sheet opens moves nothing — egui saw the
+      // touches but took no drag; a second swipe always scrolls. Two tries, both reported.)
       const from = centre(hint.label);
-      await touchDrag(page, cdp, from, { x: from.x, y: from.y - 220 });
-      await page.waitForTimeout(300);
-      const after = await rect(page, "Paper defaults");
-      const moved = !after || !after.visible || after.label.y < before.label.y - 100;
-      check("phone: a swipe up scrolls the controls", moved, `"Paper defaults" at y ${before.label.y.toFixed(0)} -> ${after ? after.label.y.toFixed(0) : "scrolled away"}`);
+      let after, tries = 0, moved = false;
+      while (!moved && tries < 2) {
+        tries++;
+        await touchDrag(page, cdp, from, { x: from.x, y: from.y - 220 });
+        await page.waitForTimeout(300);
+        after = await rect(page, "Paper defaults");
+        moved = !after || !after.visible || after.label.y < before.label.y - 100;
+      }
+      check("phone: a swipe up scrolls the controls", moved, `"Paper defaults" at y ${before.label.y.toFixed(0)} -> ${after ? after.label.y.toFixed(0) : "scrolled away"} (swipe ${tries} of 2)`);
       await page.screenshot({ path: join(artifacts, "layout-phone-scrolled.png") });
     } else check("phone: the top of the controls is on screen", false, JSON.stringify({ hint, before }));
     await tap(page, "Close controls");
     check("phone: \"Close controls\" closes the sheet", (await layout(page)).regions.controls === null);
 
-    // A tap switches tabs.
-    await tap(page, "Tuning");
-    const tab = (await layout(page)).tab;
-    await page.screenshot({ path: join(artifacts, "layout-phone-tuning.png") });
-    await tap(page, "Time");
-    const back = (await layout(page)).tab;
-    check("phone: a tap switches tabs (Tuning, then Time)", tab === "Seat tuning map" && back === "Time histories", `${tab}, ${back}`);
+    // A tap switches tabs; every tab drawn (a picture of each).
+    const tabs = [["Tuning", "Seat tuning map"], ["FRF", "Frequency response"], ["Modes", "Modes"], ["Animate", "Animation"], ["About", "About the model"], ["Time", "Time histories"]];
+    const seen = [];
+    for (const [short, full] of tabs) {
+      await tap(page, short);
+      await page.waitForTimeout(300);
+      seen.push((await layout(page)).tab === full);
+      await page.screenshot({ path: join(artifacts, `layout-phone-tab-${short.toLowerCase()}.png`) });
+    }
+    check("phone: a tap switches tabs (each of the six, then back to Time)", seen.every(Boolean), JSON.stringify(seen));
     await context.close();
 
     // First frame with the CPU throttled 4x (a mid-range phone), a fresh profile each time.

@@ -1,9 +1,12 @@
 //! The frequency response view: |z_seat/z_road|, |z_body/z_road|, pitch per metre of road
-//! and the seat's Wk-weighted acceleration, 0.1–30 Hz on a log axis, natural frequencies marked.
+//! and the seat's Wk-weighted acceleration, 0.1–30 Hz on a log axis, natural frequencies marked;
+//! one legend above each plot (none inside one, where it hid the peaks).
 
 use egui_plot::{
-    GridInput, GridMark, HoverPosition, Legend, Line, LineStyle, Plot, PlotPoints, Text, VLine,
+    GridInput, GridMark, HoverPosition, Line, LineStyle, Plot, PlotPoints, Text, VLine,
 };
+
+use crate::app::plots::{LegendEntry, legend};
 
 use crate::analysis::frf::{FrequencyResponse, frequency_response};
 use crate::analysis::modes::Modes;
@@ -147,6 +150,7 @@ impl FrfView {
             .filter(|m| m.frequency_hz >= F_MIN && m.frequency_hz <= F_MAX)
             .map(|m| (m.frequency_hz, m.label.clone()))
             .collect();
+        let label_modes = ui.available_width() >= 600.0;
         let mode_items = |plot: &mut egui_plot::PlotUi<'_>, y_top: f64| {
             for (n, (f, label)) in marks.iter().enumerate() {
                 let x = f.log10();
@@ -155,6 +159,9 @@ impl FrfView {
                         .style(LineStyle::dashed_loose())
                         .color(egui::Color32::GRAY),
                 );
+                if !label_modes {
+                    continue;
+                }
                 let y = y_top * (1.0 - 0.07 * (n % 4) as f64);
                 plot.text(Text::new(
                     "natural frequencies",
@@ -164,10 +171,34 @@ impl FrfView {
             }
         };
         let show_wk = self.show_wk;
+        // One legend above each plot, none inside (they hid the peaks); the mode labels only
+        // where there is room for them to stand apart.
+        let (seat_c, body_c, pitch_c, wk_c, mode_c) = (
+            egui::Color32::from_rgb(213, 94, 0),
+            egui::Color32::from_rgb(0, 114, 178),
+            egui::Color32::from_rgb(0, 158, 115),
+            egui::Color32::from_rgb(110, 110, 110),
+            egui::Color32::GRAY,
+        );
+        let entry = |label: &str, color, dashed| LegendEntry {
+            label: label.to_owned(),
+            color,
+            dashed,
+            strong: false,
+        };
         ui.label("Transmissibility");
+        let mut entries = vec![
+            entry("seat |z_seat/z_road|", seat_c, false),
+            entry("body |z_body/z_road|", body_c, false),
+            entry("pitch |θ/z_road| (rad/m)", pitch_c, false),
+        ];
+        if show_wk {
+            entries.push(entry("|Wk| (1)", wk_c, true));
+        }
+        entries.push(entry("natural frequencies", mode_c, true));
+        legend(ui, &entries);
         Plot::new("extras_frf_transmissibility")
             .height(h)
-            .legend(Legend::default())
             .x_grid_spacer(log_axis_marks)
             .x_axis_formatter(|m, _| hz_label(m))
             .x_axis_label("frequency")
@@ -176,18 +207,21 @@ impl FrfView {
             .include_y(top * 1.15)
             .label_formatter(|hover| hover_label(hover, ""))
             .show(ui, |plot| {
-                plot.line(Line::new(
-                    "seat |z_seat/z_road|",
-                    PlotPoints::new(series(&fr.seat)),
-                ));
-                plot.line(Line::new(
-                    "body |z_body/z_road|",
-                    PlotPoints::new(series(&fr.body)),
-                ));
-                plot.line(Line::new(
-                    "pitch |θ/z_road| (rad/m)",
-                    PlotPoints::new(series(&fr.pitch_rad_per_m)),
-                ));
+                plot.line(
+                    Line::new("seat |z_seat/z_road|", PlotPoints::new(series(&fr.seat)))
+                        .color(seat_c),
+                );
+                plot.line(
+                    Line::new("body |z_body/z_road|", PlotPoints::new(series(&fr.body)))
+                        .color(body_c),
+                );
+                plot.line(
+                    Line::new(
+                        "pitch |θ/z_road| (rad/m)",
+                        PlotPoints::new(series(&fr.pitch_rad_per_m)),
+                    )
+                    .color(pitch_c),
+                );
                 if show_wk {
                     let wk: Vec<f64> = fr
                         .freq_hz
@@ -196,15 +230,21 @@ impl FrfView {
                         .collect();
                     plot.line(
                         Line::new("|Wk| (1)", PlotPoints::new(series(&wk)))
-                            .style(LineStyle::dashed_dense()),
+                            .style(LineStyle::dashed_dense())
+                            .color(wk_c),
                     );
                 }
                 mode_items(plot, top * 1.12);
             });
         ui.label("Seat acceleration, Wk-weighted: |Wk|·ω²·|z_seat/z_road| (m/s² per m of road)");
+        let mut entries = vec![entry("seat, Wk-weighted acceleration", seat_c, false)];
+        if show_wk && peak_w > 0.0 {
+            entries.push(entry("|Wk| (scaled to the peak)", wk_c, true));
+        }
+        entries.push(entry("natural frequencies", mode_c, true));
+        legend(ui, &entries);
         Plot::new("extras_frf_weighted")
             .height(h)
-            .legend(Legend::default())
             .x_grid_spacer(log_axis_marks)
             .x_axis_formatter(|m, _| hz_label(m))
             .x_axis_label("frequency")
@@ -213,10 +253,13 @@ impl FrfView {
             .include_y(peak_w * 1.15)
             .label_formatter(|hover| hover_label(hover, " m/s² per m"))
             .show(ui, |plot| {
-                plot.line(Line::new(
-                    "seat, Wk-weighted acceleration",
-                    PlotPoints::new(series(&fr.seat_weighted_accel)),
-                ));
+                plot.line(
+                    Line::new(
+                        "seat, Wk-weighted acceleration",
+                        PlotPoints::new(series(&fr.seat_weighted_accel)),
+                    )
+                    .color(seat_c),
+                );
                 if show_wk && peak_w > 0.0 {
                     let wk: Vec<f64> = fr
                         .freq_hz
@@ -225,7 +268,8 @@ impl FrfView {
                         .collect();
                     plot.line(
                         Line::new("|Wk| (scaled to the peak)", PlotPoints::new(series(&wk)))
-                            .style(LineStyle::dashed_dense()),
+                            .style(LineStyle::dashed_dense())
+                            .color(wk_c),
                     );
                 }
                 mode_items(plot, peak_w * 1.12);
