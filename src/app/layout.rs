@@ -614,10 +614,10 @@ fn present_bar(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
 }
 
 /// The tabs' titles: the full ones if they fit on one row, else the medium ones, else (and
-/// always on a phone) the short ones.
-fn tab_labels(ui: &Ui, mode: Mode) -> fn(Tab) -> &'static str {
+/// always on a phone) the short ones, set close together (the flag).
+fn tab_labels(ui: &Ui, mode: Mode) -> (fn(Tab) -> &'static str, bool) {
     if mode == Mode::Phone {
-        return Tab::short_label;
+        return (Tab::short_label, true);
     }
     let font = egui::TextStyle::Button.resolve(ui.style());
     let pad = 2.0 * ui.spacing().button_padding.x + ui.spacing().item_spacing.x;
@@ -637,11 +637,11 @@ fn tab_labels(ui: &Ui, mode: Mode) -> fn(Tab) -> &'static str {
     };
     let room = ui.available_width();
     if row(Tab::label) <= room {
-        Tab::label
+        (Tab::label, false)
     } else if row(Tab::medium_label) <= room {
-        Tab::medium_label
+        (Tab::medium_label, false)
     } else {
-        Tab::short_label
+        (Tab::short_label, true)
     }
 }
 
@@ -652,10 +652,10 @@ pub const COLUMN_BELOW: f32 = 560.0;
 fn central(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
     if !app.layout.present {
         // (Presentation mode has them in a menu of its bar.)
-        let label = tab_labels(ui, mode);
+        let (label, short) = tab_labels(ui, mode);
         ui.horizontal_wrapped(|ui| {
-            if mode == Mode::Phone {
-                // Six short tabs on one row of a 390 px phone.
+            if short {
+                // Six short tabs on one row of a 390 px phone (or a squeezed centre).
                 ui.spacing_mut().button_padding.x = 6.0;
                 ui.spacing_mut().item_spacing.x = 4.0;
             }

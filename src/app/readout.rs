@@ -389,13 +389,13 @@ pub(super) fn comfort_line(app: &mut RideLabApp, ui: &mut Ui) {
         );
         whole(
             ui,
-            RichText::new(format!("· VDV {} m/s^1.75", format_sig(c.vdv, 3)))
+            RichText::new(format!("VDV {} m/s^1.75", format_sig(c.vdv, 3)))
                 .size(big * 0.85)
                 .strong(),
         );
         whole(
             ui,
-            RichText::new(format!("· paper's peak reading: {}", c.peak_class.label()))
+            RichText::new(format!("(paper's peak reading: {})", c.peak_class.label()))
                 .color(theme::class_color(c.peak_class)),
         );
     });
