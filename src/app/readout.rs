@@ -1,9 +1,12 @@
-//! The right panel: the run's figures — peaks, ISO 2631-1 comfort of the seat (colour-coded),
+//! The readout: the run's figures — peaks, ISO 2631-1 comfort of the seat (colour-coded),
 //! the paper's peak reading, seat travel, natural frequencies, warnings — and, with a pinned
-//! baseline, the change of each figure (Δ and %).
+//! baseline, the change of each figure (Δ and %). In full (a side panel, or the phone's
+//! sheet), as a condensed strip under the plots (class, a_w, VDV, the main peaks), or as the
+//! big comfort line of presentation mode.
 
 use egui::{RichText, Ui};
 
+use super::layout::Mode;
 use super::{RideLabApp, format_sig, theme};
 use crate::pipeline::response::RunSummary;
 
@@ -120,7 +123,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
 
 fn body(app: &mut RideLabApp, ui: &mut Ui) {
     ui.add_space(4.0);
-    ui.heading("Readout");
+    ui.heading("Run figures");
     let Some(run) = app.current().cloned() else {
         if let Some(e) = app.run_error() {
             ui.add(
@@ -264,6 +267,151 @@ fn figure_grid(
                 ui.end_row();
             }
         });
+}
+
+/// The main peaks of the condensed strip (indices in [`FIGURES`]): seat and body
+/// displacement, pitch, seat acceleration.
+const MAIN_PEAKS: [usize; 4] = [0, 1, 2, 6];
+
+/// A label kept whole: a wrapping row moves it to the next line rather than breaking it,
+/// unless it is wider than the whole row.
+fn whole(ui: &mut Ui, text: RichText) -> egui::Response {
+    let width = egui::WidgetText::from(text.clone())
+        .into_galley(
+            ui,
+            Some(egui::TextWrapMode::Extend),
+            f32::INFINITY,
+            egui::TextStyle::Body,
+        )
+        .size()
+        .x;
+    let mode = if width <= ui.max_rect().width() {
+        egui::TextWrapMode::Extend
+    } else {
+        egui::TextWrapMode::Wrap
+    };
+    ui.add(egui::Label::new(text).wrap_mode(mode))
+}
+
+/// The condensed readout under the plots (phone, tablet): the comfort class with a_w and VDV,
+/// then the main peaks of the run shown, and a button for all the figures.
+pub(super) fn strip(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
+    ui.add_space(2.0);
+    let Some(run) = app.current().cloned() else {
+        if let Some(e) = app.run_error() {
+            ui.add(
+                egui::Label::new(
+                    RichText::new(format!("The engine refused this run — {e}")).color(theme::ERROR),
+                )
+                .wrap(),
+            );
+        }
+        return;
+    };
+    let s = &run.summary;
+    let c = &s.seat_comfort;
+    let color = theme::class_color(c.class);
+    // Rows as high as their text (the button alone keeps its touch-sized height).
+    let button_h = ui.spacing().interact_size.y;
+    ui.spacing_mut().interact_size.y = 0.0;
+    ui.horizontal_wrapped(|ui| {
+        ui.spacing_mut().item_spacing.y = 2.0;
+        let (rect, _) = ui.allocate_exact_size(egui::vec2(6.0, 20.0), egui::Sense::hover());
+        ui.painter().rect_filled(rect, 2.0, color);
+        whole(
+            ui,
+            RichText::new(format!(
+                "a_w {} m/s² — {}",
+                format_sig(c.aw_rms, 3),
+                c.class.label()
+            ))
+            .strong()
+            .color(color),
+        );
+        whole(
+            ui,
+            RichText::new(format!("VDV {} m/s^1.75", format_sig(c.vdv, 3))).strong(),
+        );
+    });
+    ui.horizontal_wrapped(|ui| {
+        ui.spacing_mut().item_spacing.y = 2.0;
+        let sc = &run.settings.scenario;
+        whole(
+            ui,
+            RichText::new(format!("{} km/h:", format_sig(sc.speed_kmh, 4))).small(),
+        );
+        for i in MAIN_PEAKS {
+            let f = &FIGURES[i];
+            let name = f
+                .label
+                .replace(" displacement", "")
+                .replace(" acceleration", " acc.");
+            whole(
+                ui,
+                RichText::new(format!("{name} {} {}", format_sig((f.get)(s), 3), f.unit)).small(),
+            );
+        }
+        if !s.warnings.is_empty() {
+            let n = s.warnings.len();
+            whole(
+                ui,
+                RichText::new(format!("{n} warning{}", if n == 1 { "" } else { "s" }))
+                    .small()
+                    .color(theme::WARN),
+            );
+        }
+        let more = if mode == Mode::Phone {
+            "All figures"
+        } else {
+            "Readout panel"
+        };
+        ui.spacing_mut().interact_size.y = button_h;
+        if ui
+            .button(more)
+            .on_hover_text("Every peak, comfort figure and natural frequency")
+            .clicked()
+        {
+            app.set_readout_open(true);
+        }
+    });
+    ui.add_space(2.0);
+}
+
+/// Presentation mode's big comfort line: a_w and its class, VDV, the paper's reading.
+pub(super) fn comfort_line(app: &mut RideLabApp, ui: &mut Ui) {
+    let Some(run) = app.current().cloned() else {
+        if let Some(e) = app.run_error() {
+            ui.colored_label(theme::ERROR, format!("The engine refused this run — {e}"));
+        }
+        return;
+    };
+    let c = &run.summary.seat_comfort;
+    let color = theme::class_color(c.class);
+    let big = ui.text_style_height(&egui::TextStyle::Heading);
+    ui.horizontal_wrapped(|ui| {
+        whole(
+            ui,
+            RichText::new(format!(
+                "Seat: a_w = {} m/s² — {}",
+                format_sig(c.aw_rms, 3),
+                c.class.label()
+            ))
+            .size(big)
+            .strong()
+            .color(color),
+        );
+        whole(
+            ui,
+            RichText::new(format!("VDV {} m/s^1.75", format_sig(c.vdv, 3)))
+                .size(big * 0.85)
+                .strong(),
+        );
+        whole(
+            ui,
+            RichText::new(format!("(paper's peak reading: {})", c.peak_class.label()))
+                .color(theme::class_color(c.peak_class)),
+        );
+    });
 }
 
 /// "Δ +1.23 (+4.5 %)".

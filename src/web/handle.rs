@@ -11,6 +11,7 @@
 //! | `notices()` | JSON array of the notices shown on the page |
 //! | `lastRunMs()` | wall time (ms, `performance.now()`) of the last run of the current scenario |
 //! | `tuneProgress()` | progress of the seat-tuning map, 0 to 1 |
+//! | `layout()` | JSON string of the last frame's arrangement: `{mode, present, touch, tab, screen, regions: {controls, plots, readout}}`, each region `{x, y, width, height}` in CSS px or `null` when hidden ([`crate::app::RideLabApp::layout_json`]) |
 //! | `version` | the crate version (read-only property) |
 //! | `widgetRect(text)` | test build only (feature `test-locator`, see `locator`) |
 
@@ -48,6 +49,13 @@ impl RideLab {
     pub fn notices(&self) -> String {
         serde_json::to_string(self.shared.borrow().app.notices())
             .unwrap_or_else(|_| "[]".to_owned())
+    }
+
+    /// JSON of the last frame's arrangement: `{mode, present, touch, tab, screen, regions:
+    /// {controls, plots, readout}}`, each region `{x, y, width, height}` in CSS px, or `null`
+    /// when hidden.
+    pub fn layout(&self) -> String {
+        self.shared.borrow().app.layout_json()
     }
 
     /// Progress of the seat-tuning map, from 0 to 1.

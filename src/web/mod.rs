@@ -72,6 +72,9 @@ struct WebApp {
 
 impl eframe::App for WebApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        if platform::fit_canvas_buffer(CANVAS_ID) {
+            ui.ctx().request_repaint();
+        }
         let requests = {
             let mut sh = self.shared.borrow_mut();
             for (name, text) in std::mem::take(&mut sh.opened) {
@@ -142,6 +145,7 @@ pub fn start() {
 fn restore_app() -> RideLabApp {
     let mut app = RideLabApp::from_settings(platform::saved_settings().as_deref());
     app.set_clock(platform::now_ms);
+    app.set_touch_screen(platform::touch_screen());
     app.apply_hash(&platform::current_hash());
     app
 }

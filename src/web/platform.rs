@@ -92,6 +92,7 @@ fn perform_one(shared: &SharedRc, req: PlatformRequest) -> Result<(), String> {
             contents,
         } => download(&filename, &mime, &contents),
         PlatformRequest::OpenFile => open_file(shared),
+        PlatformRequest::SavePicture { filename } => save_picture(shared, filename),
     }
 }
 
@@ -150,13 +151,18 @@ fn hidden_element<T: JsCast>(tag: &str, context: &str) -> Result<T, String> {
 
 /// A Blob, an object URL and a temporary `<a download>`.
 fn download(filename: &str, mime: &str, contents: &str) -> Result<(), String> {
-    let w = window().ok_or("no window")?;
     let parts = js_sys::Array::of1(&JsValue::from_str(contents));
     let options = web_sys::BlobPropertyBag::new();
     options.set_type(mime);
     let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options)
         .map_err(|e| js_err("could not make the file", e))?;
-    let url = web_sys::Url::create_object_url_with_blob(&blob)
+    offer_blob(&blob, filename)
+}
+
+/// Offers `blob` for download as `filename` (an object URL and a temporary `<a download>`).
+fn offer_blob(blob: &web_sys::Blob, filename: &str) -> Result<(), String> {
+    let w = window().ok_or("no window")?;
+    let url = web_sys::Url::create_object_url_with_blob(blob)
         .map_err(|e| js_err("could not make the file", e))?;
     let a: web_sys::HtmlAnchorElement = hidden_element("a", "download")?;
     a.set_href(&url);
@@ -172,6 +178,108 @@ fn download(filename: &str, mime: &str, contents: &str) -> Result<(), String> {
         REVOKE_AFTER_MS,
     );
     Ok(())
+}
+
+/// "Save picture": eframe's screenshot of the next frame (read back from WebGL right after it
+/// is painted, so the canvas needs no `preserveDrawingBuffer`), drawn into a 2D canvas and
+/// offered as a PNG (`canvas.toBlob`: the browser encodes it).
+fn save_picture(shared: &SharedRc, filename: String) -> Result<(), String> {
+    let ctx = shared.borrow().ctx.clone().ok_or("no egui context yet")?;
+    ctx.request_screenshot(move |image| {
+        if let Err(e) = offer_png(&image, &filename) {
+            warn(&format!("RideLab: could not save the picture: {e}"));
+        }
+    });
+    ctx.request_repaint();
+    Ok(())
+}
+
+/// Encodes `image` as a PNG through a 2D canvas and offers it as `filename`.
+fn offer_png(image: &egui::ColorImage, filename: &str) -> Result<(), String> {
+    let [w, h] = image.size;
+    let (w, h) = (
+        u32::try_from(w).map_err(|_| "picture too wide")?,
+        u32::try_from(h).map_err(|_| "picture too high")?,
+    );
+    let document = window().and_then(|w| w.document()).ok_or("no document")?;
+    let canvas: web_sys::HtmlCanvasElement = document
+        .create_element("canvas")
+        .map_err(|e| js_err("picture", e))?
+        .dyn_into()
+        .map_err(|_| "picture: not a <canvas>")?;
+    canvas.set_width(w);
+    canvas.set_height(h);
+    let g: web_sys::CanvasRenderingContext2d = canvas
+        .get_context("2d")
+        .map_err(|e| js_err("picture", e))?
+        .ok_or("picture: no 2D context")?
+        .dyn_into()
+        .map_err(|_| "picture: not a 2D context")?;
+    // The frame is opaque, so egui's premultiplied RGBA is the canvas's plain RGBA.
+    let data = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
+        wasm_bindgen::Clamped(image.as_raw()),
+        w,
+        h,
+    )
+    .map_err(|e| js_err("picture", e))?;
+    g.put_image_data(&data, 0.0, 0.0)
+        .map_err(|e| js_err("picture", e))?;
+    let filename = filename.to_owned();
+    let on_blob =
+        Closure::once_into_js(
+            move |blob: JsValue| match blob.dyn_into::<web_sys::Blob>() {
+                Ok(blob) => {
+                    if let Err(e) = offer_blob(&blob, &filename) {
+                        warn(&format!("RideLab: could not save the picture: {e}"));
+                    }
+                }
+                Err(_) => warn("RideLab: could not save the picture: the browser made no PNG"),
+            },
+        );
+    canvas
+        .to_blob_with_type(on_blob.unchecked_ref(), "image/png")
+        .map_err(|e| js_err("picture", e))
+}
+
+/// Whether the screen is a touch screen: `navigator.maxTouchPoints > 0` or a coarse pointer.
+pub(super) fn touch_screen() -> bool {
+    let Some(w) = window() else { return false };
+    w.navigator().max_touch_points() > 0
+        || w.match_media("(pointer: coarse)")
+            .ok()
+            .flatten()
+            .is_some_and(|m| m.matches())
+}
+
+/// Sizes the canvas's drawing buffer to its CSS box × `devicePixelRatio` when the two
+/// disagree by more than a pixel; returns whether it did. Chromium's device emulation (DevTools'
+/// device mode, the headless phone tests) reports `devicePixelContentBoxSize` in CSS px,
+/// ignoring the emulated ratio, so eframe would give a 390 px phone at ratio 3 a 390-pixel
+/// buffer and egui would lay it out as 130 points, three times too large. A no-op where the
+/// browser reports the device pixels.
+pub(super) fn fit_canvas_buffer(canvas_id: &str) -> bool {
+    let Some(w) = window() else { return false };
+    let Some(canvas) = w
+        .document()
+        .and_then(|d| d.get_element_by_id(canvas_id))
+        .and_then(|c| c.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+    else {
+        return false;
+    };
+    let dpr = w.device_pixel_ratio();
+    let r = canvas.get_bounding_client_rect();
+    let (want_w, want_h) = ((r.width() * dpr).round(), (r.height() * dpr).round());
+    if !(want_w >= 1.0 && want_h >= 1.0 && want_w < 1e5 && want_h < 1e5) {
+        return false;
+    }
+    let (want_w, want_h) = (want_w as u32, want_h as u32);
+    if canvas.width().abs_diff(want_w) > 1 || canvas.height().abs_diff(want_h) > 1 {
+        canvas.set_width(want_w);
+        canvas.set_height(want_h);
+        true
+    } else {
+        false
+    }
 }
 
 /// A hidden `<input type=file>`; the chosen file's text reaches the app on the next frame.

@@ -1,9 +1,12 @@
 //! The frequency response view: |z_seat/z_road|, |z_body/z_road|, pitch per metre of road
-//! and the seat's Wk-weighted acceleration, 0.1–30 Hz on a log axis, natural frequencies marked.
+//! and the seat's Wk-weighted acceleration, 0.1–30 Hz on a log axis, natural frequencies marked;
+//! one legend above each plot (none inside one, where it hid the peaks).
 
 use egui_plot::{
-    GridInput, GridMark, HoverPosition, Legend, Line, LineStyle, Plot, PlotPoints, Text, VLine,
+    GridInput, GridMark, HoverPosition, Line, LineStyle, Plot, PlotPoints, Text, VLine,
 };
+
+use crate::app::plots::{LegendEntry, legend};
 
 use crate::analysis::frf::{FrequencyResponse, frequency_response};
 use crate::analysis::modes::Modes;
@@ -138,6 +141,12 @@ impl FrfView {
             .map(|m| (m.frequency_hz, m.label.clone()))
             .collect();
         let h = (ui.available_height() * 0.5 - 30.0).clamp(180.0, 360.0);
+        // The mode labels only where there is room for them to stand apart.
+        let label_modes = ui.available_width() >= 600.0;
+        let marks = Marks {
+            modes: &marks,
+            labelled: label_modes,
+        };
         transmissibility_plot(ui, fr, &marks, h, self.show_wk);
         weighted_plot(ui, fr, &marks, h, self.show_wk);
     }
@@ -154,15 +163,41 @@ fn series(fr: &FrequencyResponse, ys: &[f64]) -> PlotPoints<'static> {
     )
 }
 
-/// The natural frequencies as dashed lines with their labels, near `y_top`.
-fn mode_items(plot: &mut egui_plot::PlotUi<'_>, marks: &[(f64, String)], y_top: f64) {
-    for (n, (f, label)) in marks.iter().enumerate() {
+/// The natural frequencies to mark, and whether there is room to label them.
+struct Marks<'a> {
+    modes: &'a [(f64, String)],
+    labelled: bool,
+}
+
+/// The curves' colours (colour-blind-safe) and the legend entry of one.
+const SEAT_C: egui::Color32 = egui::Color32::from_rgb(213, 94, 0);
+const BODY_C: egui::Color32 = egui::Color32::from_rgb(0, 114, 178);
+const PITCH_C: egui::Color32 = egui::Color32::from_rgb(0, 158, 115);
+const WK_C: egui::Color32 = egui::Color32::from_rgb(110, 110, 110);
+const MODE_C: egui::Color32 = egui::Color32::GRAY;
+
+fn entry(label: &str, color: egui::Color32, dashed: bool) -> LegendEntry {
+    LegendEntry {
+        label: label.to_owned(),
+        color,
+        dashed,
+        strong: false,
+    }
+}
+
+/// The natural frequencies as dashed lines with their labels (where there is room), near
+/// `y_top`.
+fn mode_items(plot: &mut egui_plot::PlotUi<'_>, marks: &Marks<'_>, y_top: f64) {
+    for (n, (f, label)) in marks.modes.iter().enumerate() {
         let x = f.log10();
         plot.vline(
             VLine::new("natural frequencies", x)
                 .style(LineStyle::dashed_loose())
-                .color(egui::Color32::GRAY),
+                .color(MODE_C),
         );
+        if !marks.labelled {
+            continue;
+        }
         let y = y_top * (1.0 - 0.07 * (n % 4) as f64);
         plot.text(Text::new(
             "natural frequencies",
@@ -184,7 +219,7 @@ fn wk_line(fr: &FrequencyResponse, scale: f64) -> Vec<f64> {
 fn transmissibility_plot(
     ui: &mut egui::Ui,
     fr: &FrequencyResponse,
-    marks: &[(f64, String)],
+    marks: &Marks<'_>,
     h: f32,
     show_wk: bool,
 ) {
@@ -197,9 +232,18 @@ fn transmissibility_plot(
         .filter(|v| v.is_finite())
         .fold(1.0f64, f64::max);
     ui.label("Transmissibility");
+    let mut entries = vec![
+        entry("seat |z_seat/z_road|", SEAT_C, false),
+        entry("body |z_body/z_road|", BODY_C, false),
+        entry("pitch |θ/z_road| (rad/m)", PITCH_C, false),
+    ];
+    if show_wk {
+        entries.push(entry("|Wk| (1)", WK_C, true));
+    }
+    entries.push(entry("natural frequencies", MODE_C, true));
+    legend(ui, &entries);
     Plot::new("extras_frf_transmissibility")
         .height(h)
-        .legend(Legend::default())
         .x_grid_spacer(log_axis_marks)
         .x_axis_formatter(|m, _| hz_label(m))
         .x_axis_label("frequency")
@@ -208,16 +252,17 @@ fn transmissibility_plot(
         .include_y(top * 1.15)
         .label_formatter(|hover| hover_label(hover, ""))
         .show(ui, |plot| {
-            plot.line(Line::new("seat |z_seat/z_road|", series(fr, &fr.seat)));
-            plot.line(Line::new("body |z_body/z_road|", series(fr, &fr.body)));
-            plot.line(Line::new(
-                "pitch |θ/z_road| (rad/m)",
-                series(fr, &fr.pitch_rad_per_m),
-            ));
+            plot.line(Line::new("seat |z_seat/z_road|", series(fr, &fr.seat)).color(SEAT_C));
+            plot.line(Line::new("body |z_body/z_road|", series(fr, &fr.body)).color(BODY_C));
+            plot.line(
+                Line::new("pitch |θ/z_road| (rad/m)", series(fr, &fr.pitch_rad_per_m))
+                    .color(PITCH_C),
+            );
             if show_wk {
                 plot.line(
                     Line::new("|Wk| (1)", series(fr, &wk_line(fr, 1.0)))
-                        .style(LineStyle::dashed_dense()),
+                        .style(LineStyle::dashed_dense())
+                        .color(WK_C),
                 );
             }
             mode_items(plot, marks, top * 1.12);
@@ -228,7 +273,7 @@ fn transmissibility_plot(
 fn weighted_plot(
     ui: &mut egui::Ui,
     fr: &FrequencyResponse,
-    marks: &[(f64, String)],
+    marks: &Marks<'_>,
     h: f32,
     show_wk: bool,
 ) {
@@ -239,9 +284,14 @@ fn weighted_plot(
         .filter(|v| v.is_finite())
         .fold(0.0f64, f64::max);
     ui.label("Seat acceleration, Wk-weighted: |Wk|·ω²·|z_seat/z_road| (m/s² per m of road)");
+    let mut entries = vec![entry("seat, Wk-weighted acceleration", SEAT_C, false)];
+    if show_wk && peak_w > 0.0 {
+        entries.push(entry("|Wk| (scaled to the peak)", WK_C, true));
+    }
+    entries.push(entry("natural frequencies", MODE_C, true));
+    legend(ui, &entries);
     Plot::new("extras_frf_weighted")
         .height(h)
-        .legend(Legend::default())
         .x_grid_spacer(log_axis_marks)
         .x_axis_formatter(|m, _| hz_label(m))
         .x_axis_label("frequency")
@@ -250,17 +300,21 @@ fn weighted_plot(
         .include_y(peak_w * 1.15)
         .label_formatter(|hover| hover_label(hover, " m/s² per m"))
         .show(ui, |plot| {
-            plot.line(Line::new(
-                "seat, Wk-weighted acceleration",
-                series(fr, &fr.seat_weighted_accel),
-            ));
+            plot.line(
+                Line::new(
+                    "seat, Wk-weighted acceleration",
+                    series(fr, &fr.seat_weighted_accel),
+                )
+                .color(SEAT_C),
+            );
             if show_wk && peak_w > 0.0 {
                 plot.line(
                     Line::new(
                         "|Wk| (scaled to the peak)",
                         series(fr, &wk_line(fr, peak_w)),
                     )
-                    .style(LineStyle::dashed_dense()),
+                    .style(LineStyle::dashed_dense())
+                    .color(WK_C),
                 );
             }
             mode_items(plot, marks, peak_w * 1.12);
