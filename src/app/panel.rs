@@ -72,6 +72,11 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
                 .id_salt("speed")
                 .default_open(true)
                 .show(ui, |ui| speed_group(app, ui));
+            // The model choice beyond the paper, near the top where it is seen.
+            CollapsingHeader::new(RichText::new("Tyre contact and end stops").strong())
+                .id_salt("contact")
+                .default_open(true)
+                .show(ui, |ui| contact_group(app, ui));
             let groups = [
                 (Group::Seat, "Seat", true),
                 (Group::Front, "Front suspension", true),
@@ -86,10 +91,6 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
                     .default_open(open)
                     .show(ui, |ui| vehicle_group(app, ui, group));
             }
-            CollapsingHeader::new(RichText::new("Tyre contact and end stops").strong())
-                .id_salt("contact")
-                .default_open(true)
-                .show(ui, |ui| contact_group(app, ui));
             CollapsingHeader::new(RichText::new("Road").strong())
                 .id_salt("road")
                 .default_open(true)
@@ -458,12 +459,11 @@ fn choice_cells(app: &mut RideLabApp, ui: &mut Ui, key: Key) {
 fn contact_group(app: &mut RideLabApp, ui: &mut Ui) {
     let current = app.settings.vehicle.contact.tyre_contact;
     ui.horizontal_wrapped(|ui| {
-        let label = ui.label(RichText::new("Tyre contact:").strong());
+        ui.label(RichText::new("Tyre contact:").strong());
         for (v, text) in options(Key::TyreContact) {
             let on = v == Value::TyreContact(current);
             if ui
                 .selectable_label(on, text)
-                .labelled_by(label.id)
                 .on_hover_text(
                     "tyre_contact: linear is the paper's model (the tyre may pull the wheel \
                      onto the road); liftoff lets a wheel leave the road and fly",

@@ -8,8 +8,11 @@ use egui::{Color32, RichText, Ui, Vec2b};
 use egui_plot::{Line, LineStyle, Plot, Span, VLine};
 
 use super::runs::RunData;
-use super::{RideLabApp, View, theme};
+use super::{RideLabApp, View, format_sig, theme};
+use crate::model::contact::TyreContact;
+use crate::model::vehicle::DOF_NAMES;
 use crate::pipeline::simulate::{COL_A, COL_F, COL_ROAD, COL_V, COL_X};
+use crate::settings::{Key, Value};
 
 /// The ISO 2631-1 Annex C band edges (m/s²) and the class from each edge up.
 const BANDS: [(f64, f64, &str); 5] = [
@@ -75,6 +78,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui, arrangement: Arrangement) 
     let live_ids = live_ids(app);
     app.plot_cache.retain(&live_ids);
     legend(ui, &legend_entries(app, &run, arrangement.column));
+    contact_notice(app, ui, &run);
     let link = egui::Id::unique("ridelab_time_link");
     let clicked = if arrangement.column {
         column(app, ui, &run, link)
@@ -288,13 +292,95 @@ fn road_entries() -> Vec<LegendEntry> {
         .collect()
 }
 
-/// The road plot's title with its legend beside it.
-fn road_title(ui: &mut Ui) {
+/// The road plot's title with its legend beside it, and what the shading means when a wheel
+/// leaves (or, with the linear tyre, would leave) the road.
+fn road_title(ui: &mut Ui, run: &RunData) {
     text_rows(ui, |ui| {
         ui.label(RichText::new("Road under the wheels [mm]").strong());
         ui.add_space(8.0);
         legend_items(ui, &road_entries());
+        if run.summary.first_liftoff_s.is_some() {
+            ui.add_space(8.0);
+            ui.label(RichText::new(match run.summary.tyre_contact {
+                TyreContact::Liftoff => "shaded: the wheel is in the air",
+                TyreContact::Linear => "shaded: a real tyre would be off the road",
+            }));
+        }
     });
+}
+
+/// Above the plots: with the paper's linear tyre, where a wheel would leave the road (the
+/// curves after it are not physical) and a one-click switch to the lift-off model — or to
+/// compare, the linear run pinned as the baseline first; with lift-off, how long each wheel
+/// flew.
+fn contact_notice(app: &mut RideLabApp, ui: &mut Ui, run: &RunData) {
+    let s = &run.summary;
+    let Some(first) = s.first_liftoff_s else {
+        return;
+    };
+    let flights: Vec<String> = (0..4)
+        .filter(|&i| *s.airborne_s.get(i) > 0.0)
+        .map(|i| {
+            format!(
+                "{} {} s",
+                DOF_NAMES[4 + i],
+                format_sig(*s.airborne_s.get(i), 2)
+            )
+        })
+        .collect();
+    if s.tyre_contact == TyreContact::Liftoff {
+        ui.label(
+            RichText::new(format!(
+                "Lift-off model: a wheel first leaves the road at {} s; time in the air: {}.",
+                format_sig(first, 3),
+                flights.join(", ")
+            ))
+            .small(),
+        );
+        return;
+    }
+    let mut switch = None;
+    egui::Frame::new()
+        .fill(theme::NOTICE_FILL)
+        .stroke(egui::Stroke::new(1.0, theme::WARN))
+        .inner_margin(6.0)
+        .corner_radius(4.0)
+        .show(ui, |ui| {
+            ui.add(
+                egui::Label::new(
+                    RichText::new(format!(
+                        "The paper's linear tyre pulls the wheels back onto the road: from {} s a \
+                         real wheel would be off it ({}), so the curves after that are not physical.",
+                        format_sig(first, 3),
+                        flights.join(", ")
+                    ))
+                    .color(theme::TEXT),
+                )
+                .wrap(),
+            );
+            ui.horizontal_wrapped(|ui| {
+                if ui
+                    .button("Let the wheels leave the road")
+                    .on_hover_text("tyre_contact = liftoff: the tyre only pushes")
+                    .clicked()
+                {
+                    switch = Some(false);
+                }
+                if ui
+                    .button("Compare: pin this run, then switch")
+                    .on_hover_text("The linear run stays drawn dashed as the baseline")
+                    .clicked()
+                {
+                    switch = Some(true);
+                }
+            });
+        });
+    if let Some(pin) = switch {
+        if pin {
+            app.pin_baseline();
+        }
+        let _ = app.set(Key::TyreContact, Value::TyreContact(TyreContact::Liftoff));
+    }
 }
 
 /// The panel's title: `Seat vertical — x_seat [mm]`.
@@ -329,7 +415,7 @@ fn grid(app: &mut RideLabApp, ui: &mut Ui, run: &RunData, link: egui::Id) -> Opt
             }
         });
     }
-    road_title(ui);
+    road_title(ui, run);
     let shape = PlotShape::fixed(avail.x, road_h);
     if let Some(t) = road_plot(app, ui, run, shape, link) {
         clicked_t = Some(t);
@@ -356,7 +442,7 @@ fn column(app: &mut RideLabApp, ui: &mut Ui, run: &RunData, link: egui::Id) -> O
                 }
                 ui.add_space(4.0);
             }
-            road_title(ui);
+            road_title(ui, run);
             if let Some(t) = road_plot(app, ui, run, PlotShape::scrolling(w, h), link) {
                 clicked_t = Some(t);
             }
@@ -586,8 +672,28 @@ fn road_plot(
         );
     }
     let time_s = app.time_s;
+    let s = &run.summary;
+    let shade = |corner: usize| {
+        Color32::from_rgba_unmultiplied(
+            theme::WHEELS[corner].r(),
+            theme::WHEELS[corner].g(),
+            theme::WHEELS[corner].b(),
+            40,
+        )
+    };
     base_plot(("ridelab_road", 0), shape, link, "mm")
-        .show(ui, |pui| lines_and_cursor(pui, lines, time_s))
+        .show(ui, |pui| {
+            for corner in 0..4 {
+                for [a, b] in s.airborne_intervals.get(corner) {
+                    pui.span(
+                        Span::new(format!("{} off the road", DOF_NAMES[4 + corner]), *a..=*b)
+                            .axis(egui_plot::Axis::X)
+                            .fill(shade(corner)),
+                    );
+                }
+            }
+            lines_and_cursor(pui, lines, time_s)
+        })
         .inner
 }
 
