@@ -2,6 +2,7 @@
 //! [`RideLabApp`], so it is tested natively and behaves exactly like the interface.
 
 use super::RideLabApp;
+use crate::analysis::record::{RecordOptions, assess_record};
 use crate::model::vehicle::Vehicle;
 use crate::pipeline::study::paper_study;
 
@@ -51,6 +52,34 @@ impl RideLabApp {
         }
         let report = paper_study(vehicle, dt).map_err(|e| e.to_string())?;
         serde_json::to_string(&report).map_err(|e| format!("study: {e}"))
+    }
+}
+
+impl RideLabApp {
+    /// `window.ridelab.assessRecord(csvText)`: the ISO 2631-1 report of the record `text`,
+    /// exactly `assess_record(text, None, &RecordOptions::default())?.to_json()` — what
+    /// `ridelab comfort FILE --json` prints. A pure function: the page's state is not touched
+    /// (hence no `self`). The error is the engine's `field: message`, naming the line and the
+    /// column.
+    pub fn handle_assess_record(text: &str) -> Result<String, String> {
+        assess_record(text, None, &RecordOptions::default())
+            .map(|r| r.to_json())
+            .map_err(|e| e.to_string())
+    }
+
+    /// `window.ridelab.recordSummary()`: JSON of the record open in the Record tab,
+    /// `{"name": file name, "shown": the Record tab is the central tab, "report": the report
+    /// (as [`RideLabApp::handle_assess_record`])}`, or `null` when no record is open.
+    pub fn handle_record_summary(&self) -> String {
+        let (Some(name), Some(report)) = (self.record_name(), self.record_report()) else {
+            return "null".to_owned();
+        };
+        serde_json::json!({
+            "name": name,
+            "shown": self.tab == super::Tab::Record,
+            "report": report,
+        })
+        .to_string()
     }
 }
 

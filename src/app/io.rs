@@ -1,8 +1,8 @@
 //! The platform boundary: settings string (localStorage), URL hash, outbox of requests,
-//! files opened and downloads. Plain Rust — the browser glue does the I/O.
+//! files opened (routed by content) and downloads. Plain Rust — the browser glue does the I/O.
 
 use super::runs::{UI_MAX_STEPS, page_limit_note};
-use super::{PlatformRequest, RideLabApp};
+use super::{FileKind, PlatformRequest, RideLabApp};
 use crate::model::vehicle::Vehicle;
 use crate::road::RoadSpec;
 use crate::settings::Settings;
@@ -89,49 +89,66 @@ impl RideLabApp {
         std::mem::take(&mut self.outbox)
     }
 
-    /// The platform delivers a file the user opened ([`PlatformRequest::OpenFile`]).
+    /// The platform delivers a file the user opened ([`PlatformRequest::OpenFile`]) or
+    /// dropped on the page.
     ///
-    /// The rule is the file name: `*.csv` is a road profile (`x,z_left[,z_right]` in m,
-    /// becomes the `measured` road); anything else is a parameters JSON file (as
-    /// `ridelab params` prints), checked field by field — parameters left out take the
-    /// paper's values. A refusal is shown as a notice naming the file and the field, and
+    /// It is routed by its content ([`FileKind::of`]): a `.json` name or a text starting with
+    /// `{` is a parameters file (as `ridelab params` prints), checked field by field —
+    /// parameters left out take the paper's values; a CSV whose header names a time column
+    /// (`t`, `time`, `Time (s)`, `seconds_elapsed`, …) is an accelerometer record, shown in
+    /// the Record tab ([`RideLabApp::record_opened`]); any other CSV, with or without a
+    /// header, is a road profile (`x,z_left[,z_right]` in m, becomes the `measured` road).
+    /// A refusal is shown as a notice naming the file and the field (line, column), and
     /// nothing changes.
     pub fn file_opened(&mut self, name: &str, contents: &str) {
-        if name.to_ascii_lowercase().ends_with(".csv") {
-            let checked = RoadSpec::with_csv(contents).and_then(|road| {
-                let mut s = self.settings.clone();
-                s.scenario.road = road;
-                s.check_run(UI_MAX_STEPS).map_err(page_limit_note)?;
-                Ok(s)
-            });
-            match checked {
-                Ok(s) => {
-                    let n = s.scenario.road.measured.as_ref().map_or(0, |m| m.x.len());
-                    self.replace_settings(s);
-                    self.notice(format!(
-                        "Road profile loaded from {name}: {n} points (road = measured). \
-                         Links do not carry the profile."
-                    ));
-                }
-                Err(e) => self.notice(format!("Could not open {name} as a road CSV: {e}")),
+        match FileKind::of(name, contents) {
+            FileKind::Parameters => self.open_parameters(name, contents),
+            FileKind::RoadProfile => self.open_road(name, contents),
+            FileKind::Record => self.record_opened(name, contents),
+        }
+    }
+
+    /// A road profile CSV becomes the `measured` road.
+    fn open_road(&mut self, name: &str, contents: &str) {
+        let checked = RoadSpec::with_csv(contents).and_then(|road| {
+            let mut s = self.settings.clone();
+            s.scenario.road = road;
+            s.check_run(UI_MAX_STEPS).map_err(page_limit_note)?;
+            Ok(s)
+        });
+        match checked {
+            Ok(s) => {
+                let n = s.scenario.road.measured.as_ref().map_or(0, |m| m.x.len());
+                self.replace_settings(s);
+                self.notice(format!(
+                    "Road profile loaded from {name}: {n} points (road = measured). \
+                     Links do not carry the profile."
+                ));
             }
-        } else {
-            let checked = Vehicle::from_json(contents).and_then(|v| {
-                let mut s = self.settings.clone();
-                s.vehicle = v;
-                s.check_run(UI_MAX_STEPS).map_err(page_limit_note)?;
-                Ok(s)
-            });
-            match checked {
-                Ok(s) => {
-                    self.replace_settings(s);
-                    self.field_errors.clear();
-                    self.notice(format!("Parameters loaded from {name}."));
-                }
-                Err(e) => self.notice(format!(
-                    "Could not open {name} as parameters (nothing changed): {e}"
-                )),
+            Err(e) => self.notice(format!(
+                "Could not open {name} as a road CSV: {e} (an accelerometer record needs a \
+                 time column in its header, or \"Open record…\")"
+            )),
+        }
+    }
+
+    /// A parameters JSON file replaces the vehicle.
+    fn open_parameters(&mut self, name: &str, contents: &str) {
+        let checked = Vehicle::from_json(contents).and_then(|v| {
+            let mut s = self.settings.clone();
+            s.vehicle = v;
+            s.check_run(UI_MAX_STEPS).map_err(page_limit_note)?;
+            Ok(s)
+        });
+        match checked {
+            Ok(s) => {
+                self.replace_settings(s);
+                self.field_errors.clear();
+                self.notice(format!("Parameters loaded from {name}."));
             }
+            Err(e) => self.notice(format!(
+                "Could not open {name} as parameters (nothing changed): {e}"
+            )),
         }
     }
 

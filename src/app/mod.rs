@@ -19,6 +19,7 @@ mod io;
 mod panel;
 mod plots;
 mod readout;
+mod record;
 mod runs;
 mod tabs;
 mod theme;
@@ -35,6 +36,7 @@ use crate::pipeline::response::RunSummary;
 use crate::pipeline::scenario::Scenario;
 use crate::road::RoadSpec;
 use crate::settings::{Key, Value};
+pub use record::FileKind;
 pub use runs::UI_MAX_STEPS;
 use runs::{Baseline, RunData, RunResult, Study};
 
@@ -62,9 +64,13 @@ pub enum PlatformRequest {
         /// The file's text.
         contents: String,
     },
-    /// Open a file picker (accept `.json` parameter files and `.csv` road profiles) and
-    /// hand the chosen file to [`RideLabApp::file_opened`].
+    /// Open a file picker (accept `.json` parameter files and `.csv` road profiles or
+    /// records) and hand the chosen file to [`RideLabApp::file_opened`] (routed by content,
+    /// [`FileKind::of`]).
     OpenFile,
+    /// Open a file picker for an accelerometer record (`.csv`, `.txt`) and hand the chosen
+    /// file to [`RideLabApp::record_opened`] ("Open record…").
+    OpenRecord,
 }
 
 /// What the central plots show.
@@ -105,6 +111,8 @@ impl View {
 pub enum Tab {
     /// The paper's four panels and the road.
     TimeHistories,
+    /// A measured accelerometer record: per-axis plots, ISO 2631-1 figures, the model.
+    Record,
     /// Seat stiffness × damping comfort map (extras).
     TuningMap,
     /// Frequency response (extras).
@@ -119,8 +127,9 @@ pub enum Tab {
 
 impl Tab {
     /// All tabs, in order.
-    pub const ALL: [Tab; 6] = [
+    pub const ALL: [Tab; 7] = [
         Tab::TimeHistories,
+        Tab::Record,
         Tab::TuningMap,
         Tab::FrequencyResponse,
         Tab::Modes,
@@ -132,6 +141,7 @@ impl Tab {
     pub fn label(self) -> &'static str {
         match self {
             Tab::TimeHistories => "Time histories",
+            Tab::Record => "Record",
             Tab::TuningMap => "Seat tuning map",
             Tab::FrequencyResponse => "Frequency response",
             Tab::Modes => "Modes",
@@ -176,6 +186,7 @@ pub struct RideLabApp {
     styled: bool,
     plot_cache: decimate::PlotCache,
     tabs: tabs::TabViews,
+    record: record::RecordView,
 }
 
 impl Default for RideLabApp {
@@ -201,6 +212,7 @@ impl Default for RideLabApp {
             styled: false,
             plot_cache: decimate::PlotCache::default(),
             tabs: tabs::TabViews::default(),
+            record: record::RecordView::default(),
         }
     }
 }
@@ -227,6 +239,7 @@ impl RideLabApp {
             .min_size(300.0)
             .show(ui, |ui| readout::show(self, ui));
         egui::CentralPanel::default().show(ui, |ui| self.central(ui));
+        record::drop_hint(ui.ctx());
     }
 
     fn top_bar(&mut self, ui: &mut egui::Ui) {
@@ -259,11 +272,19 @@ impl RideLabApp {
             if ui
                 .button("Open parameters…")
                 .on_hover_text(
-                    "Open a parameters JSON file (or a road profile CSV: x,z_left[,z_right])",
+                    "Open a parameters JSON file (or a road profile CSV: x,z_left[,z_right]; \
+                     a CSV with a time column opens as a record)",
                 )
                 .clicked()
             {
                 self.outbox.push(PlatformRequest::OpenFile);
+            }
+            if ui
+                .button("Open record…")
+                .on_hover_text(record::OPEN_RECORD_HOVER)
+                .clicked()
+            {
+                self.outbox.push(PlatformRequest::OpenRecord);
             }
         });
         self.notice_area(ui);

@@ -10,7 +10,7 @@ use super::{RideLabApp, View, theme};
 use crate::pipeline::simulate::{COL_A, COL_F, COL_ROAD, COL_V, COL_X};
 
 /// The ISO 2631-1 Annex C band edges (m/s²) and the class from each edge up.
-const BANDS: [(f64, f64, &str); 5] = [
+pub(super) const BANDS: [(f64, f64, &str); 5] = [
     (0.315, 0.5, "a little uncomfortable"),
     (0.5, 0.8, "fairly uncomfortable"),
     (0.8, 1.25, "uncomfortable"),
@@ -249,7 +249,7 @@ fn panel(
     resp.inner
 }
 
-fn band_fill(i: usize) -> Color32 {
+pub(super) fn band_fill(i: usize) -> Color32 {
     let c = [
         Color32::from_rgba_unmultiplied(150, 200, 0, 28),
         Color32::from_rgba_unmultiplied(230, 200, 0, 32),
@@ -261,7 +261,7 @@ fn band_fill(i: usize) -> Color32 {
 }
 
 /// Labels the band edges that are on screen, at the right edge of the plot.
-fn band_labels(ui: &Ui, resp: &egui_plot::PlotResponse<Option<f64>>) {
+pub(super) fn band_labels<R>(ui: &Ui, resp: &egui_plot::PlotResponse<R>) {
     let tr = &resp.transform;
     let frame = *tr.frame();
     let b = tr.bounds();

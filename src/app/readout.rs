@@ -111,8 +111,11 @@ const COMFORT: &[Figure] = &[
     },
 ];
 
-/// Draws the panel.
+/// Draws the panel (the record's figures instead while the Record tab shows a record).
 pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
+    if app.tab == super::Tab::Record && super::record::readout(app, ui) {
+        return;
+    }
     egui::ScrollArea::vertical()
         .auto_shrink([false, false])
         .show(ui, |ui| body(app, ui));

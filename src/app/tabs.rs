@@ -1,4 +1,4 @@
-//! The other central tabs — seat tuning map, frequency response, modes, animation, about —
+//! The other central tabs — the record (`super::record`), seat tuning map, frequency response, modes, animation, about —
 //! drawn by [`super::extras`]; their requests ([`ExtrasAction`]) go through the same path
 //! as a slider, and the animation shares the plots' time scrubber (`time_s`).
 
@@ -16,6 +16,7 @@ pub(super) fn show(app: &mut RideLabApp, tab: Tab, ui: &mut Ui) {
     let scenario = app.settings.scenario.clone();
     match tab {
         Tab::TimeHistories => {}
+        Tab::Record => super::record::show(app, ui),
         Tab::TuningMap => {
             let actions = app.tabs.tune_ui(ui, &vehicle, &scenario);
             for a in actions {

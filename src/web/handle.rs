@@ -11,6 +11,8 @@
 //! | `notices()` | JSON array of the notices shown on the page |
 //! | `lastRunMs()` | wall time (ms, `performance.now()`) of the last run of the current scenario |
 //! | `tuneProgress()` | progress of the seat-tuning map, 0 to 1 |
+//! | `assessRecord(csvText)` | JSON string of the ISO 2631-1 report of an accelerometer record, exactly `ridelab comfort FILE --json`; throws an `Error` naming the line and column; changes nothing on the page |
+//! | `recordSummary()` | JSON string of the record open in the Record tab (`{name, shown, report}`), or `null` |
 //! | `version` | the crate version (read-only property) |
 //! | `widgetRect(text)` | test build only (feature `test-locator`, see `locator`) |
 
@@ -48,6 +50,22 @@ impl RideLab {
     pub fn notices(&self) -> String {
         serde_json::to_string(self.shared.borrow().app.notices())
             .unwrap_or_else(|_| "[]".to_owned())
+    }
+
+    /// The ISO 2631-1 report of the accelerometer record `csvText` (phyphox, Sensor Logger,
+    /// Physics Toolbox, `t,x,y,z`, `t,a`) as a JSON string: exactly what
+    /// `ridelab comfort FILE --json` prints. A pure function: nothing on the page changes.
+    /// Throws an `Error` whose message names the line and the column of bad input.
+    #[wasm_bindgen(js_name = assessRecord)]
+    pub fn assess_record(&self, csv_text: &str) -> Result<String, JsError> {
+        crate::app::RideLabApp::handle_assess_record(csv_text).map_err(|e| JsError::new(&e))
+    }
+
+    /// JSON of the record open in the Record tab: `{"name", "shown" (the tab is in front),
+    /// "report" (as `assessRecord`)}`, or `null` when no record is open.
+    #[wasm_bindgen(js_name = recordSummary)]
+    pub fn record_summary(&self) -> String {
+        self.shared.borrow().app.handle_record_summary()
     }
 
     /// Progress of the seat-tuning map, from 0 to 1.

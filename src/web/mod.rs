@@ -3,7 +3,7 @@
 //!
 //! | module | what |
 //! |--------|------|
-//! | `platform` | the platform side of the app's [`PlatformRequest`] outbox: localStorage, URL hash (`replaceState`, `hashchange`), clipboard, downloads, file picker |
+//! | `platform` | the platform side of the app's [`PlatformRequest`] outbox: localStorage, URL hash (`replaceState`, `hashchange`), clipboard, downloads, file pickers; reading files dropped on the canvas (eframe's own `drop` listener delivers them in `RawInput::dropped_files`) |
 //! | `handle` | the typed JS handle `window.ridelab` (a `#[wasm_bindgen]` class, `RideLab` in the generated `.d.ts`) |
 //! | `fonts` | the fonts the page ships: subsets of egui's Ubuntu Light and Hack (`assets/fonts/`) |
 //! | `locator` | `window.ridelab.widgetRect(text)`, the widget locator of the browser tests: only with the cargo feature `test-locator` |
@@ -48,14 +48,25 @@ struct Shared {
     app: RideLabApp,
     /// eframe's context, once the runner created it (to ask for a repaint).
     ctx: Option<egui::Context>,
-    /// A file the user picked (name, text), handed to the app on the next frame.
-    opened: Vec<(String, String)>,
+    /// Files the user picked or dropped (name, text, how to read it), handed to the app on
+    /// the next frame.
+    opened: Vec<(String, String, OpenAs)>,
     /// `widgetRect` requests, answered after the next `app.ui`.
     #[cfg(feature = "test-locator")]
     locator: locator::Pending,
 }
 
 type SharedRc = Rc<RefCell<Shared>>;
+
+/// How a file that reached the page is handed to the app.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum OpenAs {
+    /// "Open parameters…", "Open road CSV…" or dropped on the page: routed by content
+    /// ([`RideLabApp::file_opened`]).
+    Content,
+    /// "Open record…": read as a record ([`RideLabApp::record_opened`]).
+    Record,
+}
 
 impl Shared {
     fn repaint(&self) {
@@ -74,14 +85,25 @@ impl eframe::App for WebApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let requests = {
             let mut sh = self.shared.borrow_mut();
-            for (name, text) in std::mem::take(&mut sh.opened) {
-                sh.app.file_opened(&name, &text);
+            for (name, text, how) in std::mem::take(&mut sh.opened) {
+                match how {
+                    OpenAs::Content => sh.app.file_opened(&name, &text),
+                    OpenAs::Record => sh.app.record_opened(&name, &text),
+                }
             }
             sh.app.ui(ui);
             sh.app.take_outbox()
         };
         // Outside the borrow: the platform calls below may run JS synchronously.
         platform::perform(&self.shared, requests);
+        // Files dropped on the canvas: eframe's `drop` listener puts them in this frame's
+        // input (once, even if egui runs the frame twice); read them and hand them over on
+        // a later frame, routed by content.
+        if ui.ctx().current_pass_index() == 0 {
+            for file in ui.ctx().input(|i| i.raw.dropped_files.clone()) {
+                platform::read_dropped(&self.shared, file);
+            }
+        }
         #[cfg(feature = "test-locator")]
         locator::answer(&self.shared, ui.ctx());
     }

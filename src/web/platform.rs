@@ -1,19 +1,24 @@
 //! The platform side of the app's [`PlatformRequest`] outbox: localStorage, the URL hash
-//! (`history.replaceState` out, `hashchange` in), the clipboard, downloads and the file picker.
+//! (`history.replaceState` out, `hashchange` in), the clipboard, downloads, the file pickers and
+//! the reading of files dropped on the canvas.
 
 use std::rc::Rc;
 
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
 
-use super::SharedRc;
+use super::{OpenAs, SharedRc};
 use crate::app::PlatformRequest;
 
 /// localStorage key of the settings string.
 pub const STORAGE_KEY: &str = "ridelab.settings";
 
-/// Accepted by the file picker: parameter files and road profiles.
+/// Accepted by "Open parameters…" / "Open road CSV…": parameter files, road profiles and
+/// records (routed by content).
 const OPEN_ACCEPT: &str = ".json,.csv,application/json,text/csv";
+
+/// Accepted by "Open record…": CSV (phyphox, Sensor Logger, Physics Toolbox) and text exports.
+const RECORD_ACCEPT: &str = ".csv,.txt,text/csv,text/plain";
 
 /// Milliseconds after a download starts before its object URL is revoked.
 const REVOKE_AFTER_MS: i32 = 10_000;
@@ -91,7 +96,8 @@ fn perform_one(shared: &SharedRc, req: PlatformRequest) -> Result<(), String> {
             mime,
             contents,
         } => download(&filename, &mime, &contents),
-        PlatformRequest::OpenFile => open_file(shared),
+        PlatformRequest::OpenFile => open_file(shared, OPEN_ACCEPT, OpenAs::Content),
+        PlatformRequest::OpenRecord => open_file(shared, RECORD_ACCEPT, OpenAs::Record),
     }
 }
 
@@ -174,18 +180,19 @@ fn download(filename: &str, mime: &str, contents: &str) -> Result<(), String> {
     Ok(())
 }
 
-/// A hidden `<input type=file>`; the chosen file's text reaches the app on the next frame.
-fn open_file(shared: &SharedRc) -> Result<(), String> {
+/// A hidden `<input type=file>` (`accept`: its filter); the chosen file's text reaches the
+/// app on the next frame, to be read `how`.
+fn open_file(shared: &SharedRc, accept: &str, how: OpenAs) -> Result<(), String> {
     let input: web_sys::HtmlInputElement = hidden_element("input", "file picker")?;
     input.set_type("file");
-    input.set_accept(OPEN_ACCEPT);
+    input.set_accept(accept);
     let shared = Rc::clone(shared);
     let target = input.clone();
     let on_change = Closure::once_into_js(move || {
         let file = target.files().and_then(|list| list.get(0));
         target.remove();
         if let Some(file) = file {
-            wasm_bindgen_futures::spawn_local(read_file(shared, file));
+            wasm_bindgen_futures::spawn_local(read_file(shared, file, how));
         }
     });
     input
@@ -196,16 +203,37 @@ fn open_file(shared: &SharedRc) -> Result<(), String> {
 }
 
 /// Reads a picked file's text and queues it for the app.
-async fn read_file(shared: SharedRc, file: web_sys::File) {
+async fn read_file(shared: SharedRc, file: web_sys::File, how: OpenAs) {
     let name = file.name();
     match wasm_bindgen_futures::JsFuture::from(file.text()).await {
-        Ok(text) => {
-            let mut sh = shared.borrow_mut();
-            sh.opened.push((name, text.as_string().unwrap_or_default()));
-            sh.repaint();
-        }
+        Ok(text) => queue(&shared, name, text.as_string().unwrap_or_default(), how),
         Err(e) => warn(&js_err(&format!("RideLab: could not read {name}"), e)),
     }
+}
+
+/// Hands a file's text to the app on the next frame.
+fn queue(shared: &SharedRc, name: String, text: String, how: OpenAs) {
+    let mut sh = shared.borrow_mut();
+    sh.opened.push((name, text, how));
+    sh.repaint();
+}
+
+/// Reads a file dropped on the canvas (eframe's `drop` listener filled
+/// `RawInput::dropped_files`) and queues it for the app, routed by content. Text is decoded
+/// as UTF-8, invalid bytes replaced (as `File.text()` does for a picked file), so a binary
+/// file is refused by the readers with the line and the column.
+pub(super) fn read_dropped(shared: &SharedRc, file: egui::DroppedFileHandle) {
+    let shared = Rc::clone(shared);
+    wasm_bindgen_futures::spawn_local(async move {
+        let name = file.path().display().to_string();
+        match file.bytes_async().await {
+            Ok(bytes) => {
+                let text = String::from_utf8_lossy(&bytes).into_owned();
+                queue(&shared, name, text, OpenAs::Content);
+            }
+            Err(e) => warn(&format!("RideLab: could not read the dropped {name}: {e}")),
+        }
+    });
 }
 
 /// A link pasted into the address bar of the open page (`hashchange`) is applied like a deep link.

@@ -458,6 +458,17 @@ impl<'h> Cells<'h> {
     }
 }
 
+/// True if `header` names a time column by the rule of [`layout`] (a time unit such as
+/// `Time (s)`, or a name `t`, `time`, `timestamp`, `elapsed`, `seconds_elapsed`, `t_s`, …),
+/// even one with an unknown unit (which [`layout`] then refuses, naming the column). A road
+/// profile (`x,z_left[,z_right]`) has none: this is how the page tells the two apart.
+pub fn names_time(header: &Header) -> bool {
+    header
+        .cells
+        .iter()
+        .any(|c| time_of(&Cell::new(c)).is_some())
+}
+
 /// Reads the layout from the header (or its absence: `first_len` cells in the first row).
 /// `column` is `--column NAME`. `field` builds error fields for a line.
 pub fn layout(

@@ -20,7 +20,7 @@
 //!
 //! Entry points: [`assess_record`] (what `ridelab comfort FILE --json` prints and
 //! `window.ridelab.assessRecord(csvText)` returns), [`assess_seat`] (`--floor`),
-//! [`record_series`] (for a plot).
+//! [`record_series`] (for a plot), [`has_time_header`] (a record or a road profile?).
 
 pub mod assess;
 pub mod detect;
@@ -133,6 +133,18 @@ impl RecordReport {
             RecordReport::Single(r) => r.seat_transmissibility = Some(t),
         }
     }
+}
+
+/// True if `text` opens with a header row that names a time column ([`detect::names_time`]:
+/// `t`, `time`, `Time (s)`, `seconds_elapsed`, …). The page routes a dropped CSV by it: a
+/// record has such a header, a road profile (`x,z_left[,z_right]`, with or without a
+/// header) has not. A text without a header row (a headerless `t,a` record reads only when
+/// asked for as a record) or an unreadable one gives `false`.
+pub fn has_time_header(text: &str) -> bool {
+    crate::text::sheet::Sheet::open(text, None)
+        .ok()
+        .and_then(|s| s.header().map(detect::names_time))
+        .unwrap_or(false)
 }
 
 /// Reads `text` (`name`: the file name used in messages) into a checked record on its

@@ -1,0 +1,611 @@
+//! The "Record" tab: a measured accelerometer record (a phone's export or a plain CSV) read and
+//! assessed by the engine ([`crate::analysis::record`]). Per axis the recorded and the weighted
+//! acceleration with its 1 s running r.m.s. over the ISO 2631-1 comfort bands; the figures in
+//! the readout panel while the tab is shown; on request the model's seat at the current speed
+//! overlaid on the record's vertical axis. Also the rule that routes an opened or dropped file
+//! by its content ([`FileKind::of`]) and the hint shown while a file is dragged over the page.
+//!
+//! The engine does every computation (figures, weighting, running r.m.s.); this module only
+//! decimates for drawing ([`super::decimate::min_max`]) and lays out.
+
+use egui::{RichText, Ui, Vec2b};
+use egui_plot::{Corner, Legend, Line, LineStyle, Plot, Span};
+
+use super::runs::RunData;
+use super::{RideLabApp, Tab, decimate, format_sig, plots, theme};
+use crate::analysis::comfort::{Comfort, running_rms, weighted};
+use crate::analysis::record::{
+    self, RecordOptions, RecordReport, RecordSeries, Role, SingleReport, TriaxialReport,
+};
+use crate::analysis::weighting::Weighting;
+use crate::pipeline::simulate::COL_A;
+
+/// What a file opened with "Open parameters…" or "Open road CSV…", or dropped on the page,
+/// is read as ([`FileKind::of`]). "Open record…" always reads a record.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FileKind {
+    /// A parameters JSON file (as `ridelab params` prints).
+    Parameters,
+    /// A road profile `x,z_left[,z_right]` (m), with or without a header.
+    RoadProfile,
+    /// An accelerometer record (phyphox, Sensor Logger, Physics Toolbox, `t,x,y,z`, `t,a`).
+    Record,
+}
+
+impl FileKind {
+    /// The routing rule, by content first:
+    /// 1. parameters if the name ends in `.json` or the text (after a byte-order mark and
+    ///    white space) starts with `{`;
+    /// 2. else a record if its first row is a header naming a time column
+    ///    ([`record::has_time_header`]: `t`, `time`, `Time (s)`, `seconds_elapsed`, …);
+    /// 3. else a road profile (`x,z_left[,z_right]`; a file without a header is one too — a
+    ///    headerless `t,a` record opens with "Open record…").
+    pub fn of(name: &str, text: &str) -> FileKind {
+        let body = text.trim_start_matches('\u{feff}').trim_start();
+        if name.to_ascii_lowercase().ends_with(".json") || body.starts_with('{') {
+            FileKind::Parameters
+        } else if record::has_time_header(text) {
+            FileKind::Record
+        } else {
+            FileKind::RoadProfile
+        }
+    }
+}
+
+/// State of the Record tab: the record shown, its decimated lines and the model overlay.
+#[derive(Default)]
+pub struct RecordView {
+    loaded: Option<Loaded>,
+    /// Overlay the model's seat acceleration on the record's vertical axis.
+    compare: bool,
+    /// Where the model's run starts on the record's time axis (s).
+    shift_s: f64,
+    /// The model's lines, for the run of this id.
+    model: Option<(u64, Result<ModelLines, String>)>,
+}
+
+/// A record read and assessed.
+struct Loaded {
+    name: String,
+    report: RecordReport,
+    axes: Vec<AxisLines>,
+    duration_s: f64,
+}
+
+/// One axis, decimated for drawing.
+struct AxisLines {
+    axis: String,
+    role: Role,
+    weighting: Weighting,
+    offset: f64,
+    /// Recorded − mean (m/s²): what is weighted.
+    raw: Vec<[f64; 2]>,
+    weighted: Vec<[f64; 2]>,
+    rms: Vec<[f64; 2]>,
+}
+
+impl AxisLines {
+    fn title(&self) -> String {
+        format!(
+            "{} — {} ({})",
+            self.axis,
+            self.role.label(),
+            self.weighting.label()
+        )
+    }
+}
+
+/// The model's seat: a_seat and its Wk-weighted 1 s running r.m.s., decimated.
+struct ModelLines {
+    speed_kmh: f64,
+    a_seat: Vec<[f64; 2]>,
+    rms: Vec<[f64; 2]>,
+    comfort: Comfort,
+}
+
+impl Loaded {
+    fn new(name: &str, report: RecordReport, series: RecordSeries) -> Self {
+        let t = &series.t;
+        let line = |y: &[f64]| decimate::min_max(t, y, decimate::MAX_POINTS);
+        let axes = series
+            .axes
+            .iter()
+            .map(|a| {
+                let raw: Vec<f64> = a.raw.iter().map(|v| v - a.offset).collect();
+                AxisLines {
+                    axis: a.axis.clone(),
+                    role: a.role,
+                    weighting: a.weighting,
+                    offset: a.offset,
+                    raw: line(&raw),
+                    weighted: line(&a.weighted),
+                    rms: line(&a.running_rms),
+                }
+            })
+            .collect();
+        Self {
+            name: name.to_owned(),
+            duration_s: t.last().copied().unwrap_or(0.0),
+            report,
+            axes,
+        }
+    }
+}
+
+fn model_lines(run: &RunData) -> Result<ModelLines, String> {
+    let dt = run.plan.dt;
+    let t: Vec<f64> = run.response.column(0).collect();
+    let a: Vec<f64> = run.response.column(COL_A).collect();
+    let aw = weighted(dt, &a).map_err(|e| e.to_string())?;
+    let rms = running_rms(dt, &aw);
+    Ok(ModelLines {
+        speed_kmh: run.settings.scenario.speed_kmh,
+        a_seat: decimate::min_max(&t, &a, decimate::MAX_POINTS),
+        rms: decimate::min_max(&t, &rms, decimate::MAX_POINTS),
+        comfort: run.summary.seat_comfort,
+    })
+}
+
+impl RideLabApp {
+    /// The platform delivers a file chosen with "Open record…" ([`super::PlatformRequest::OpenRecord`]),
+    /// or [`RideLabApp::file_opened`] routed one here ([`FileKind::Record`]): it is read as an
+    /// accelerometer record with the engine's defaults (exactly what
+    /// `ridelab comfort FILE --json` reports) and shown in the Record tab, which comes to the
+    /// front. A refusal is a notice naming the file, the line and the column; nothing else
+    /// changes (the record shown before stays).
+    pub fn record_opened(&mut self, name: &str, text: &str) {
+        let options = RecordOptions::default();
+        let read = record::assess_record(text, Some(name), &options).and_then(|report| {
+            record::record_series(text, Some(name), &options).map(|s| (report, s))
+        });
+        match read {
+            Ok((report, series)) => {
+                let loaded = Loaded::new(name, report, series);
+                self.notice(format!(
+                    "Record loaded from {name}: {} (see the Record tab).",
+                    info_line(&loaded)
+                ));
+                self.record.loaded = Some(loaded);
+                self.tab = Tab::Record;
+            }
+            Err(e) => self.notice(format!(
+                "Could not open {name} as a record (nothing changed): {e}"
+            )),
+        }
+    }
+
+    /// The report of the record shown in the Record tab, if one is open.
+    pub fn record_report(&self) -> Option<&RecordReport> {
+        self.record.loaded.as_ref().map(|l| &l.report)
+    }
+
+    /// The file name of the record shown, if one is open.
+    pub fn record_name(&self) -> Option<&str> {
+        self.record.loaded.as_ref().map(|l| l.name.as_str())
+    }
+
+    /// Whether the model's seat is overlaid on the record ("Compare with the model").
+    pub fn record_compare(&self) -> bool {
+        self.record.compare
+    }
+
+    /// Turns "Compare with the model" on or off.
+    pub fn set_record_compare(&mut self, on: bool) {
+        self.record.compare = on;
+    }
+
+    /// Where the model's run starts on the record's time axis (s).
+    pub fn record_shift_s(&self) -> f64 {
+        self.record.shift_s
+    }
+
+    /// Moves the model's run along the record's time axis (s; finite values only).
+    pub fn set_record_shift_s(&mut self, shift_s: f64) {
+        if shift_s.is_finite() {
+            self.record.shift_s = shift_s;
+        }
+    }
+
+    /// Brings the model lines up to date with the current run (computed once per run).
+    fn refresh_model(&mut self) {
+        // Run ids start at 1; a refused run (id 0 here) is not cached.
+        let id = self.run.as_ref().map_or(0, |r| r.id);
+        if id != 0 && self.record.model.as_ref().is_some_and(|(k, _)| *k == id) {
+            return;
+        }
+        let lines = match &self.run {
+            Ok(run) => model_lines(run),
+            Err(e) => Err(format!("the engine refused the run — {e}")),
+        };
+        self.record.model = Some((id, lines));
+    }
+}
+
+impl RecordView {
+    /// The model lines when "Compare with the model" is on.
+    fn overlay(&self) -> Option<&Result<ModelLines, String>> {
+        self.compare
+            .then_some(self.model.as_ref().map(|(_, m)| m))
+            .flatten()
+    }
+}
+
+/// "phyphox · 3 axes · 200 Hz · 10 s".
+fn info_line(l: &Loaded) -> String {
+    let info = match &l.report {
+        RecordReport::ThreeAxis(r) => &r.info,
+        RecordReport::Single(r) => &r.info,
+    };
+    format!(
+        "{} · {} · {} samples at {} Hz · {} s",
+        info.source_format.label(),
+        if l.axes.len() == 3 {
+            "3 axes".to_owned()
+        } else {
+            format!("column {}", l.axes.first().map_or("a", |a| a.axis.as_str()))
+        },
+        info.samples,
+        format_sig(info.sample_rate_hz, 4),
+        format_sig(l.duration_s, 4)
+    )
+}
+
+/// Draws the tab.
+pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
+    toolbar(app, ui);
+    if app.record.loaded.is_none() {
+        empty_state(app, ui);
+        return;
+    }
+    if app.record.compare {
+        app.refresh_model();
+    }
+    let view = &app.record;
+    let shift = view.shift_s;
+    let model = view.overlay();
+    let Some(loaded) = &view.loaded else {
+        return;
+    };
+    if let Some(Err(e)) = model {
+        ui.colored_label(theme::ERROR, format!("No model run to compare: {e}"));
+    }
+    let n = loaded.axes.len().max(1) as f32;
+    let avail = ui.available_size();
+    let title_h = 22.0 + ui.spacing().item_spacing.y;
+    let h = ((avail.y - n * title_h) / n - ui.spacing().item_spacing.y).max(140.0);
+    let link = egui::Id::unique("ridelab_record_link");
+    for (i, axis) in loaded.axes.iter().enumerate() {
+        ui.label(RichText::new(format!("{} [m/s²]", axis.title())).strong());
+        let overlay = match model {
+            Some(Ok(m)) if axis.role == Role::Vertical => Some(m),
+            _ => None,
+        };
+        axis_plot(ui, i, axis, overlay, shift, avail.x, h, link);
+    }
+}
+
+/// The file, the comparison switch and the model's shift.
+fn toolbar(app: &mut RideLabApp, ui: &mut Ui) {
+    ui.horizontal_wrapped(|ui| {
+        if ui
+            .button("Open record…")
+            .on_hover_text(OPEN_RECORD_HOVER)
+            .clicked()
+        {
+            app.outbox.push(super::PlatformRequest::OpenRecord);
+        }
+        if let Some(l) = &app.record.loaded {
+            ui.label(RichText::new(&l.name).strong());
+            ui.label(RichText::new(info_line(l)).small());
+        }
+    });
+    if app.record.loaded.is_none() {
+        return;
+    }
+    let speed = format_sig(app.settings.scenario.speed_kmh, 4);
+    ui.horizontal_wrapped(|ui| {
+        ui.checkbox(
+            &mut app.record.compare,
+            format!("Compare with the model (seat at {speed} km/h, the current speed)"),
+        )
+        .on_hover_text(
+            "Overlay the current run's a_seat and its Wk-weighted 1 s running r.m.s. on the \
+             record's vertical axis, both starting at t = 0 (shift below)",
+        );
+        if app.record.compare {
+            ui.label("model starts at");
+            ui.add(
+                egui::DragValue::new(&mut app.record.shift_s)
+                    .speed(0.05)
+                    .range(-1.0e5..=1.0e5)
+                    .suffix(" s"),
+            );
+        }
+    });
+}
+
+/// The hover text of "Open record…" buttons.
+pub(super) const OPEN_RECORD_HOVER: &str = "An accelerometer record: phyphox \"Raw Data.csv\", \
+     Sensor Logger Accelerometer.csv / TotalAcceleration.csv, Physics Toolbox, or a CSV t,x,y,z \
+     or t,a (s, m/s²). Or drop the file on the page.";
+
+fn empty_state(_app: &RideLabApp, ui: &mut Ui) {
+    ui.add_space(12.0);
+    ui.add(
+        egui::Label::new(
+            "No record open. Bring your own ride: record the seat with a phone (phyphox \
+             \"Acceleration (without g)\" or \"with g\", Sensor Logger, Physics Toolbox), then \
+             open the CSV with \"Open record…\" or drop it on the page. RideLab gives its \
+             ISO 2631-1 figures on three axes — the same as `ridelab comfort FILE` — and can \
+             overlay the model's seat at the current speed.",
+        )
+        .wrap(),
+    );
+}
+
+/// One axis: recorded − mean, weighted, running r.m.s., the comfort bands and, on the
+/// vertical axis, the model.
+#[allow(clippy::too_many_arguments)]
+fn axis_plot(
+    ui: &mut Ui,
+    i: usize,
+    axis: &AxisLines,
+    model: Option<&ModelLines>,
+    shift: f64,
+    w: f32,
+    h: f32,
+    link: egui::Id,
+) {
+    let mut lines = vec![
+        Line::new(
+            format!("recorded − mean ({} m/s²)", format_sig(axis.offset, 3)),
+            axis.raw.clone(),
+        )
+        .color(egui::Color32::from_rgb(150, 150, 150))
+        .width(1.0),
+        Line::new(
+            format!("weighted ({})", axis.weighting.label()),
+            axis.weighted.clone(),
+        )
+        .color(theme::LIVE)
+        .width(1.4),
+        Line::new("1 s running r.m.s.", axis.rms.clone())
+            .color(theme::TEXT)
+            .width(2.4),
+    ];
+    if let Some(m) = model {
+        let moved = |p: &[[f64; 2]]| p.iter().map(|[t, v]| [t + shift, *v]).collect::<Vec<_>>();
+        let speed = format_sig(m.speed_kmh, 4);
+        lines.push(
+            Line::new(format!("model a_seat at {speed} km/h"), moved(&m.a_seat))
+                .color(theme::SPEEDS[1])
+                .width(1.4),
+        );
+        lines.push(
+            Line::new(
+                format!("model 1 s r.m.s. (Wk) at {speed} km/h"),
+                moved(&m.rms),
+            )
+            .color(theme::SPEEDS[3])
+            .style(LineStyle::dashed_dense())
+            .width(2.4),
+        );
+    }
+    let resp = Plot::new(("ridelab_record", i))
+        .width(w)
+        .height(h)
+        .legend(
+            Legend::default()
+                .position(Corner::RightTop)
+                .follow_insertion_order(true),
+        )
+        .link_axis(link, Vec2b::new(true, false))
+        .link_cursor(link, Vec2b::new(true, false))
+        .x_axis_label("t [s]")
+        .y_axis_label("m/s²")
+        .allow_scroll(false)
+        .y_axis_min_width(48.0)
+        .show(ui, |pui| {
+            for (k, (lo, hi, _)) in plots::BANDS.iter().enumerate() {
+                let fill = plots::band_fill(k);
+                pui.span(Span::new("", *lo..=*hi).axis(egui_plot::Axis::Y).fill(fill));
+                pui.span(
+                    Span::new("", -*hi..=-*lo)
+                        .axis(egui_plot::Axis::Y)
+                        .fill(fill),
+                );
+            }
+            for l in lines {
+                pui.line(l);
+            }
+        });
+    plots::band_labels(ui, &resp);
+}
+
+// ---- the readout ---------------------------------------------------------------------------
+
+/// The record's figures in the readout panel (while the Record tab is shown); `false` if no
+/// record is open (the panel then shows the run's readout).
+pub(super) fn readout(app: &mut RideLabApp, ui: &mut Ui) -> bool {
+    if app.record.loaded.is_none() {
+        return false;
+    }
+    if app.record.compare {
+        app.refresh_model();
+    }
+    let view = &app.record;
+    let model = view.overlay().and_then(|m| m.as_ref().ok());
+    let Some(l) = &view.loaded else {
+        return false;
+    };
+    egui::ScrollArea::vertical()
+        .auto_shrink([false, false])
+        .show(ui, |ui| {
+            ui.add_space(4.0);
+            ui.heading("Record readout");
+            ui.add(egui::Label::new(RichText::new(&l.name).strong()).wrap());
+            ui.add(egui::Label::new(RichText::new(info_line(l)).small()).wrap());
+            ui.add_space(6.0);
+            match &l.report {
+                RecordReport::ThreeAxis(r) => three_axis(ui, r),
+                RecordReport::Single(r) => single(ui, r),
+            }
+            if let Some(m) = model {
+                ui.add_space(6.0);
+                model_frame(ui, m.speed_kmh, &m.comfort);
+            }
+            let warnings = l.report.warnings();
+            if !warnings.is_empty() {
+                ui.add_space(6.0);
+                ui.label(RichText::new("Warnings").strong().color(theme::WARN));
+                for w in warnings {
+                    ui.add(egui::Label::new(RichText::new(w.as_str()).color(theme::WARN)).wrap());
+                }
+            }
+        });
+    true
+}
+
+fn three_axis(ui: &mut Ui, r: &TriaxialReport) {
+    egui::Frame::new()
+        .stroke(egui::Stroke::new(2.0, theme::class_color(r.class)))
+        .inner_margin(8.0)
+        .corner_radius(6.0)
+        .show(ui, |ui| {
+            ui.label(RichText::new("Vibration total value (comfort, k = 1, 1, 1)").strong());
+            ui.label(
+                RichText::new(format!(
+                    "a_v = {} m/s² — {}",
+                    format_sig(r.vibration_total_value, 4),
+                    r.class.label()
+                ))
+                .size(20.0)
+                .strong()
+                .color(theme::class_color(r.class)),
+            );
+            ui.label(format!(
+                "Health total value (k = 1.4, 1.4, 1): {} m/s²",
+                format_sig(r.health_total_value, 4)
+            ));
+        });
+    ui.add_space(4.0);
+    for axis in record::Axis::ALL {
+        let f = r.axes.get(axis);
+        axis_figures(
+            ui,
+            &axis.to_string(),
+            f.role,
+            f.weighting,
+            &f.comfort,
+            f.offset_removed,
+        );
+    }
+}
+
+fn single(ui: &mut Ui, r: &SingleReport) {
+    axis_figures(
+        ui,
+        &r.column,
+        Role::Vertical,
+        r.weighting,
+        &r.comfort,
+        r.offset_removed,
+    );
+}
+
+/// "z (vertical, Wk): a_w = 0.3536 m/s² — not uncomfortable", then VDV, MTVV, crest factor.
+fn axis_figures(ui: &mut Ui, axis: &str, role: Role, w: Weighting, c: &Comfort, offset: f64) {
+    ui.add_space(4.0);
+    ui.add(
+        egui::Label::new(
+            RichText::new(format!(
+                "{axis} ({}, {}): a_w = {} m/s² — {}",
+                role.label(),
+                w.label(),
+                format_sig(c.aw_rms, 4),
+                c.class.label()
+            ))
+            .strong()
+            .color(theme::class_color(c.class)),
+        )
+        .wrap(),
+    );
+    egui::Grid::new(("record_axis", axis))
+        .num_columns(2)
+        .striped(true)
+        .spacing([10.0, 2.0])
+        .show(ui, |ui| {
+            let rows = [
+                ("VDV", format!("{} m/s^1.75", format_sig(c.vdv, 4))),
+                ("MTVV (1 s)", format!("{} m/s²", format_sig(c.mtvv, 4))),
+                ("crest factor", format_sig(c.crest_factor, 3)),
+                ("peak |a − mean|", format!("{} m/s²", format_sig(c.peak, 4))),
+                ("mean removed", format!("{} m/s²", format_sig(offset, 4))),
+            ];
+            for (label, value) in rows {
+                ui.label(label);
+                ui.label(RichText::new(value).monospace());
+                ui.end_row();
+            }
+        });
+}
+
+fn model_frame(ui: &mut Ui, speed: f64, c: &Comfort) {
+    egui::Frame::new()
+        .stroke(egui::Stroke::new(1.5, theme::SPEEDS[1]))
+        .inner_margin(6.0)
+        .corner_radius(4.0)
+        .show(ui, |ui| {
+            ui.add(
+                egui::Label::new(
+                    RichText::new(format!(
+                        "Model seat (Wk) at {} km/h, the current speed: a_w = {} m/s² — {}; \
+                         VDV {} m/s^1.75; MTVV {} m/s²",
+                        format_sig(speed, 4),
+                        format_sig(c.aw_rms, 4),
+                        c.class.label(),
+                        format_sig(c.vdv, 4),
+                        format_sig(c.mtvv, 4)
+                    ))
+                    .color(theme::class_color(c.class)),
+                )
+                .wrap(),
+            );
+        });
+}
+
+// ---- dragging a file over the page -----------------------------------------------------------
+
+/// The hint shown while a file is dragged over the page (eframe fills
+/// `RawInput::hovered_files` on `dragover`).
+pub(super) fn drop_hint(ctx: &egui::Context) {
+    if ctx.input(|i| i.raw.hovered_files.is_empty()) {
+        return;
+    }
+    let screen = ctx.content_rect();
+    ctx.layer_painter(egui::LayerId::new(
+        egui::Order::Foreground,
+        egui::Id::unique("ridelab_drop_dim"),
+    ))
+    .rect_filled(screen, 0.0, egui::Color32::from_black_alpha(120));
+    egui::Area::new(egui::Id::unique("ridelab_drop_hint"))
+        .order(egui::Order::Tooltip)
+        .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
+        .show(ctx, |ui| {
+            egui::Frame::popup(ui.style())
+                .inner_margin(16.0)
+                .show(ui, |ui| {
+                    ui.set_max_width(520.0);
+                    ui.label(RichText::new("Drop the file to open it").heading());
+                    ui.add(
+                        egui::Label::new(
+                            "An accelerometer record (a CSV with a time column: phyphox, \
+                             Sensor Logger, Physics Toolbox, t,x,y,z or t,a) opens in the \
+                             Record tab; a road profile x,z_left[,z_right] becomes the \
+                             measured road; a JSON file sets the parameters.",
+                        )
+                        .wrap(),
+                    );
+                });
+        });
+}
