@@ -162,8 +162,7 @@ impl RideLabApp {
             Ok((report, series)) => {
                 let loaded = Loaded::new(name, report, series);
                 self.notice(format!(
-                    "Record loaded from {name}: {} (see the Record tab).",
-                    info_line(&loaded)
+                    "Record loaded from {name} (shown in the Record tab)."
                 ));
                 self.record.loaded = Some(loaded);
                 self.tab = Tab::Record;
@@ -444,7 +443,7 @@ pub(super) fn readout(app: &mut RideLabApp, ui: &mut Ui) -> bool {
             ui.add_space(4.0);
             ui.heading("Record readout");
             ui.add(egui::Label::new(RichText::new(&l.name).strong()).wrap());
-            ui.add(egui::Label::new(RichText::new(info_line(l)).small()).wrap());
+            record_info(ui, &l.report);
             ui.add_space(6.0);
             match &l.report {
                 RecordReport::ThreeAxis(r) => three_axis(ui, r),
@@ -464,6 +463,49 @@ pub(super) fn readout(app: &mut RideLabApp, ui: &mut Ui) -> bool {
             }
         });
     true
+}
+
+/// Source format, samples, rates, duration, gravity.
+fn record_info(ui: &mut Ui, report: &RecordReport) {
+    let info = match report {
+        RecordReport::ThreeAxis(r) => &r.info,
+        RecordReport::Single(r) => &r.info,
+    };
+    let rate = |hz: f64| format!("{} Hz", format_sig(hz, 4));
+    let mut rows = vec![
+        ("source format", info.source_format.label().to_owned()),
+        ("samples", info.samples.to_string()),
+        ("sample rate", rate(info.sample_rate_hz)),
+        ("duration", format!("{} s", format_sig(info.duration_s, 4))),
+    ];
+    if info.analysis_rate_hz > info.sample_rate_hz * 1.001 {
+        rows.push(("weighted at (upsampled)", rate(info.analysis_rate_hz)));
+    }
+    if info.jitter.resampled {
+        rows.push((
+            "step jitter (resampled)",
+            format!("{} % r.m.s.", format_sig(info.jitter.rms_percent, 2)),
+        ));
+    }
+    rows.push((
+        "gravity",
+        if info.gravity_removed {
+            "removed with the means"
+        } else {
+            "none found"
+        }
+        .to_owned(),
+    ));
+    egui::Grid::new("record_info")
+        .num_columns(2)
+        .spacing([10.0, 2.0])
+        .show(ui, |ui| {
+            for (label, value) in rows {
+                ui.label(RichText::new(label).small());
+                ui.label(RichText::new(value).small());
+                ui.end_row();
+            }
+        });
 }
 
 fn three_axis(ui: &mut Ui, r: &TriaxialReport) {
