@@ -261,7 +261,7 @@ pub(super) fn band_fill(i: usize) -> Color32 {
 }
 
 /// Labels the band edges that are on screen, at the right edge of the plot.
-pub(super) fn band_labels<R>(ui: &Ui, resp: &egui_plot::PlotResponse<R>) {
+fn band_labels(ui: &Ui, resp: &egui_plot::PlotResponse<Option<f64>>) {
     let tr = &resp.transform;
     let frame = *tr.frame();
     let b = tr.bounds();

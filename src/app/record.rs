@@ -15,7 +15,7 @@ use super::runs::RunData;
 use super::{RideLabApp, Tab, decimate, format_sig, plots, theme};
 use crate::analysis::comfort::{Comfort, running_rms, weighted};
 use crate::analysis::record::{
-    self, RecordOptions, RecordReport, RecordSeries, Role, SingleReport, TriaxialReport,
+    self, RecordOptions, RecordReport, RecordSeries, Role, TriaxialReport,
 };
 use crate::analysis::weighting::Weighting;
 use crate::pipeline::simulate::COL_A;
@@ -101,6 +101,7 @@ struct ModelLines {
     a_seat: Vec<[f64; 2]>,
     rms: Vec<[f64; 2]>,
     comfort: Comfort,
+    duration_s: f64,
 }
 
 impl Loaded {
@@ -143,6 +144,7 @@ fn model_lines(run: &RunData) -> Result<ModelLines, String> {
         a_seat: decimate::min_max(&t, &a, decimate::MAX_POINTS),
         rms: decimate::min_max(&t, &rms, decimate::MAX_POINTS),
         comfort: run.summary.seat_comfort,
+        duration_s: t.last().copied().unwrap_or(0.0),
     })
 }
 
@@ -270,16 +272,40 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
     }
     let n = loaded.axes.len().max(1) as f32;
     let avail = ui.available_size();
-    let title_h = 22.0 + ui.spacing().item_spacing.y;
-    let h = ((avail.y - n * title_h) / n - ui.spacing().item_spacing.y).max(140.0);
+    let gap = ui.spacing().item_spacing.y;
+    let title_h = 22.0 + gap;
+    let h = ((avail.y - n * title_h) / n - gap).max(140.0);
     let link = egui::Id::unique("ridelab_record_link");
-    for (i, axis) in loaded.axes.iter().enumerate() {
-        ui.label(RichText::new(format!("{} [m/s²]", axis.title())).strong());
-        let overlay = match model {
-            Some(Ok(m)) if axis.role == Role::Vertical => Some(m),
-            _ => None,
-        };
-        axis_plot(ui, i, axis, overlay, shift, avail.x, h, link);
+    egui::ScrollArea::vertical()
+        .auto_shrink([false, false])
+        .show(ui, |ui| {
+            for (i, axis) in loaded.axes.iter().enumerate() {
+                ui.horizontal(|ui| {
+                    ui.label(RichText::new(format!("{} [m/s²]", axis.title())).strong());
+                    ui.label(
+                        RichText::new(format!(
+                            "recorded less its mean, {} m/s²",
+                            shown_mean(axis.offset)
+                        ))
+                        .small(),
+                    );
+                });
+                let overlay = match model {
+                    Some(Ok(m)) if axis.role == Role::Vertical => Some(m),
+                    _ => None,
+                };
+                let w = ui.available_width();
+                axis_plot(ui, i, axis, overlay, shift, w, h, link);
+            }
+        });
+}
+
+/// A mean as shown: rounding residue below 10⁻⁹ m/s² (a record without offset) as 0.
+fn shown_mean(v: f64) -> String {
+    if v.abs() < 1e-9 {
+        "0".to_owned()
+    } else {
+        format_sig(v, 4)
     }
 }
 
@@ -356,12 +382,9 @@ fn axis_plot(
     link: egui::Id,
 ) {
     let mut lines = vec![
-        Line::new(
-            format!("recorded − mean ({} m/s²)", format_sig(axis.offset, 3)),
-            axis.raw.clone(),
-        )
-        .color(egui::Color32::from_rgb(150, 150, 150))
-        .width(1.0),
+        Line::new("recorded − mean", axis.raw.clone())
+            .color(egui::Color32::from_rgb(160, 160, 160))
+            .width(1.0),
         Line::new(
             format!("weighted ({})", axis.weighting.label()),
             axis.weighted.clone(),
@@ -396,6 +419,8 @@ fn axis_plot(
         .legend(
             Legend::default()
                 .position(Corner::RightTop)
+                .text_style(egui::TextStyle::Small)
+                .background_alpha(0.55)
                 .follow_insertion_order(true),
         )
         .link_axis(link, Vec2b::new(true, false))
@@ -405,20 +430,49 @@ fn axis_plot(
         .allow_scroll(false)
         .y_axis_min_width(48.0)
         .show(ui, |pui| {
+            // The Annex C bands are for r.m.s. values: drawn above zero, under the running r.m.s.
             for (k, (lo, hi, _)) in plots::BANDS.iter().enumerate() {
-                let fill = plots::band_fill(k);
-                pui.span(Span::new("", *lo..=*hi).axis(egui_plot::Axis::Y).fill(fill));
                 pui.span(
-                    Span::new("", -*hi..=-*lo)
+                    Span::new("", *lo..=*hi)
                         .axis(egui_plot::Axis::Y)
-                        .fill(fill),
+                        .fill(plots::band_fill(k)),
                 );
             }
             for l in lines {
                 pui.line(l);
             }
         });
-    plots::band_labels(ui, &resp);
+    band_labels(ui, &resp);
+}
+
+/// Names the band edges on screen, at the plot's left edge, leaving out those too close to
+/// the one below to be read.
+fn band_labels(ui: &Ui, resp: &egui_plot::PlotResponse<()>) {
+    let tr = &resp.transform;
+    let frame = *tr.frame();
+    let b = tr.bounds();
+    let painter = ui.painter().with_clip_rect(frame);
+    let font = egui::FontId::proportional(12.0);
+    let mut below = f32::INFINITY;
+    for (lo, _, name) in plots::BANDS {
+        if !(lo > b.min()[1] && lo < b.max()[1]) {
+            continue;
+        }
+        let y = tr
+            .position_from_point(&egui_plot::PlotPoint::new(b.min()[0], lo))
+            .y;
+        if below - y < 15.0 {
+            continue;
+        }
+        below = y;
+        painter.text(
+            egui::pos2(frame.left() + 4.0, y),
+            egui::Align2::LEFT_BOTTOM,
+            format!("{lo} m/s² {name}"),
+            font.clone(),
+            egui::Color32::from_rgb(120, 70, 0),
+        );
+    }
 }
 
 // ---- the readout ---------------------------------------------------------------------------
@@ -445,14 +499,17 @@ pub(super) fn readout(app: &mut RideLabApp, ui: &mut Ui) -> bool {
             ui.add(egui::Label::new(RichText::new(&l.name).strong()).wrap());
             record_info(ui, &l.report);
             ui.add_space(6.0);
-            match &l.report {
-                RecordReport::ThreeAxis(r) => three_axis(ui, r),
-                RecordReport::Single(r) => single(ui, r),
+            let axes = axes_of(&l.report);
+            if let RecordReport::ThreeAxis(r) = &l.report {
+                totals_frame(ui, r);
             }
             if let Some(m) = model {
-                ui.add_space(6.0);
-                model_frame(ui, m.speed_kmh, &m.comfort);
+                ui.add_space(4.0);
+                let vertical = axes.iter().find(|a| a.1 == Role::Vertical);
+                model_frame(ui, m, vertical, l.duration_s);
             }
+            ui.add_space(4.0);
+            axis_table(ui, &axes);
             let warnings = l.report.warnings();
             if !warnings.is_empty() {
                 ui.add_space(6.0);
@@ -463,6 +520,37 @@ pub(super) fn readout(app: &mut RideLabApp, ui: &mut Ui) -> bool {
             }
         });
     true
+}
+
+/// One axis of a report: name, role, weighting, figures, mean removed.
+type AxisRow<'r> = (String, Role, Weighting, &'r Comfort, f64);
+
+/// A figure of the axis table: how to show it for one axis.
+type Cell = fn(&AxisRow<'_>) -> String;
+
+fn axes_of(report: &RecordReport) -> Vec<AxisRow<'_>> {
+    match report {
+        RecordReport::ThreeAxis(r) => record::Axis::ALL
+            .into_iter()
+            .map(|a| {
+                let f = r.axes.get(a);
+                (
+                    a.to_string(),
+                    f.role,
+                    f.weighting,
+                    &f.comfort,
+                    f.offset_removed,
+                )
+            })
+            .collect(),
+        RecordReport::Single(r) => vec![(
+            r.column.clone(),
+            Role::Vertical,
+            r.weighting,
+            &r.comfort,
+            r.offset_removed,
+        )],
+    }
 }
 
 /// Source format, samples, rates, duration, gravity.
@@ -508,7 +596,8 @@ fn record_info(ui: &mut Ui, report: &RecordReport) {
         });
 }
 
-fn three_axis(ui: &mut Ui, r: &TriaxialReport) {
+/// The vibration total value (classed) and the health total value.
+fn totals_frame(ui: &mut Ui, r: &TriaxialReport) {
     egui::Frame::new()
         .stroke(egui::Stroke::new(2.0, theme::class_color(r.class)))
         .inner_margin(8.0)
@@ -530,69 +619,58 @@ fn three_axis(ui: &mut Ui, r: &TriaxialReport) {
                 format_sig(r.health_total_value, 4)
             ));
         });
-    ui.add_space(4.0);
-    for axis in record::Axis::ALL {
-        let f = r.axes.get(axis);
-        axis_figures(
-            ui,
-            &axis.to_string(),
-            f.role,
-            f.weighting,
-            &f.comfort,
-            f.offset_removed,
+}
+
+/// Per axis a headline "z (vertical, Wk): a_w = 0.3536 m/s² — not uncomfortable" (in the
+/// class's colour), then one table of VDV, MTVV, crest factor, peak and mean by axis.
+fn axis_table(ui: &mut Ui, axes: &[AxisRow<'_>]) {
+    for (axis, role, w, c, _) in axes {
+        ui.add(
+            egui::Label::new(
+                RichText::new(format!(
+                    "{axis} ({}, {}): a_w = {} m/s² — {}",
+                    role.label(),
+                    w.label(),
+                    format_sig(c.aw_rms, 4),
+                    c.class.label()
+                ))
+                .strong()
+                .color(theme::class_color(c.class)),
+            )
+            .wrap(),
         );
     }
-}
-
-fn single(ui: &mut Ui, r: &SingleReport) {
-    axis_figures(
-        ui,
-        &r.column,
-        Role::Vertical,
-        r.weighting,
-        &r.comfort,
-        r.offset_removed,
-    );
-}
-
-/// "z (vertical, Wk): a_w = 0.3536 m/s² — not uncomfortable", then VDV, MTVV, crest factor.
-fn axis_figures(ui: &mut Ui, axis: &str, role: Role, w: Weighting, c: &Comfort, offset: f64) {
     ui.add_space(4.0);
-    ui.add(
-        egui::Label::new(
-            RichText::new(format!(
-                "{axis} ({}, {}): a_w = {} m/s² — {}",
-                role.label(),
-                w.label(),
-                format_sig(c.aw_rms, 4),
-                c.class.label()
-            ))
-            .strong()
-            .color(theme::class_color(c.class)),
-        )
-        .wrap(),
-    );
-    egui::Grid::new(("record_axis", axis))
-        .num_columns(2)
+    let rows: [(&str, Cell); 5] = [
+        ("VDV [m/s^1.75]", |a| format_sig(a.3.vdv, 4)),
+        ("MTVV (1 s) [m/s²]", |a| format_sig(a.3.mtvv, 4)),
+        ("crest factor", |a| format_sig(a.3.crest_factor, 3)),
+        ("peak |a − mean| [m/s²]", |a| format_sig(a.3.peak, 4)),
+        ("mean removed [m/s²]", |a| shown_mean(a.4)),
+    ];
+    egui::Grid::new("record_axes")
+        .num_columns(1 + axes.len())
         .striped(true)
-        .spacing([10.0, 2.0])
+        .spacing([10.0, 3.0])
         .show(ui, |ui| {
-            let rows = [
-                ("VDV", format!("{} m/s^1.75", format_sig(c.vdv, 4))),
-                ("MTVV (1 s)", format!("{} m/s²", format_sig(c.mtvv, 4))),
-                ("crest factor", format_sig(c.crest_factor, 3)),
-                ("peak |a − mean|", format!("{} m/s²", format_sig(c.peak, 4))),
-                ("mean removed", format!("{} m/s²", format_sig(offset, 4))),
-            ];
+            ui.label("");
+            for a in axes {
+                ui.label(RichText::new(&a.0).strong());
+            }
+            ui.end_row();
             for (label, value) in rows {
-                ui.label(label);
-                ui.label(RichText::new(value).monospace());
+                ui.label(RichText::new(label).small());
+                for a in axes {
+                    ui.label(RichText::new(value(a)).monospace());
+                }
                 ui.end_row();
             }
         });
 }
 
-fn model_frame(ui: &mut Ui, speed: f64, c: &Comfort) {
+/// The model's seat at the current speed beside the record's vertical axis.
+fn model_frame(ui: &mut Ui, m: &ModelLines, vertical: Option<&AxisRow<'_>>, record_s: f64) {
+    let c = &m.comfort;
     egui::Frame::new()
         .stroke(egui::Stroke::new(1.5, theme::SPEEDS[1]))
         .inner_margin(6.0)
@@ -603,7 +681,7 @@ fn model_frame(ui: &mut Ui, speed: f64, c: &Comfort) {
                     RichText::new(format!(
                         "Model seat (Wk) at {} km/h, the current speed: a_w = {} m/s² — {}; \
                          VDV {} m/s^1.75; MTVV {} m/s²",
-                        format_sig(speed, 4),
+                        format_sig(m.speed_kmh, 4),
                         format_sig(c.aw_rms, 4),
                         c.class.label(),
                         format_sig(c.vdv, 4),
@@ -613,6 +691,22 @@ fn model_frame(ui: &mut Ui, speed: f64, c: &Comfort) {
                 )
                 .wrap(),
             );
+            if let Some((axis, _, _, rc, _)) = vertical {
+                ui.add(
+                    egui::Label::new(
+                        RichText::new(format!(
+                            "Record, vertical axis {axis}: a_w = {} m/s², VDV {} m/s^1.75 over \
+                             {} s; the model's run lasts {} s (VDV grows with duration)",
+                            format_sig(rc.aw_rms, 4),
+                            format_sig(rc.vdv, 4),
+                            format_sig(record_s, 4),
+                            format_sig(m.duration_s, 3),
+                        ))
+                        .small(),
+                    )
+                    .wrap(),
+                );
+            }
         });
 }
 

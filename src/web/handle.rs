@@ -57,7 +57,10 @@ impl RideLab {
     /// `ridelab comfort FILE --json` prints. A pure function: nothing on the page changes.
     /// Throws an `Error` whose message names the line and the column of bad input.
     #[wasm_bindgen(js_name = assessRecord)]
-    pub fn assess_record(&self, csv_text: &str) -> Result<String, JsError> {
+    pub fn assess_record(
+        &self,
+        #[wasm_bindgen(js_name = csvText)] csv_text: &str,
+    ) -> Result<String, JsError> {
         crate::app::RideLabApp::handle_assess_record(csv_text).map_err(|e| JsError::new(&e))
     }
 

@@ -97,6 +97,41 @@ const agrees = (a, b, tol = 1e-9) => {
   return [c.rel < tol, `max rel diff ${c.rel.toExponential(2)} over ${c.peaks} peaks + seat_comfort${c.rel ? ` (worst ${c.what})` : ""}`];
 };
 
+/// A 3-axis record at 200 Hz over 12 s: sines of 0.3, 0.2, 0.8 m/s² at 1.5, 2.5, 4 Hz on x, y, z, gravity on z;
+/// `header` then one `row(t, [x, y, z])` a line.
+function sineRecord(header, row) {
+  const lines = [header];
+  for (let k = 0; k <= 2400; k++) {
+    const t = k / 200;
+    const a = [0.3 * Math.sin(2 * Math.PI * 1.5 * t), 0.2 * Math.sin(2 * Math.PI * 2.5 * t), 9.80665 + 0.8 * Math.sin(2 * Math.PI * 4 * t)];
+    lines.push(row(t, a));
+  }
+  return lines.join("\n") + "\n";
+}
+
+/// Two JSON values alike: the same keys and strings, numbers to `tol` relative; the worst difference named.
+function compareJson(a, b, tol = 1e-9) {
+  let worst = { rel: 0, what: "" };
+  let numbers = 0;
+  let ok = true;
+  const walk = (x, y, path) => {
+    if (typeof x === "number" && typeof y === "number") {
+      numbers++;
+      const rel = x === y ? 0 : Math.abs(x - y) / Math.max(Math.abs(x), Math.abs(y));
+      if (!(rel <= worst.rel)) worst = { rel, what: `${path}: ${x} vs ${y}` };
+      if (!(rel <= tol)) ok = false;
+    } else if (x && y && typeof x === "object" && typeof y === "object") {
+      const keys = new Set([...Object.keys(x), ...Object.keys(y)]);
+      for (const k of keys) walk(x[k], y[k], `${path}.${k}`);
+    } else if (x !== y) {
+      ok = false;
+      worst = { rel: Infinity, what: `${path}: ${JSON.stringify(x)} vs ${JSON.stringify(y)}` };
+    }
+  };
+  walk(a, b, "");
+  return { ok, numbers, ...worst };
+}
+
 // --- sizes -----------------------------------------------------------------------------------------
 function wasmSize(dir) {
   const file = readdirSync(dir).find((f) => f.endsWith(".wasm"));
@@ -185,7 +220,7 @@ try {
   figure("time to first frame (ms since navigation start, first WebGL draw)", Math.round(first.firstDraw));
   figure("first visit wall time incl. 300 ms settle (ms)", Date.now() - t0);
   const handle = await page.evaluate(() => {
-    const methods = ["summary", "params", "settings", "set", "study", "notices", "lastRunMs", "tuneProgress", "widgetRect"];
+    const methods = ["summary", "params", "settings", "set", "study", "notices", "lastRunMs", "tuneProgress", "assessRecord", "recordSummary", "widgetRect"];
     return {
       typed: window.ridelab instanceof window.wasmBindings.RideLab,
       missing: methods.filter((m) => typeof window.ridelab[m] !== "function"),
@@ -193,7 +228,7 @@ try {
     };
   });
   check(
-    "window.ridelab (test build) is a RideLab with summary, params, settings, set, study, notices, lastRunMs, tuneProgress, widgetRect and version",
+    "window.ridelab (test build) is a RideLab with summary, params, settings, set, study, notices, lastRunMs, tuneProgress, assessRecord, recordSummary, widgetRect and version",
     handle.typed && handle.missing.length === 0 && typeof handle.version === "string" && handle.version.length > 0,
     `typed ${handle.typed}, missing [${handle.missing}], v${handle.version}`,
   );
@@ -447,6 +482,80 @@ try {
     const png = await page.screenshot({ path: join(artifacts, shot) });
     check(`the "${tab}" tab draws`, notBlank(await pictureStats(page, png)));
   }
+
+  // 2j. records: assessRecord() against the native `ridelab comfort --json`; a file dropped on the canvas
+  // opens in the Record tab; "Compare with the model" overlays the model's seat.
+  const recordPath = join(artifacts, "record-fixture.csv");
+  const xyzText = sineRecord("t,x,y,z", (t, a) => `${t},${a[0]},${a[1]},${a[2]}`);
+  writeFileSync(recordPath, xyzText);
+  const cliRecord = J(execFileSync(native, ["comfort", recordPath, "--json"], { encoding: "utf8" }));
+  const stateOf = () => page.evaluate(() => [window.ridelab.settings(), window.ridelab.summary(), window.ridelab.notices(), window.ridelab.recordSummary()]);
+  const stateBefore = await stateOf();
+  const assessed = J(await page.evaluate((t) => window.ridelab.assessRecord(t), xyzText));
+  const cmpRecord = compareJson(assessed, cliRecord);
+  check("assessRecord(text) equals native `ridelab comfort FILE --json` (every number to 1e-9 relative, the rest exactly)", cmpRecord.ok, `${cmpRecord.numbers} numbers, max rel diff ${cmpRecord.rel.toExponential(2)}${cmpRecord.what ? ` (${cmpRecord.what})` : ""}; a_w z ${assessed.axes?.z?.aw_rms}`);
+  check("… and leaves the page as it was (settings, summary, notices, no record)", JSON.stringify(await stateOf()) === JSON.stringify(stateBefore) && stateBefore[3] === "null");
+  const badRecord = await page.evaluate(() => {
+    try {
+      window.ridelab.assessRecord("t,x,y,z\n0,0,0,9.8\n0.01,0,oops,9.8\n");
+      return { threw: false };
+    } catch (e) {
+      return { threw: true, isError: e instanceof Error, message: e.message };
+    }
+  });
+  check("assessRecord(bad) throws an Error naming the line and the column", badRecord.threw && badRecord.isError && /line 3/.test(badRecord.message) && /column 3/.test(badRecord.message), badRecord.message || "did not throw");
+
+  const phyphoxText = sineRecord('"Time (s)","Acceleration x (m/s^2)","Acceleration y (m/s^2)","Acceleration z (m/s^2)","Absolute acceleration (m/s^2)"',
+    (t, a) => [t, ...a, Math.hypot(...a)].map((v) => v.toExponential(9).replace("e+", "E").replace("e", "E")).join(","));
+  const phyphoxPath = join(artifacts, "Raw Data.csv");
+  writeFileSync(phyphoxPath, phyphoxText);
+  const cliPhyphox = J(execFileSync(native, ["comfort", phyphoxPath, "--json"], { encoding: "utf8" }));
+  const dragTo = (type, text) => page.evaluate(([type, text]) => {
+    const canvas = document.getElementById("ridelab_canvas");
+    const dt = new DataTransfer();
+    dt.items.add(new File([text], "Raw Data.csv", { type: "text/csv" }));
+    const r = canvas.getBoundingClientRect();
+    const init = { bubbles: true, cancelable: true, dataTransfer: dt, clientX: r.x + r.width / 2, clientY: r.y + r.height / 2 };
+    return canvas.dispatchEvent(new DragEvent(type, init));
+  }, [type, text]);
+  await dragTo("dragenter", phyphoxText);
+  await dragTo("dragover", phyphoxText);
+  await page.waitForTimeout(300);
+  const hint = await page.evaluate(() => window.ridelab.widgetRect("Drop the file to open it"));
+  await page.screenshot({ path: join(artifacts, "record-drag-hover.png") });
+  check("dragging a file over the canvas shows the drop hint (artifacts/record-drag-hover.png)", hint && hint.label && hint.label.width > 0, JSON.stringify(hint?.label));
+  await dragTo("drop", phyphoxText);
+  await page.waitForFunction(() => window.ridelab.recordSummary() !== "null", null, { timeout: 15000 }).catch(() => {});
+  const dropped = J(await page.evaluate(() => window.ridelab.recordSummary()));
+  const cmpDrop = dropped ? compareJson(dropped.report, cliPhyphox) : { ok: false, rel: NaN, numbers: 0 };
+  check(
+    "a phyphox \"Raw Data.csv\" dropped on the canvas opens in the Record tab (recordSummary: name, shown)",
+    dropped && dropped.name === "Raw Data.csv" && dropped.shown === true && dropped.report.source_format === "phyphox",
+    JSON.stringify(dropped && { name: dropped.name, shown: dropped.shown, format: dropped.report.source_format }),
+  );
+  check("… and its report equals native `ridelab comfort \"Raw Data.csv\" --json` to 1e-9", cmpDrop.ok, `${cmpDrop.numbers} numbers, max rel diff ${cmpDrop.rel.toExponential(2)}${cmpDrop.what ? ` (${cmpDrop.what})` : ""}`);
+  const hintGone = await page.evaluate(() => window.ridelab.widgetRect("Drop the file to open it"));
+  check("… and the drop hint is gone", hintGone === null, JSON.stringify(hintGone?.label));
+  await page.waitForTimeout(300);
+  const recordShot = await page.screenshot({ path: join(artifacts, "tab-record.png") });
+  check("the Record tab draws (artifacts/tab-record.png)", notBlank(await pictureStats(page, recordShot)));
+  const speedNowKmh = J(await page.evaluate(() => window.ridelab.summary())).speed_kmh;
+  await clickButton(page, "Compare with the model");
+  await page.waitForTimeout(400);
+  const modelLegend = await page.evaluate((v) => window.ridelab.widgetRect(`model a_seat at ${v} km/h`), String(speedNowKmh));
+  const modelReadout = await page.evaluate(() => window.ridelab.widgetRect("Model seat (Wk) at"));
+  await page.screenshot({ path: join(artifacts, "tab-record-compare.png") });
+  check(
+    "\"Compare with the model\" draws the model's seat at the current speed on the vertical axis (artifacts/tab-record-compare.png)",
+    modelLegend?.label && modelReadout?.label && modelReadout.text.includes(`${speedNowKmh} km/h`),
+    `${modelLegend?.text} | ${modelReadout?.text}`,
+  );
+  const [recordChooser] = await Promise.all([page.waitForEvent("filechooser", { timeout: 15000 }), clickButton(page, "Open record")]);
+  await recordChooser.setFiles({ name: "ride.csv", mimeType: "text/csv", buffer: Buffer.from(xyzText) });
+  await page.waitForFunction(() => JSON.parse(window.ridelab.recordSummary())?.name === "ride.csv", null, { timeout: 10000 }).catch(() => {});
+  const picked = J(await page.evaluate(() => window.ridelab.recordSummary()));
+  check("\"Open record…\": the picked record replaces the one shown, with the CLI's figures", picked?.name === "ride.csv" && compareJson(picked.report, cliRecord).ok, picked?.name);
+  await clickButton(page, "Time histories");
 
   // 2i. offline after the first visit: the service worker starts the app
   await page.evaluate(async () => {

@@ -140,7 +140,7 @@ try {
   // 1b. the typed handle of the published build, without the test-only locator
   const api = await page.evaluate(() => {
     const h = window.ridelab;
-    const methods = ["summary", "params", "settings", "set", "study", "notices", "lastRunMs", "tuneProgress"];
+    const methods = ["summary", "params", "settings", "set", "study", "notices", "lastRunMs", "tuneProgress", "assessRecord", "recordSummary"];
     let thrown = null;
     try {
       h.set("k_seat", -1);
@@ -158,7 +158,7 @@ try {
     };
   });
   check(
-    "window.ridelab is a RideLab (wasm-bindgen class) with summary, params, settings, set, study, notices, lastRunMs, tuneProgress, version",
+    "window.ridelab is a RideLab (wasm-bindgen class) with summary, params, settings, set, study, notices, lastRunMs, tuneProgress, assessRecord, recordSummary, version",
     api.typed && api.missing.length === 0 && typeof api.version === "string" && api.road === "paper1" && api.kSeat === 8000,
     `typed ${api.typed}, missing [${api.missing}], v${api.version}, ${api.road}, k_seat ${api.kSeat}`,
   );
@@ -170,7 +170,7 @@ try {
   check(
     "the TypeScript declarations (.d.ts) declare class RideLab with the handle's members, no widgetRect",
     /export class RideLab \{/.test(dts) &&
-      ["summary(): string;", "set(name: string, value: number | string): void;", 'study(dt?: number | "auto"): string;', "lastRunMs(): number;", "tuneProgress(): number;", "readonly version: string;"].every((m) => dts.includes(m)) &&
+      ["summary(): string;", "set(name: string, value: number | string): void;", 'study(dt?: number | "auto"): string;', "lastRunMs(): number;", "tuneProgress(): number;", "assessRecord(csvText: string): string;", "recordSummary(): string;", "readonly version: string;"].every((m) => dts.includes(m)) &&
       noLocator(dts),
     dtsName || "no .d.ts in dist/",
   );
