@@ -465,9 +465,15 @@ fn band_labels(ui: &Ui, resp: &egui_plot::PlotResponse<()>) {
             continue;
         }
         below = y;
+        // Above its edge, or below it when the edge is near the top of the plot.
+        let anchor = if y - frame.top() < 16.0 {
+            egui::Align2::LEFT_TOP
+        } else {
+            egui::Align2::LEFT_BOTTOM
+        };
         painter.text(
             egui::pos2(frame.left() + 4.0, y),
-            egui::Align2::LEFT_BOTTOM,
+            anchor,
             format!("{lo} m/s² {name}"),
             font.clone(),
             egui::Color32::from_rgb(120, 70, 0),
