@@ -538,10 +538,20 @@ fn file_buttons(app: &mut RideLabApp, ui: &mut Ui) {
     }
     if ui
         .button("Open parameters…")
-        .on_hover_text("Open a parameters JSON file (or a road profile CSV: x,z_left[,z_right])")
+        .on_hover_text(
+            "Open a parameters JSON file (or a road profile CSV: x,z_left[,z_right]; \
+             a CSV with a time column opens as a record)",
+        )
         .clicked()
     {
         app.outbox.push(PlatformRequest::OpenFile);
+    }
+    if ui
+        .button("Open record…")
+        .on_hover_text(super::record::OPEN_RECORD_HOVER)
+        .clicked()
+    {
+        app.outbox.push(PlatformRequest::OpenRecord);
     }
 }
 

@@ -21,6 +21,7 @@ pub mod layout;
 mod panel;
 mod plots;
 mod readout;
+mod record;
 mod runs;
 mod tabs;
 mod theme;
@@ -37,6 +38,7 @@ use crate::pipeline::response::RunSummary;
 use crate::pipeline::scenario::Scenario;
 use crate::road::RoadSpec;
 use crate::settings::{Key, Value};
+pub use record::FileKind;
 pub use runs::UI_MAX_STEPS;
 use runs::{Baseline, RunData, RunResult, Study};
 
@@ -64,8 +66,9 @@ pub enum PlatformRequest {
         /// The file's text.
         contents: String,
     },
-    /// Open a file picker (accept `.json` parameter files and `.csv` road profiles) and
-    /// hand the chosen file to [`RideLabApp::file_opened`].
+    /// Open a file picker (accept `.json` parameter files and `.csv` road profiles or
+    /// records) and hand the chosen file to [`RideLabApp::file_opened`] (routed by content,
+    /// [`FileKind::of`]).
     OpenFile,
     /// Download a PNG picture of the app as it is drawn (the frame after this request),
     /// named `filename` (e.g. `ridelab-paper1-60kmh.png`).
@@ -73,6 +76,9 @@ pub enum PlatformRequest {
         /// Suggested file name.
         filename: String,
     },
+    /// Open a file picker for an accelerometer record (`.csv`, `.txt`) and hand the chosen
+    /// file to [`RideLabApp::record_opened`] ("Open record…").
+    OpenRecord,
 }
 
 /// What the central plots show.
@@ -113,6 +119,8 @@ impl View {
 pub enum Tab {
     /// The paper's four panels and the road.
     TimeHistories,
+    /// A measured accelerometer record: per-axis plots, ISO 2631-1 figures, the model.
+    Record,
     /// Seat stiffness × damping comfort map (extras).
     TuningMap,
     /// Frequency response (extras).
@@ -127,8 +135,9 @@ pub enum Tab {
 
 impl Tab {
     /// All tabs, in order.
-    pub const ALL: [Tab; 6] = [
+    pub const ALL: [Tab; 7] = [
         Tab::TimeHistories,
+        Tab::Record,
         Tab::TuningMap,
         Tab::FrequencyResponse,
         Tab::Modes,
@@ -140,6 +149,7 @@ impl Tab {
     pub fn label(self) -> &'static str {
         match self {
             Tab::TimeHistories => "Time histories",
+            Tab::Record => "Record",
             Tab::TuningMap => "Seat tuning map",
             Tab::FrequencyResponse => "Frequency response",
             Tab::Modes => "Modes",
@@ -165,6 +175,7 @@ impl Tab {
             Tab::FrequencyResponse => "FRF",
             Tab::Modes => "Modes",
             Tab::Animation => "Animate",
+            Tab::Record => "Record",
             Tab::About => "About",
         }
     }
@@ -206,6 +217,7 @@ pub struct RideLabApp {
     layout: layout::ViewState,
     plot_cache: decimate::PlotCache,
     tabs: tabs::TabViews,
+    record: record::RecordView,
 }
 
 impl Default for RideLabApp {
@@ -232,6 +244,7 @@ impl Default for RideLabApp {
             layout: layout::ViewState::default(),
             plot_cache: decimate::PlotCache::default(),
             tabs: tabs::TabViews::default(),
+            record: record::RecordView::default(),
         }
     }
 }
@@ -243,6 +256,7 @@ impl RideLabApp {
     /// Draw the whole interface into `ui`, arranged for its width ([`layout`]).
     pub fn ui(&mut self, ui: &mut egui::Ui) {
         layout::show(self, ui);
+        record::drop_hint(ui.ctx());
     }
 
     fn notice_area(&mut self, ui: &mut egui::Ui) {

@@ -15,7 +15,7 @@ use crate::pipeline::simulate::{COL_A, COL_F, COL_ROAD, COL_V, COL_X};
 use crate::settings::{Key, Value};
 
 /// The ISO 2631-1 Annex C band edges (m/s²) and the class from each edge up.
-const BANDS: [(f64, f64, &str); 5] = [
+pub(super) const BANDS: [(f64, f64, &str); 5] = [
     (0.315, 0.5, "a little uncomfortable"),
     (0.5, 0.8, "fairly uncomfortable"),
     (0.8, 1.25, "uncomfortable"),
@@ -606,7 +606,7 @@ fn panel(
     resp.inner
 }
 
-fn band_fill(i: usize) -> Color32 {
+pub(super) fn band_fill(i: usize) -> Color32 {
     let c = [
         Color32::from_rgba_unmultiplied(150, 200, 0, 28),
         Color32::from_rgba_unmultiplied(230, 200, 0, 32),
