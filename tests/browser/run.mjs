@@ -9,7 +9,7 @@
 // `node tests/browser/run.mjs` (builds both first unless RIDELAB_NO_BUILD=1).
 // Env: RIDELAB_DIST (default dist-test), RIDELAB_SMOKE_DIST (default dist), CHROMIUM (default /usr/bin/chromium),
 // RIDELAB_SKIP_SMOKE=1 (skip smoke.mjs), RIDELAB_SKIP_LAYOUT=1 (skip layout.mjs: phone, tablet, laptop, projector and
-// presentation layouts on dist-test/).
+// presentation layouts on dist-test/), RIDELAB_SKIP_LINKS=1 (skip links.mjs: bad links and stored settings on dist/).
 //
 // Prints one `ok  `/`FAIL` line per check, figures as `figure: …` lines, and finally `N passed, M failed`;
 // exits non-zero on any failure. Screenshots and figures.json land in tests/browser/artifacts/ (gitignored).
@@ -176,6 +176,8 @@ async function child(script, prefix, portVar, childDist) {
 // smoke.mjs checks the published site; layout.mjs finds widgets with the locator, so it runs on the test build.
 if (process.env.RIDELAB_SKIP_SMOKE !== "1") await child("smoke.mjs", "smoke", "RIDELAB_SMOKE_PORT", smokeDist);
 if (process.env.RIDELAB_SKIP_LAYOUT !== "1") await child("layout.mjs", "layout", "RIDELAB_LAYOUT_PORT", dist);
+// links.mjs: bad links and stored settings never break the page (the published site).
+if (process.env.RIDELAB_SKIP_LINKS !== "1") await child("links.mjs", "links", "RIDELAB_LINKS_PORT", smokeDist);
 
 // --- 2. this file's checks: one server at a random free port on 127.0.0.1 ----------------------------------
 const port = await freePort();
