@@ -262,19 +262,14 @@ impl RideLabApp {
     fn notice_area(&mut self, ui: &mut egui::Ui) {
         let mut dismiss = None;
         for (i, n) in self.notices.iter().enumerate() {
-            egui::Frame::new()
-                .fill(theme::NOTICE_FILL)
-                .stroke(egui::Stroke::new(1.0, theme::WARN))
-                .inner_margin(6.0)
-                .corner_radius(4.0)
-                .show(ui, |ui| {
-                    ui.horizontal(|ui| {
-                        if ui.button("Dismiss").clicked() {
-                            dismiss = Some(i);
-                        }
-                        ui.add(egui::Label::new(egui::RichText::new(n).color(theme::TEXT)).wrap());
-                    });
+            theme::notice_frame().show(ui, |ui| {
+                ui.horizontal(|ui| {
+                    if ui.button("Dismiss").clicked() {
+                        dismiss = Some(i);
+                    }
+                    ui.add(egui::Label::new(egui::RichText::new(n).color(theme::TEXT)).wrap());
                 });
+            });
         }
         if let Some(i) = dismiss {
             self.notices.remove(i);

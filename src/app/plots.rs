@@ -71,7 +71,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui, arrangement: Arrangement) 
     }
     let Some(run) = app.current().cloned() else {
         if let Some(e) = app.run_error() {
-            ui.colored_label(theme::ERROR, format!("The engine refused this run — {e}"));
+            theme::refusal(ui, e);
         }
         return;
     };
@@ -340,12 +340,7 @@ fn contact_notice(app: &mut RideLabApp, ui: &mut Ui, run: &RunData) {
         return;
     }
     let mut switch = None;
-    egui::Frame::new()
-        .fill(theme::NOTICE_FILL)
-        .stroke(egui::Stroke::new(1.0, theme::WARN))
-        .inner_margin(6.0)
-        .corner_radius(4.0)
-        .show(ui, |ui| {
+    theme::notice_frame().show(ui, |ui| {
             ui.add(
                 egui::Label::new(
                     RichText::new(format!(

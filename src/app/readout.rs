@@ -129,12 +129,7 @@ fn body(app: &mut RideLabApp, ui: &mut Ui) {
     ui.heading("Run figures");
     let Some(run) = app.current().cloned() else {
         if let Some(e) = app.run_error() {
-            ui.add(
-                egui::Label::new(
-                    RichText::new(format!("The engine refused this run — {e}")).color(theme::ERROR),
-                )
-                .wrap(),
-            );
+            theme::refusal(ui, e);
         }
         return;
     };
@@ -302,12 +297,7 @@ pub(super) fn strip(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
     ui.add_space(2.0);
     let Some(run) = app.current().cloned() else {
         if let Some(e) = app.run_error() {
-            ui.add(
-                egui::Label::new(
-                    RichText::new(format!("The engine refused this run — {e}")).color(theme::ERROR),
-                )
-                .wrap(),
-            );
+            theme::refusal(ui, e);
         }
         return;
     };
@@ -384,7 +374,7 @@ pub(super) fn strip(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
 pub(super) fn comfort_line(app: &mut RideLabApp, ui: &mut Ui) {
     let Some(run) = app.current().cloned() else {
         if let Some(e) = app.run_error() {
-            ui.colored_label(theme::ERROR, format!("The engine refused this run — {e}"));
+            theme::refusal(ui, e);
         }
         return;
     };

@@ -13,6 +13,26 @@ pub const WARN: Color32 = Color32::from_rgb(190, 80, 0);
 pub const ERROR: Color32 = Color32::from_rgb(190, 20, 20);
 /// Notice background.
 pub const NOTICE_FILL: Color32 = Color32::from_rgb(255, 244, 225);
+
+/// The frame of a notice (the notice area, the linear tyre's notice above the plots).
+pub fn notice_frame() -> egui::Frame {
+    egui::Frame::new()
+        .fill(NOTICE_FILL)
+        .stroke(egui::Stroke::new(1.0, WARN))
+        .inner_margin(6.0)
+        .corner_radius(4.0)
+}
+
+/// "The engine refused this run — …" in the error colour, wrapped: what a view shows instead of
+/// a run the engine refused.
+pub fn refusal(ui: &mut egui::Ui, e: &crate::InputError) {
+    ui.add(
+        egui::Label::new(
+            egui::RichText::new(format!("The engine refused this run — {e}")).color(ERROR),
+        )
+        .wrap(),
+    );
+}
 /// The live run.
 pub const LIVE: Color32 = Color32::from_rgb(0, 114, 178);
 /// The run shown over the paper study when its speed is none of the paper's five.

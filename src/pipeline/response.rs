@@ -191,7 +191,7 @@ impl<T> PerWheel<T> {
 }
 
 /// One value per end-stop element, serialised as `{seat, susp_fl, susp_rl, susp_fr, susp_rr}`.
-#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct PerStop<T> {
     /// The seat's end stops.
     pub seat: T,
@@ -230,41 +230,12 @@ impl<T> PerStop<T> {
 }
 
 /// End-stop figures per element, serialised as `{seat, susp_fl, susp_rl, susp_fr, susp_rr}`.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
-pub struct EndStops {
-    /// The seat's end stops.
-    pub seat: StopStats,
-    /// The front-left strut's bump and rebound stops.
-    pub susp_fl: StopStats,
-    /// The rear-left strut's.
-    pub susp_rl: StopStats,
-    /// The front-right strut's.
-    pub susp_fr: StopStats,
-    /// The rear-right strut's.
-    pub susp_rr: StopStats,
-}
+pub type EndStops = PerStop<StopStats>;
 
-impl EndStops {
-    /// From figures in the order of [`STOP_NAMES`].
-    pub fn from_array([seat, susp_fl, susp_rl, susp_fr, susp_rr]: [StopStats; 5]) -> Self {
-        Self {
-            seat,
-            susp_fl,
-            susp_rl,
-            susp_fr,
-            susp_rr,
-        }
-    }
-
-    /// The figures in the order of [`STOP_NAMES`].
-    pub fn to_array(&self) -> [StopStats; 5] {
-        [
-            self.seat,
-            self.susp_fl,
-            self.susp_rl,
-            self.susp_fr,
-            self.susp_rr,
-        ]
+impl<T: Clone> PerStop<T> {
+    /// The values in the order of [`STOP_NAMES`].
+    pub fn to_array(&self) -> [T; 5] {
+        [0, 1, 2, 3, 4].map(|i| self.get(i).clone())
     }
 }
 
