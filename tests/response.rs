@@ -467,3 +467,30 @@ fn stored_response_memory_is_rows_times_columns() {
     assert_eq!(obs.0.len(), p2.steps as usize + 1);
     assert_eq!(obs.0.row(0)[0], 0.0);
 }
+
+#[test]
+fn rows_and_values_between_the_stored_rows_are_linear() {
+    // Three rows, every column k of row i holding i·10 + k, dt = 0.5 s.
+    let mut data = Vec::new();
+    for i in 0..3 {
+        for k in 0..NCOL {
+            data.push((i * 10 + k) as f64);
+        }
+    }
+    let r = Response {
+        dt: 0.5,
+        speed: 1.0,
+        data,
+    };
+    let row = r.row_at(0.625).unwrap(); // a quarter of the way from row 1 to row 2
+    for (k, v) in row.iter().enumerate() {
+        assert!((v - (12.5 + k as f64)).abs() < 1e-12, "column {k}: {v}");
+    }
+    assert_eq!(r.row_at(-3.0).unwrap()[5], 5.0, "clamped to the start");
+    assert_eq!(r.row_at(99.0).unwrap()[5], 25.0, "clamped to the end");
+    assert_eq!(r.value_at(7, 0.25), Some(12.0));
+    assert_eq!(r.value_at(7, -0.1), None, "outside the run");
+    assert_eq!(r.value_at(7, 1.01), None, "outside the run");
+    assert_eq!(r.value_at(NCOL, 0.25), None, "no such column");
+    assert!(Response::default().row_at(0.0).is_none());
+}

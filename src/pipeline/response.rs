@@ -57,6 +57,49 @@ impl Response {
         &self.data[i * NCOL..(i + 1) * NCOL]
     }
 
+    /// The row at time `t` (s), interpolated linearly between the stored rows and clamped to
+    /// the run; `None` for an empty response.
+    pub fn row_at(&self, t: f64) -> Option<[f64; NCOL]> {
+        let n = self.len();
+        if n == 0 {
+            return None;
+        }
+        let x = if self.dt > 0.0 && t.is_finite() {
+            (t / self.dt).clamp(0.0, (n - 1) as f64)
+        } else {
+            0.0
+        };
+        let (i0, i1, f) = Self::bracket(x, n);
+        let (a, b) = (self.row(i0), self.row(i1));
+        let mut out = [0.0; NCOL];
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = a[k] + (b[k] - a[k]) * f;
+        }
+        Some(out)
+    }
+
+    /// Column `col` at time `t` (s), interpolated linearly; `None` outside the run.
+    pub fn value_at(&self, col: usize, t: f64) -> Option<f64> {
+        let n = self.len();
+        if n == 0 || self.dt <= 0.0 || !t.is_finite() || col >= NCOL {
+            return None;
+        }
+        let x = t / self.dt;
+        if x < 0.0 || x > (n - 1) as f64 {
+            return None;
+        }
+        let (i0, i1, f) = Self::bracket(x, n);
+        let (a, b) = (self.row(i0)[col], self.row(i1)[col]);
+        Some(a + (b - a) * f)
+    }
+
+    /// The rows around fractional row index `x` (within 0 … n − 1) and the fraction between.
+    fn bracket(x: f64, n: usize) -> (usize, usize, f64) {
+        let i0 = (x.floor() as usize).min(n - 1);
+        let i1 = (i0 + 1).min(n - 1);
+        (i0, i1, x - i0 as f64)
+    }
+
     /// The values of column `c` (an index into [`COLUMNS`]).
     pub fn column(&self, c: usize) -> impl ExactSizeIterator<Item = f64> + '_ {
         self.data.chunks_exact(NCOL).map(move |r| r[c])

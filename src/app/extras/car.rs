@@ -105,44 +105,9 @@ impl ContactMarks {
     }
 }
 
-/// The response row at time `t` (s), interpolated linearly between the stored rows and
-/// clamped to the run; `None` for an empty response.
+/// The response row at time `t` (s) ([`Response::row_at`]).
 pub fn interpolate_row(response: &Response, t: f64) -> Option<[f64; NCOL]> {
-    let n = response.len();
-    if n == 0 {
-        return None;
-    }
-    let mut out = [0.0; NCOL];
-    let x = if response.dt > 0.0 && t.is_finite() {
-        (t / response.dt).clamp(0.0, (n - 1) as f64)
-    } else {
-        0.0
-    };
-    let i0 = (x.floor() as usize).min(n - 1);
-    let i1 = (i0 + 1).min(n - 1);
-    let f = x - i0 as f64;
-    let (a, b) = (response.row(i0), response.row(i1));
-    for (k, o) in out.iter_mut().enumerate() {
-        *o = a[k] + (b[k] - a[k]) * f;
-    }
-    Some(out)
-}
-
-/// One column of the response at time `t`, linearly interpolated; `None` outside the run.
-fn column_at(response: &Response, col: usize, t: f64) -> Option<f64> {
-    let n = response.len();
-    if n == 0 || response.dt <= 0.0 || !t.is_finite() {
-        return None;
-    }
-    let x = t / response.dt;
-    if x < 0.0 || x > (n - 1) as f64 {
-        return None;
-    }
-    let i0 = (x.floor() as usize).min(n - 1);
-    let i1 = (i0 + 1).min(n - 1);
-    let f = x - i0 as f64;
-    let (a, b) = (response.row(i0)[col], response.row(i1)[col]);
-    Some(a + (b - a) * f)
+    response.row_at(t)
 }
 
 /// The drawing geometry of the car at time `time_s` of `response`, motions multiplied by
@@ -812,11 +777,11 @@ impl CarView {
             };
             let s = x - l_front; // ahead of the front wheels
             let tf = t + s / v;
-            if let Some(h) = column_at(response, COL_ROAD, tf) {
+            if let Some(h) = response.value_at(COL_ROAD, tf) {
                 return h * e;
             }
             let tr = t + (s + wheelbase) / v;
-            column_at(response, COL_ROAD + 1, tr).map_or(0.0, |h| h * e)
+            response.value_at(COL_ROAD + 1, tr).map_or(0.0, |h| h * e)
         };
         draw_side(&painter, side, vehicle, &pose, &road, &pal);
         draw_rear(&painter, rear, vehicle, &pose, &pal);
