@@ -449,6 +449,14 @@ try {
     await p.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
     return r;
   }
+  // A tab by its full, medium or short title (the tab row uses the longest that fits on one row).
+  async function clickTab(p, ...titles) {
+    for (const t of titles) {
+      const r = await p.evaluate((t) => window.ridelab.widgetRect(t), t);
+      if (r?.rect || r?.label) return clickButton(p, t);
+    }
+    throw new Error(`no tab titled ${titles.join(" / ")} in the layout`);
+  }
   const [download] = await Promise.all([page.waitForEvent("download", { timeout: 15000 }), clickButton(page, "Download CSV")]);
   const csvPath = join(artifacts, "download.csv");
   await download.saveAs(csvPath);
@@ -477,7 +485,7 @@ try {
   check("… and it is saved at once", /k_seat=11000/.test(await page.evaluate(() => localStorage.getItem("ridelab.settings"))));
 
   // 2h''. the other tabs: the seat-tuning map computed progressively (timed), then a look at each
-  await clickButton(page, "Tuning map"); // "Seat tuning map", or "Tuning map" where the full titles do not fit
+  await clickTab(page, "Tuning map", "Tuning"); // "Seat tuning map", "Tuning map" or "Tuning", as they fit
   const tuneStart = Date.now();
   await page.waitForFunction(() => window.ridelab.tuneProgress() >= 1, null, { timeout: 120000, polling: 50 }).catch(() => {});
   const tuneMs = Date.now() - tuneStart;
@@ -486,8 +494,8 @@ try {
   await page.screenshot({ path: join(artifacts, "tab-tuning-map.png") });
   check("the seat-tuning map (32 x 32) completes across frames without freezing the page", tuneDone >= 1, `progress ${tuneDone}`);
   figure("seat-tuning map 32 x 32 in the page, tab click to complete (ms)", tuneMs);
-  for (const [tab, shot] of [["Frequency response", "tab-frf.png"], ["Modes", "tab-modes.png"], ["Animation", "tab-animation.png"], ["About", "tab-about.png"], ["Time histories", "tab-time.png"]]) {
-    await clickButton(page, tab);
+  for (const [tab, short, shot] of [["Frequency response", "FRF", "tab-frf.png"], ["Modes", "Modes", "tab-modes.png"], ["Animation", "Animate", "tab-animation.png"], ["About", "About", "tab-about.png"], ["Time histories", "Time", "tab-time.png"]]) {
+    await clickTab(page, tab, short);
     await page.waitForTimeout(400);
     const png = await page.screenshot({ path: join(artifacts, shot) });
     check(`the "${tab}" tab draws`, notBlank(await pictureStats(page, png)));
