@@ -124,10 +124,11 @@ fn an_opened_record_shows_its_iso_figures() {
     ] {
         h.get_by_label(title);
     }
-    // Each plot's legend: recorded, weighted, running r.m.s.
-    assert_eq!(h.get_all_by_label("1 s running r.m.s.").count(), 3);
-    assert_eq!(h.get_all_by_label("weighted (Wd)").count(), 2);
-    assert_eq!(h.get_all_by_label("weighted (Wk)").count(), 1);
+    // One legend above the three plots (none inside a plot): recorded, weighted, running
+    // r.m.s.; each plot's title says its weighting.
+    assert_eq!(h.get_all_by_label("1 s running r.m.s.").count(), 1);
+    assert_eq!(h.get_all_by_label("recorded − mean").count(), 1);
+    h.get_by_label("weighted (Wd on x, y; Wk on z)");
     // The readout of the run comes back on the other tabs.
     h.get_by_label("Time histories").click();
     h.run();

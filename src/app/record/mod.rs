@@ -10,7 +10,7 @@
 //! part is in [`readout`].
 
 use egui::{RichText, Ui, Vec2b};
-use egui_plot::{Corner, Legend, Line, LineStyle, Plot, Span};
+use egui_plot::{Line, LineStyle, Plot, Span};
 
 mod readout;
 
@@ -279,6 +279,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
     let title_h = 22.0 + gap;
     let h = ((avail.y - n * title_h) / n - gap).max(140.0);
     let link = egui::Id::unique("ridelab_record_link");
+    plots::legend(ui, &record_legend(model.and_then(|m| m.as_ref().ok())));
     egui::ScrollArea::vertical()
         .auto_shrink([false, false])
         .show(ui, |ui| {
@@ -371,6 +372,44 @@ fn empty_state(_app: &RideLabApp, ui: &mut Ui) {
     );
 }
 
+/// The colours of the record's curves and of the model's.
+const RAW_C: egui::Color32 = egui::Color32::from_rgb(160, 160, 160);
+const MODEL_C: egui::Color32 = theme::SPEEDS[1];
+const MODEL_RMS_C: egui::Color32 = theme::SPEEDS[3];
+
+/// One legend above the axes' plots (none inside a plot, where it would hide the curves).
+fn record_legend(model: Option<&ModelLines>) -> Vec<plots::LegendEntry> {
+    let entry = |label: String, color, dashed| plots::LegendEntry {
+        label,
+        color,
+        dashed,
+        strong: false,
+    };
+    let mut e = vec![
+        entry("recorded − mean".to_owned(), RAW_C, false),
+        entry(
+            "weighted (Wd on x, y; Wk on z)".to_owned(),
+            theme::LIVE,
+            false,
+        ),
+        entry("1 s running r.m.s.".to_owned(), theme::TEXT, false),
+    ];
+    if let Some(m) = model {
+        let speed = format_sig(m.speed_kmh, 4);
+        e.push(entry(
+            format!("model a_seat at {speed} km/h"),
+            MODEL_C,
+            false,
+        ));
+        e.push(entry(
+            format!("model 1 s r.m.s. (Wk) at {speed} km/h"),
+            MODEL_RMS_C,
+            true,
+        ));
+    }
+    e
+}
+
 /// One axis: recorded − mean, weighted, running r.m.s., the comfort bands and, on the
 /// vertical axis, the model.
 #[allow(clippy::too_many_arguments)]
@@ -386,7 +425,7 @@ fn axis_plot(
 ) {
     let mut lines = vec![
         Line::new("recorded − mean", axis.raw.clone())
-            .color(egui::Color32::from_rgb(160, 160, 160))
+            .color(RAW_C)
             .width(1.0),
         Line::new(
             format!("weighted ({})", axis.weighting.label()),
@@ -403,7 +442,7 @@ fn axis_plot(
         let speed = format_sig(m.speed_kmh, 4);
         lines.push(
             Line::new(format!("model a_seat at {speed} km/h"), moved(&m.a_seat))
-                .color(theme::SPEEDS[1])
+                .color(MODEL_C)
                 .width(1.4),
         );
         lines.push(
@@ -411,7 +450,7 @@ fn axis_plot(
                 format!("model 1 s r.m.s. (Wk) at {speed} km/h"),
                 moved(&m.rms),
             )
-            .color(theme::SPEEDS[3])
+            .color(MODEL_RMS_C)
             .style(LineStyle::dashed_dense())
             .width(2.4),
         );
@@ -419,13 +458,6 @@ fn axis_plot(
     let resp = Plot::new(("ridelab_record", i))
         .width(w)
         .height(h)
-        .legend(
-            Legend::default()
-                .position(Corner::RightTop)
-                .text_style(egui::TextStyle::Small)
-                .background_alpha(0.55)
-                .follow_insertion_order(true),
-        )
         .link_axis(link, Vec2b::new(true, false))
         .link_cursor(link, Vec2b::new(true, false))
         .x_axis_label("t [s]")
