@@ -156,6 +156,16 @@ try {
     const page = await visit("#tyre_contact=liftoff");
     const s = await state(page);
     check("link #tyre_contact=liftoff: the run equals the native lift-off run", samePeaks(s.summary, liftoff60) && s.summary.tyre_contact === "liftoff");
+    // Figures, not assertions (timings flake on a shared machine): a lift-off run in the page, a few times.
+    const ms = await page.evaluate(async () => {
+      const out = [window.ridelab.lastRunMs()];
+      for (const k of [8100, 8200, 8300, 8000]) {
+        window.ridelab.set("k_seat", k);
+        out.push(window.ridelab.lastRunMs());
+      }
+      return out;
+    });
+    console.log(`figure: one lift-off run in the page, paper1 60 km/h, automatic step (ms): ${JSON.stringify(ms.map((x) => +x.toFixed(2)))}`);
     const air = s.summary.airborne_s || {};
     check("link #tyre_contact=liftoff: airborne_s per wheel as the CLI", ["wheel_fl", "wheel_rl", "wheel_fr", "wheel_rr"].every((k) => air[k] === liftoff60.airborne_s[k]), JSON.stringify(air));
     await page.evaluate(() => window.ridelab.set("tyre_contact", "linear"));
