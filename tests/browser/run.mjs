@@ -573,7 +573,7 @@ try {
   await page.waitForFunction(() => JSON.parse(window.ridelab.recordSummary())?.name === "ride.csv", null, { timeout: 10000 }).catch(() => {});
   const picked = J(await page.evaluate(() => window.ridelab.recordSummary()));
   check("\"Open record…\": the picked record replaces the one shown, with the CLI's figures", picked?.name === "ride.csv" && compareJson(picked.report, cliRecord).ok, picked?.name);
-  await clickButton(page, "Time histories");
+  await clickTab(page, "Time histories", "Time");
 
   // 2i. offline after the first visit: the service worker starts the app
   await page.evaluate(async () => {
