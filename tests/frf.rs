@@ -156,6 +156,67 @@ fn tune_and_frf_command_lines() {
     assert!((j["k_seat"][0].as_f64().unwrap() - 2000.0).abs() < 1e-9);
     assert!((j["c_seat"][3].as_f64().unwrap() - 4000.0).abs() < 1e-9);
     assert!(j["best"]["value"].as_f64().unwrap() > 0.0);
+    // The edge flags agree with the best cell's place on the axes.
+    let best = &j["best"];
+    let (kb, cb) = (
+        best["k_seat"].as_f64().unwrap(),
+        best["c_seat"].as_f64().unwrap(),
+    );
+    let axis = |name: &str| -> Vec<f64> {
+        j[name]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect()
+    };
+    let (ks, cs) = (axis("k_seat"), axis("c_seat"));
+    assert_eq!(best["edges"]["k_seat_low"], kb == ks[0]);
+    assert_eq!(best["edges"]["k_seat_high"], kb == ks[3]);
+    assert_eq!(best["edges"]["c_seat_low"], cb == cs[0]);
+    assert_eq!(best["edges"]["c_seat_high"], cb == cs[3]);
+    assert_eq!(
+        best["on_edge"],
+        kb == ks[0] || kb == ks[3] || cb == cs[0] || cb == cs[3]
+    );
+
+    // Ranges from the command line: the axes span them; a best cell on the edge is said.
+    let out = std::process::Command::new(bin)
+        .args([
+            "tune",
+            "--grid",
+            "3",
+            "--k-seat-range",
+            "500:1000",
+            "--c-seat-range",
+            "50:80",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("k_seat 500–1000 N/m × c_seat 50–80 N·s/m (3 × 3)"),
+        "{text}"
+    );
+    // A 3 × 3 grid: a best cell anywhere but the middle is on an edge, and the text says which.
+    let edge_line = text.lines().find(|l| l.starts_with("on the grid's edge: "));
+    let best_line = text
+        .lines()
+        .find(|l| l.starts_with("best allowed: "))
+        .expect(&text);
+    let middle = best_line.contains("k_seat = 707 N/m") && best_line.contains("c_seat = 63 N·s/m");
+    assert_eq!(edge_line.is_none(), middle, "{text}");
+    if let Some(l) = edge_line {
+        assert!(
+            l.contains("end of its range") && l.contains("--k-seat-range"),
+            "{l}"
+        );
+    }
 
     let out = std::process::Command::new(bin)
         .args([
@@ -173,6 +234,10 @@ fn tune_and_frf_command_lines() {
         vec!["tune", "--grid", "1"],
         vec!["tune", "--grid", "x"],
         vec!["tune", "--travel-limit", "-1"],
+        vec!["tune", "--k-seat-range", "5000:100"],
+        vec!["tune", "--k-seat-range", "2000"],
+        vec!["tune", "--c-seat-range", "100:lots"],
+        vec!["tune", "--c-seat-range", "0:100"],
         vec!["tune", "--paper-speeds", "--speed", "60"],
         vec!["frf", "--fmin", "0"],
         vec!["frf", "--points", "-3"],

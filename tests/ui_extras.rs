@@ -119,6 +119,34 @@ fn best_cell_agrees_with_brute_force() {
         h.query_by_label_contains(&text).is_some(),
         "best cell text missing: {text}"
     );
+    // The edge warning, from the brute force's indices: shown exactly when the best cell is on
+    // the grid's edge, naming the axis and the end to widen.
+    let i = ks.iter().position(|&k| k == expected.0).unwrap();
+    let j = cs.iter().position(|&c| c == expected.1).unwrap();
+    let ends = |at: usize, n: usize| match at {
+        0 => Some("low"),
+        x if x + 1 == n => Some("high"),
+        _ => None,
+    };
+    let mut named = Vec::new();
+    if let Some(e) = ends(i, ks.len()) {
+        named.push(format!("k_seat is at the {e} end of its range"));
+    }
+    if let Some(e) = ends(j, cs.len()) {
+        named.push(format!("c_seat is at the {e} end of its range"));
+    }
+    let warning = h.query_by_label_contains("lies on the edge of the grid");
+    assert_eq!(
+        warning.is_some(),
+        !named.is_empty(),
+        "cell ({i}, {j}): {named:?}"
+    );
+    for n in &named {
+        assert!(
+            h.query_by_label_contains(n).is_some(),
+            "edge warning does not say {n:?}"
+        );
+    }
     // And report whether the limit mattered (it should with the median as the limit, unless
     // the unconstrained optimum happens to be allowed too).
     if unconstrained.3 > limit {

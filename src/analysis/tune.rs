@@ -187,6 +187,56 @@ pub struct Best {
     /// Whether the cell lies on the grid's edge: the optimum may then lie outside the ranges
     /// searched (widen them to find it).
     pub on_edge: bool,
+    /// Which ends of the ranges the cell lies on (`on_edge` is any of them).
+    pub edges: Edges,
+}
+
+/// The ends of the searched ranges a cell lies on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+pub struct Edges {
+    /// At the lowest seat stiffness searched.
+    pub k_seat_low: bool,
+    /// At the highest seat stiffness searched.
+    pub k_seat_high: bool,
+    /// At the lowest seat damping searched.
+    pub c_seat_low: bool,
+    /// At the highest seat damping searched.
+    pub c_seat_high: bool,
+}
+
+impl Edges {
+    /// The edges of cell (`i`, `j`) of an `n` × `m` grid.
+    pub fn of_cell(i: usize, j: usize, n: usize, m: usize) -> Self {
+        Self {
+            k_seat_low: i == 0,
+            k_seat_high: i + 1 == n,
+            c_seat_low: j == 0,
+            c_seat_high: j + 1 == m,
+        }
+    }
+
+    /// Whether the cell lies on any edge.
+    pub fn any(&self) -> bool {
+        self.k_seat_low || self.k_seat_high || self.c_seat_low || self.c_seat_high
+    }
+
+    /// What to widen, in words: e.g. "k_seat is at the low end of its range and c_seat at the
+    /// high end of its range"; empty inside the grid.
+    pub fn describe(&self) -> String {
+        let end = |low: bool, high: bool| match (low, high) {
+            (true, _) => Some("low"),
+            (_, true) => Some("high"),
+            _ => None,
+        };
+        let parts: Vec<String> = [
+            ("k_seat", end(self.k_seat_low, self.k_seat_high)),
+            ("c_seat", end(self.c_seat_low, self.c_seat_high)),
+        ]
+        .into_iter()
+        .filter_map(|(name, e)| e.map(|e| format!("{name} is at the {e} end of its range")))
+        .collect();
+        parts.join(" and ")
+    }
 }
 
 /// A computed map, as `ridelab tune --json` prints it: `values[i][j]` at `k_seat[i]`,
@@ -224,7 +274,8 @@ impl TuneMap {
                         c_seat: *c,
                         value: v,
                         travel: t,
-                        on_edge: i == 0 || j == 0 || i + 1 == n || j + 1 == m,
+                        on_edge: Edges::of_cell(i, j, n, m).any(),
+                        edges: Edges::of_cell(i, j, n, m),
                     });
                 }
             }

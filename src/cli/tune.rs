@@ -14,6 +14,19 @@ fn parse_metric(text: &str) -> Result<Metric, String> {
     Metric::from_name(text).map_err(|e| e.message)
 }
 
+/// `MIN:MAX`, two numbers (checked as a range by [`TuneSettings::validate`]).
+fn parse_range(text: &str) -> Result<(f64, f64), String> {
+    let (lo, hi) = text
+        .split_once(':')
+        .ok_or_else(|| format!("'{text}' is not MIN:MAX (e.g. 2000:40000)"))?;
+    let num = |t: &str| {
+        t.trim()
+            .parse::<f64>()
+            .map_err(|_| format!("'{}' in '{text}' is not a number", t.trim()))
+    };
+    Ok((num(lo)?, num(hi)?))
+}
+
 fn parse_combine(text: &str) -> Result<Combine, String> {
     match text.trim() {
         "worst" => Ok(Combine::Worst),
@@ -34,6 +47,12 @@ pub struct Args {
     /// The seat figure: vdv, aw, mtvv or peak.
     #[arg(long, value_name = "METRIC", value_parser = parse_metric, default_value = "vdv")]
     pub metric: Metric,
+    /// The seat stiffness range searched, log-spaced (N/m).
+    #[arg(long, value_name = "MIN:MAX", value_parser = parse_range, default_value = "2000:40000")]
+    pub k_seat_range: (f64, f64),
+    /// The seat damping range searched, log-spaced (N·s/m).
+    #[arg(long, value_name = "MIN:MAX", value_parser = parse_range, default_value = "100:4000")]
+    pub c_seat_range: (f64, f64),
     /// Cells per axis.
     #[arg(long, value_name = "N", default_value_t = TuneSettings::default().grid)]
     pub grid: usize,
@@ -56,7 +75,8 @@ pub fn run<W: Write>(a: &Args, out: &mut W) -> Result<(), InputError> {
         grid: a.grid,
         travel_limit: a.travel_limit,
         combine: a.combine,
-        ..TuneSettings::default()
+        k_range: a.k_seat_range,
+        c_range: a.c_seat_range,
     };
     let scenarios = if a.paper_speeds {
         PAPER_SPEEDS_KMH
@@ -104,6 +124,13 @@ fn summary(map: &TuneMap) -> String {
                 b.value,
                 b.travel * 1e3
             );
+            if b.edges.any() {
+                let _ = writeln!(
+                    s,
+                    "on the grid's edge: {}, so the optimum may lie outside the grid (widen it with --k-seat-range / --c-seat-range)",
+                    b.edges.describe()
+                );
+            }
         }
         None => {
             let _ = writeln!(s, "no cell keeps the seat travel within the limit");

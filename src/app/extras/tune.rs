@@ -368,9 +368,13 @@ impl TuneView {
             if b.on_edge {
                 ui.colored_label(
                     ui.visuals().warn_fg_color,
-                    "The best cell lies on the edge of the grid: the optimum may lie outside the \
-                     ranges searched. Widen the k_seat or c_seat range (or set end stops: without \
-                     them the softest seat always looks best).",
+                    format!(
+                        "The best cell lies on the edge of the grid: {}, so the optimum may lie \
+                         outside the ranges searched; widen that range. (A softer seat travels \
+                         further: the travel limit and end stops, seat_stroke, are what hold it \
+                         back.)",
+                        b.edges.describe()
+                    ),
                 );
             }
         } else {
