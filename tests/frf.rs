@@ -180,6 +180,40 @@ fn tune_and_frf_command_lines() {
         kb == ks[0] || kb == ks[3] || cb == cs[0] || cb == cs[3]
     );
 
+    let out = std::process::Command::new(bin)
+        .args([
+            "frf", "--points", "7", "--json", "--fmin", "0.5", "--fmax", "20",
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in ["freq_hz", "seat", "body", "pitch_rad_per_m"] {
+        assert_eq!(j[key].as_array().unwrap().len(), 7, "{key}");
+    }
+    for bad in [
+        vec!["tune", "--metric", "comfort"],
+        vec!["tune", "--grid", "1"],
+        vec!["tune", "--grid", "x"],
+        vec!["tune", "--travel-limit", "-1"],
+        vec!["tune", "--k-seat-range", "5000:100"],
+        vec!["tune", "--k-seat-range", "2000"],
+        vec!["tune", "--c-seat-range", "100:lots"],
+        vec!["tune", "--c-seat-range", "0:100"],
+        vec!["tune", "--paper-speeds", "--speed", "60"],
+        vec!["frf", "--fmin", "0"],
+        vec!["frf", "--points", "-3"],
+    ] {
+        let out = std::process::Command::new(bin).args(&bad).output().unwrap();
+        assert_eq!(out.status.code(), Some(2), "{bad:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(err.lines().count(), 1, "{bad:?}: {err}");
+    }
+}
+
+#[test]
+fn tune_ranges_from_the_command_line() {
+    let bin = env!("CARGO_BIN_EXE_ridelab");
     // Ranges from the command line: the axes span them; a best cell on the edge is said.
     let out = std::process::Command::new(bin)
         .args([
@@ -216,35 +250,5 @@ fn tune_and_frf_command_lines() {
             l.contains("end of its range") && l.contains("--k-seat-range"),
             "{l}"
         );
-    }
-
-    let out = std::process::Command::new(bin)
-        .args([
-            "frf", "--points", "7", "--json", "--fmin", "0.5", "--fmax", "20",
-        ])
-        .output()
-        .unwrap();
-    assert!(out.status.success());
-    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    for key in ["freq_hz", "seat", "body", "pitch_rad_per_m"] {
-        assert_eq!(j[key].as_array().unwrap().len(), 7, "{key}");
-    }
-    for bad in [
-        vec!["tune", "--metric", "comfort"],
-        vec!["tune", "--grid", "1"],
-        vec!["tune", "--grid", "x"],
-        vec!["tune", "--travel-limit", "-1"],
-        vec!["tune", "--k-seat-range", "5000:100"],
-        vec!["tune", "--k-seat-range", "2000"],
-        vec!["tune", "--c-seat-range", "100:lots"],
-        vec!["tune", "--c-seat-range", "0:100"],
-        vec!["tune", "--paper-speeds", "--speed", "60"],
-        vec!["frf", "--fmin", "0"],
-        vec!["frf", "--points", "-3"],
-    ] {
-        let out = std::process::Command::new(bin).args(&bad).output().unwrap();
-        assert_eq!(out.status.code(), Some(2), "{bad:?}");
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(err.lines().count(), 1, "{bad:?}: {err}");
     }
 }
