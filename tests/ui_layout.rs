@@ -530,3 +530,47 @@ fn every_tab_fits_a_phone_a_tablet_and_a_laptop() {
         }
     }
 }
+
+#[test]
+fn on_a_phone_the_linear_tyres_notice_is_short_and_comes_under_the_seat() {
+    let (w, ht) = (390.0, 844.0);
+    let mut app = quiet();
+    app.set_touch_screen(true);
+    let mut h = harness_at(w, ht, app);
+    h.run();
+    h.get_by_label("Controls").click();
+    h.run();
+    let controls = h.state().regions().controls.expect("the sheet is open");
+    // The seat's panel comes first, above the sheet, and the notice under it.
+    let seat = h.get_by_label_contains("Seat vertical").rect();
+    assert!(
+        seat.max.y <= controls.min.y,
+        "seat title {seat:?}, sheet {controls:?}"
+    );
+    let notice = h.get_by_label_contains("Not physical after").rect();
+    assert!(
+        notice.min.y > seat.max.y + 100.0,
+        "notice {notice:?} under the seat's plot {seat:?}"
+    );
+    assert!(
+        h.query_by_label_contains("would be off it").is_none(),
+        "the long form is for wider screens"
+    );
+    // Its two buttons on one row, inside the screen.
+    let leave = h.get_by_label("Let them leave the road").rect();
+    let compare = h.get_by_label("Pin, then switch").rect();
+    assert!(
+        (leave.center().y - compare.center().y).abs() < 1.0,
+        "{leave:?} {compare:?}"
+    );
+    assert!(compare.max.x <= w, "{compare:?}");
+    // And it works as the long one: the notice's switch (scrolled to, as a finger would).
+    h.get_by_label("Close controls").click();
+    h.run();
+    h.get_by_label("Let them leave the road").click();
+    h.run();
+    assert_eq!(
+        h.state().vehicle().contact.tyre_contact,
+        ridelab::model::contact::TyreContact::Liftoff
+    );
+}

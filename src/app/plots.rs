@@ -78,7 +78,9 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui, arrangement: Arrangement) 
     let live_ids = live_ids(app);
     app.plot_cache.retain(&live_ids);
     legend(ui, &legend_entries(app, &run, arrangement.column));
-    contact_notice(app, ui, &run);
+    if !arrangement.column {
+        contact_notice(app, ui, &run, false);
+    }
     let link = egui::Id::unique("ridelab_time_link");
     let clicked = if arrangement.column {
         column(app, ui, &run, link)
@@ -312,8 +314,9 @@ fn road_title(ui: &mut Ui, run: &RunData) {
 /// Above the plots: with the paper's linear tyre, where a wheel would leave the road (the
 /// curves after it are not physical) and a one-click switch to the lift-off model — or to
 /// compare, the linear run pinned as the baseline first; with lift-off, how long each wheel
-/// flew.
-fn contact_notice(app: &mut RideLabApp, ui: &mut Ui, run: &RunData) {
+/// flew. `compact` (a phone's column, where it comes under the seat's plot): two short lines
+/// and two short buttons on one row; the wheels' times are in the readout's warnings.
+fn contact_notice(app: &mut RideLabApp, ui: &mut Ui, run: &RunData, compact: bool) {
     let s = &run.summary;
     let Some(first) = s.first_liftoff_s else {
         return;
@@ -340,36 +343,46 @@ fn contact_notice(app: &mut RideLabApp, ui: &mut Ui, run: &RunData) {
         return;
     }
     let mut switch = None;
+    let text = if compact {
+        format!(
+            "Not physical after {} s: the paper's linear tyre pulls the wheels back onto the road.",
+            format_sig(first, 3)
+        )
+    } else {
+        format!(
+            "The paper's linear tyre pulls the wheels back onto the road: from {} s a real wheel \
+             would be off it ({}), so the curves after that are not physical.",
+            format_sig(first, 3),
+            flights.join(", ")
+        )
+    };
+    let (leave, compare) = if compact {
+        ("Let them leave the road", "Pin, then switch")
+    } else {
+        (
+            "Let the wheels leave the road",
+            "Compare: pin this run, then switch",
+        )
+    };
     theme::notice_frame().show(ui, |ui| {
-            ui.add(
-                egui::Label::new(
-                    RichText::new(format!(
-                        "The paper's linear tyre pulls the wheels back onto the road: from {} s a \
-                         real wheel would be off it ({}), so the curves after that are not physical.",
-                        format_sig(first, 3),
-                        flights.join(", ")
-                    ))
-                    .color(theme::TEXT),
-                )
-                .wrap(),
-            );
-            ui.horizontal_wrapped(|ui| {
-                if ui
-                    .button("Let the wheels leave the road")
-                    .on_hover_text("tyre_contact = liftoff: the tyre only pushes")
-                    .clicked()
-                {
-                    switch = Some(false);
-                }
-                if ui
-                    .button("Compare: pin this run, then switch")
-                    .on_hover_text("The linear run stays drawn dashed as the baseline")
-                    .clicked()
-                {
-                    switch = Some(true);
-                }
-            });
+        ui.add(egui::Label::new(RichText::new(text).color(theme::TEXT)).wrap());
+        ui.horizontal_wrapped(|ui| {
+            if ui
+                .button(leave)
+                .on_hover_text("tyre_contact = liftoff: the tyre only pushes")
+                .clicked()
+            {
+                switch = Some(false);
+            }
+            if ui
+                .button(compare)
+                .on_hover_text("The linear run stays drawn dashed as the baseline")
+                .clicked()
+            {
+                switch = Some(true);
+            }
         });
+    });
     if let Some(pin) = switch {
         if pin {
             app.pin_baseline();
@@ -430,12 +443,17 @@ fn column(app: &mut RideLabApp, ui: &mut Ui, run: &RunData, link: egui::Id) -> O
             let w = ui.available_width();
             // About two and a half panels on the first screen, never too flat to read.
             let h = (visible_h / 2.4).clamp(150.0, 300.0);
-            for (_, dof, _) in PANELS {
+            for (n, (_, dof, _)) in PANELS.into_iter().enumerate() {
                 panel_title(app, ui, dof);
                 if let Some(t) = panel(app, ui, run, dof, PlotShape::scrolling(w, h), link) {
                     clicked_t = Some(t);
                 }
                 ui.add_space(4.0);
+                if n == 0 {
+                    // Under the seat, not above it: the seat's curve stays on the first
+                    // screen when the controls sheet is open.
+                    contact_notice(app, ui, run, true);
+                }
             }
             road_title(ui, run);
             if let Some(t) = road_plot(app, ui, run, PlotShape::scrolling(w, h), link) {
