@@ -314,6 +314,17 @@ fn presentation_mode_from_a_link_steps_the_speed_with_the_arrow_keys() {
         100.0 * plots.area() / (w * ht)
     );
     h.get_by_label_contains("Seat: a_w = ");
+    // The linear tyre's notice (paper1 at 60 km/h lifts its wheels) on one row: its text and
+    // both buttons side by side, so the plots keep the room.
+    let text = h.get_by_label_contains("Not physical after").rect();
+    let leave = h.get_by_label("Let them leave the road").rect();
+    let compare = h.get_by_label("Pin, then switch").rect();
+    for b in [leave, compare] {
+        assert!(
+            (b.center().y - text.center().y).abs() < 0.5 * b.height(),
+            "{b:?} beside {text:?}"
+        );
+    }
 
     let speed = |h: &Harness<'_, RideLabApp>| h.state().summary().unwrap().speed_kmh;
     for (key, want) in [
@@ -573,4 +584,22 @@ fn on_a_phone_the_linear_tyres_notice_is_short_and_comes_under_the_seat() {
         h.state().vehicle().contact.tyre_contact,
         ridelab::model::contact::TyreContact::Liftoff
     );
+}
+
+#[test]
+fn presenting_on_a_tablet_the_notice_takes_two_rows_inside_the_screen() {
+    let (w, ht) = (768.0, 1024.0);
+    let mut h = harness_at(w, ht, quiet());
+    h.state_mut().apply_hash("#present=1");
+    h.run();
+    let text = h.get_by_label_contains("Not physical after").rect();
+    let leave = h.get_by_label("Let them leave the road").rect();
+    let compare = h.get_by_label("Pin, then switch").rect();
+    assert!(
+        leave.min.y >= text.max.y - 0.5,
+        "buttons under the text: {leave:?} {text:?}"
+    );
+    for r in [text, leave, compare] {
+        assert!(inside(r, screen(w, ht)), "{r:?} inside {w} x {ht}");
+    }
 }

@@ -79,7 +79,12 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui, arrangement: Arrangement) 
     app.plot_cache.retain(&live_ids);
     legend(ui, &legend_entries(app, &run, arrangement.column));
     if !arrangement.column {
-        contact_notice(app, ui, &run, false);
+        let form = if app.present() {
+            NoticeForm::OneRow
+        } else {
+            NoticeForm::Full
+        };
+        contact_notice(app, ui, &run, form);
     }
     let link = egui::Id::unique("ridelab_time_link");
     let clicked = if arrangement.column {
@@ -314,9 +319,8 @@ fn road_title(ui: &mut Ui, run: &RunData) {
 /// Above the plots: with the paper's linear tyre, where a wheel would leave the road (the
 /// curves after it are not physical) and a one-click switch to the lift-off model — or to
 /// compare, the linear run pinned as the baseline first; with lift-off, how long each wheel
-/// flew. `compact` (a phone's column, where it comes under the seat's plot): two short lines
-/// and two short buttons on one row; the wheels' times are in the readout's warnings.
-fn contact_notice(app: &mut RideLabApp, ui: &mut Ui, run: &RunData, compact: bool) {
+/// flew.
+fn contact_notice(app: &mut RideLabApp, ui: &mut Ui, run: &RunData, form: NoticeForm) {
     let s = &run.summary;
     let Some(first) = s.first_liftoff_s else {
         return;
@@ -343,7 +347,58 @@ fn contact_notice(app: &mut RideLabApp, ui: &mut Ui, run: &RunData, compact: boo
         return;
     }
     let mut switch = None;
-    let text = if compact {
+    let (text, leave, compare) = notice_words(form, first, &flights);
+    theme::notice_frame().show(ui, |ui| {
+        // One row only where the text and both buttons fit on it (else two rows).
+        let one_row = form == NoticeForm::OneRow && fits_one_row(ui, &text, leave, compare);
+        let text = RichText::new(&text).color(theme::TEXT);
+        let buttons = |ui: &mut Ui, switch: &mut Option<bool>| {
+            if ui
+                .button(leave)
+                .on_hover_text("tyre_contact = liftoff: the tyre only pushes")
+                .clicked()
+            {
+                *switch = Some(false);
+            }
+            if ui
+                .button(compare)
+                .on_hover_text("The linear run stays drawn dashed as the baseline")
+                .clicked()
+            {
+                *switch = Some(true);
+            }
+        };
+        if one_row {
+            ui.horizontal(|ui| {
+                ui.add(egui::Label::new(text).extend());
+                buttons(ui, &mut switch);
+            });
+        } else {
+            ui.add(egui::Label::new(text).wrap());
+            ui.horizontal_wrapped(|ui| buttons(ui, &mut switch));
+        }
+    });
+    if let Some(pin) = switch {
+        if pin {
+            app.pin_baseline();
+        }
+        let _ = app.set(Key::TyreContact, Value::TyreContact(TyreContact::Liftoff));
+    }
+}
+
+/// The notice's text and its two buttons' labels in `form`.
+fn notice_words(
+    form: NoticeForm,
+    first: f64,
+    flights: &[String],
+) -> (String, &'static str, &'static str) {
+    let compact = form != NoticeForm::Full;
+    let text = if form == NoticeForm::OneRow {
+        format!(
+            "Not physical after {} s: the paper's tyre pulls the wheels back.",
+            format_sig(first, 3)
+        )
+    } else if compact {
         format!(
             "Not physical after {} s: the paper's linear tyre pulls the wheels back onto the road.",
             format_sig(first, 3)
@@ -364,31 +419,37 @@ fn contact_notice(app: &mut RideLabApp, ui: &mut Ui, run: &RunData, compact: boo
             "Compare: pin this run, then switch",
         )
     };
-    theme::notice_frame().show(ui, |ui| {
-        ui.add(egui::Label::new(RichText::new(text).color(theme::TEXT)).wrap());
-        ui.horizontal_wrapped(|ui| {
-            if ui
-                .button(leave)
-                .on_hover_text("tyre_contact = liftoff: the tyre only pushes")
-                .clicked()
-            {
-                switch = Some(false);
-            }
-            if ui
-                .button(compare)
-                .on_hover_text("The linear run stays drawn dashed as the baseline")
-                .clicked()
-            {
-                switch = Some(true);
-            }
-        });
-    });
-    if let Some(pin) = switch {
-        if pin {
-            app.pin_baseline();
-        }
-        let _ = app.set(Key::TyreContact, Value::TyreContact(TyreContact::Liftoff));
-    }
+    (text, leave, compare)
+}
+
+/// Whether `text` and buttons `a` and `b` fit on one row of `ui`.
+fn fits_one_row(ui: &Ui, text: &str, a: &str, b: &str) -> bool {
+    let width = |t: &str, style: egui::TextStyle| {
+        let font = style.resolve(ui.style());
+        ui.painter()
+            .layout_no_wrap(t.to_owned(), font, egui::Color32::BLACK)
+            .size()
+            .x
+    };
+    let pad = 2.0 * ui.spacing().button_padding.x + ui.spacing().item_spacing.x;
+    width(text, egui::TextStyle::Body)
+        + width(a, egui::TextStyle::Button)
+        + width(b, egui::TextStyle::Button)
+        + 2.0 * pad
+        + ui.spacing().item_spacing.x
+        <= ui.available_width()
+}
+
+/// How much room the linear tyre's notice takes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum NoticeForm {
+    /// Above the plots: the wheels' times off the road and the two buttons.
+    Full,
+    /// A phone's column, under the seat's plot: two short lines, two short buttons on one row
+    /// (the wheels' times are in the readout's warnings).
+    Short,
+    /// Presentation mode: the short text and its buttons on one row, the plots keep the room.
+    OneRow,
 }
 
 /// The panel's title: `Seat vertical — x_seat [mm]`.
@@ -452,7 +513,7 @@ fn column(app: &mut RideLabApp, ui: &mut Ui, run: &RunData, link: egui::Id) -> O
                 if n == 0 {
                     // Under the seat, not above it: the seat's curve stays on the first
                     // screen when the controls sheet is open.
-                    contact_notice(app, ui, run, true);
+                    contact_notice(app, ui, run, NoticeForm::Short);
                 }
             }
             road_title(ui, run);
