@@ -79,6 +79,26 @@ fn a_link_keeps_its_good_entries_beside_the_bad_ones() {
 }
 
 #[test]
+fn a_mistyped_name_in_a_link_is_answered_with_the_name_it_means() {
+    let mut app = RideLabApp::default();
+    app.apply_hash("#k_seet=9000&speed=90");
+    let n = app.notices().join("\n");
+    assert!(
+        n.contains("Link: ignored k_seet: unknown setting; did you mean k_seat?"),
+        "{n}"
+    );
+    assert!(
+        n.contains("Link: ignored speed: unknown setting; did you mean speed_kmh?"),
+        "{n}"
+    );
+    assert_eq!(
+        app.settings().vehicle.k_seat,
+        8000.0,
+        "not applied on a guess"
+    );
+}
+
+#[test]
 fn corrupt_stored_settings_are_dropped_with_notices_keeping_the_valid_entries() {
     let app = RideLabApp::from_settings(Some("speed_kmh=1e308&k_seat=-4&%%%&c_seat=700&=x&dt"));
     assert!(app.summary().is_some());
@@ -213,6 +233,21 @@ fn parameter_files_carry_the_contact_settings_and_validate() {
     ] {
         assert_eq!(Vehicle::from_json(text).unwrap_err().field, field, "{text}");
     }
+    // What the messages say: a typo gets the parameter it most likely means (a vehicle one
+    // only), a scenario setting where to give it.
+    let message = |text: &str| Vehicle::from_json(text).unwrap_err().message;
+    assert_eq!(
+        message(r#"{"k_seet": 9000}"#),
+        "unknown parameter; did you mean k_seat?"
+    );
+    assert_eq!(
+        message(r#"{"seat_strok": 0.01}"#),
+        "unknown parameter; did you mean seat_stroke?"
+    );
+    assert_eq!(message(r#"{"colour": 1}"#), "unknown parameter");
+    assert!(message(r#"{"speed_kmh": 90}"#).contains("scenario setting"));
+    // (`speed` most likely means speed_kmh, a scenario setting: no vehicle name is offered.)
+    assert_eq!(message(r#"{"speed": 90}"#), "unknown parameter");
     // Deserialising validates: a seat behind the rear axle does not come out of serde.
     let bad: Result<Vehicle, _> = serde_json::from_str(r#"{"seat_from_front": 2.6}"#);
     assert!(bad.unwrap_err().to_string().contains("seat_from_front"));

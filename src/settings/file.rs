@@ -68,11 +68,25 @@ impl Vehicle {
         })?;
         let mut entries = Vec::with_capacity(obj.len());
         for (name, json) in obj {
-            let key = Key::from_name(name)
-                .filter(|k| k.is_vehicle())
-                .ok_or_else(|| {
-                    InputError::new(name.as_str(), "unknown parameter (not a vehicle setting)")
-                })?;
+            let key = match Key::from_name(name) {
+                Some(k) if k.is_vehicle() => k,
+                Some(_) => {
+                    return Err(InputError::new(
+                        name.as_str(),
+                        "not a vehicle parameter (a scenario setting: give it with --set or in a link)",
+                    ));
+                }
+                None => {
+                    let hint = Key::closest(name)
+                        .filter(|k| k.is_vehicle())
+                        .map(|k| format!("; did you mean {k}?"))
+                        .unwrap_or_default();
+                    return Err(InputError::new(
+                        name.as_str(),
+                        format!("unknown parameter{hint}"),
+                    ));
+                }
+            };
             entries.push((key, value_of(key, json)?));
         }
         let mut s = Settings::default();

@@ -123,14 +123,46 @@ impl Key {
             } else {
                 name.trim()
             };
-            InputError::new(
-                shown,
-                format!(
+            let message = match Key::closest(name) {
+                Some(k) => format!("unknown setting; did you mean {k}?"),
+                None => format!(
                     "unknown setting (known: {})",
                     Key::all().map(Key::name).collect::<Vec<_>>().join(", ")
                 ),
-            )
+            };
+            InputError::new(shown, message)
         })
+    }
+
+    /// The known key a mistyped `name` most likely means, letter case aside: the only one it
+    /// begins (`speed` → `speed_kmh`), else the only nearest one within one edit per three
+    /// letters (at most two).
+    pub fn closest(name: &str) -> Option<Key> {
+        let typed = name.trim().to_ascii_lowercase();
+        if typed.is_empty() {
+            return None;
+        }
+        if typed.len() >= 3 {
+            let mut begun = Key::all().filter(|k| k.name().starts_with(typed.as_str()));
+            if let (Some(k), None) = (begun.next(), begun.next()) {
+                return Some(k);
+            }
+        }
+        let limit = (typed.chars().count() / 3).clamp(1, 2);
+        let mut best: Option<(usize, Key)> = None;
+        let mut tie = false;
+        for k in Key::all() {
+            let d = edit_distance(&typed, k.name());
+            match best {
+                Some((b, _)) if d > b => {}
+                Some((b, _)) if d == b => tie = true,
+                _ => {
+                    best = Some((d, k));
+                    tie = false;
+                }
+            }
+        }
+        best.filter(|&(d, _)| d <= limit && !tie).map(|(_, k)| k)
     }
 
     /// Whether the key belongs to the vehicle (parameter file), not to the scenario.
@@ -194,6 +226,28 @@ impl std::fmt::Display for Key {
     }
 }
 
+/// Levenshtein distance with adjacent transpositions counted as one edit (`k_seta` → `k_seat`).
+fn edit_distance(a: &str, b: &str) -> usize {
+    let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
+    // rows i-2, i-1, i of the distance table
+    let mut prev2 = vec![0; b.len() + 1];
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    let mut cur = vec![0; b.len() + 1];
+    for i in 1..=a.len() {
+        cur[0] = i;
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            cur[j] = (prev[j] + 1).min(cur[j - 1] + 1).min(prev[j - 1] + cost);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                cur[j] = cur[j].min(prev2[j - 2] + 1);
+            }
+        }
+        std::mem::swap(&mut prev2, &mut prev);
+        std::mem::swap(&mut prev, &mut cur);
+    }
+    prev[b.len()]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -208,6 +262,33 @@ mod tests {
             }
         }
         assert_eq!(Key::from_name("k_sat"), None);
+        // Typos get the one nearest name; far or ambiguous ones the list.
+        for (typo, want) in [
+            ("k_seet", "k_seat"),
+            ("k_sat", "k_seat"),
+            ("K_SEAT", "k_seat"),
+            ("k_seta", "k_seat"),
+            ("speed", "speed_kmh"),
+            ("tyre_contakt", "tyre_contact"),
+            ("tire_contact", "tyre_contact"),
+            ("sead", "seed"),
+        ] {
+            assert_eq!(Key::closest(typo).map(Key::name), Some(want), "{typo}");
+            let e = Key::parse(typo).unwrap_err();
+            assert_eq!(e.message, format!("unknown setting; did you mean {want}?"));
+        }
+        for far in ["x", "colour", "k_", "speed_mph_now", ""] {
+            assert_eq!(Key::closest(far), None, "{far}");
+        }
+        let e = Key::parse("colour").unwrap_err();
+        assert!(
+            e.message.starts_with("unknown setting (known: k_seat, "),
+            "{}",
+            e.message
+        );
+        assert_eq!(edit_distance("", "abc"), 3);
+        assert_eq!(edit_distance("kitten", "sitting"), 3);
+        assert_eq!(edit_distance("ab", "ba"), 1);
         assert_eq!(Key::parse("").unwrap_err().field, "(empty name)");
     }
 
