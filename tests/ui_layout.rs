@@ -603,3 +603,31 @@ fn presenting_on_a_tablet_the_notice_takes_two_rows_inside_the_screen() {
         assert!(inside(r, screen(w, ht)), "{r:?} inside {w} x {ht}");
     }
 }
+
+#[test]
+fn on_a_phone_a_swipe_after_a_slider_drag_scrolls_the_controls_at_once() {
+    let (w, ht) = (390.0, 844.0);
+    let mut app = quiet();
+    app.set_touch_screen(true);
+    let mut h = harness_at(w, ht, app);
+    h.run();
+    h.get_by_label("Controls").click();
+    h.run();
+    let slider = h.get_by_label("speed_kmh slider").rect();
+    let at = |f: f32| pos2(slider.left() + f * slider.width(), slider.center().y);
+    finger_drag(&mut h, at(0.3), at(0.6));
+    // Then, as a student would, a swipe up through the inputs from the hint's text.
+    let top = h.get_by_label("Paper defaults").rect();
+    let from = h
+        .get_by_label_contains("Drag a slider or type")
+        .rect()
+        .center();
+    finger_drag(&mut h, from, from - vec2(0.0, 220.0));
+    let moved = h
+        .query_by_label("Paper defaults")
+        .is_none_or(|n| n.rect().min.y < top.min.y - 100.0);
+    assert!(
+        moved,
+        "the first swipe did not scroll: Paper defaults at {top:?}"
+    );
+}
