@@ -542,16 +542,11 @@ impl Observer for Summary {
             for i in 0..4 {
                 // Tyre force is tension-positive; the tyre lifts when the dynamic tension
                 // exceeds the static compression.
-                if row[COL_ELEMENT + 5 + i] > self.static_loads[i] {
-                    self.lift_steps[i] += 1;
-                    if self.lift_first[i].is_none() {
-                        self.lift_first[i] = Some(t);
-                    }
-                    if self.air_open[i].is_none() {
-                        self.air_open[i] = Some(t);
-                    }
-                } else if let Some(t0) = self.air_open[i].take() {
-                    self.air[i].push([t0, t]);
+                let up = row[COL_ELEMENT + 5 + i] > self.static_loads[i];
+                self.lift_steps[i] += u64::from(up);
+                // (nothing is stored on the common path: only where the wheel changes state)
+                if up != self.air_open[i].is_some() {
+                    self.lift_switch(i, up, t);
                 }
             }
         }
@@ -590,6 +585,17 @@ impl Observer for Summary {
 
 impl Summary {
     /// The stops' own forces at this row: k·(|s| − stroke) beyond the stroke.
+    /// Wheel `i` of the linear tyre starts (`up`) or ends a time off the road at `t`.
+    #[cold]
+    fn lift_switch(&mut self, i: usize, up: bool, t: f64) {
+        if up {
+            self.lift_first[i].get_or_insert(t);
+            self.air_open[i] = Some(t);
+        } else if let Some(t0) = self.air_open[i].take() {
+            self.air[i].push([t0, t]);
+        }
+    }
+
     fn observe_stops(&mut self, row: &[f64; NCOL]) {
         for i in 0..5 {
             if let Some(stroke) = self.stop_stroke[i] {
