@@ -269,13 +269,14 @@ impl TuneMap {
             for (j, c) in self.c_seat.iter().enumerate() {
                 let (v, t) = (self.values[i][j], self.travel[i][j]);
                 if v.is_finite() && t <= limit && best.is_none_or(|b| v < b.value) {
+                    let edges = Edges::of_cell(i, j, n, m);
                     best = Some(Best {
                         k_seat: *k,
                         c_seat: *c,
                         value: v,
                         travel: t,
-                        on_edge: Edges::of_cell(i, j, n, m).any(),
-                        edges: Edges::of_cell(i, j, n, m),
+                        on_edge: edges.any(),
+                        edges,
                     });
                 }
             }

@@ -561,11 +561,7 @@ impl Observer for Summary {
                 ElementState::Airborne => {
                     self.air_open[i].get_or_insert(event.t);
                 }
-                _ => {
-                    if let Some(t0) = self.air_open[i].take() {
-                        self.air[i].push([t0, event.t]);
-                    }
-                }
+                _ => self.close_flight(i, event.t),
             },
             kind => {
                 if let Some(i) = stop_index(kind) {
@@ -584,18 +580,25 @@ impl Observer for Summary {
 }
 
 impl Summary {
-    /// The stops' own forces at this row: k·(|s| − stroke) beyond the stroke.
     /// Wheel `i` of the linear tyre starts (`up`) or ends a time off the road at `t`.
     #[cold]
     fn lift_switch(&mut self, i: usize, up: bool, t: f64) {
         if up {
             self.lift_first[i].get_or_insert(t);
             self.air_open[i] = Some(t);
-        } else if let Some(t0) = self.air_open[i].take() {
+        } else {
+            self.close_flight(i, t);
+        }
+    }
+
+    /// Ends wheel `i`'s open time off the road at `t`, if one is open.
+    fn close_flight(&mut self, i: usize, t: f64) {
+        if let Some(t0) = self.air_open[i].take() {
             self.air[i].push([t0, t]);
         }
     }
 
+    /// The stops' own forces at this row: k·(|s| − stroke) beyond the stroke.
     fn observe_stops(&mut self, row: &[f64; NCOL]) {
         for i in 0..5 {
             if let Some(stroke) = self.stop_stroke[i] {
