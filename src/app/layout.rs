@@ -629,19 +629,13 @@ fn tab_labels(ui: &Ui, mode: Mode) -> (fn(Tab) -> &'static str, bool) {
     if mode == Mode::Phone {
         return (Tab::short_label, true);
     }
-    let font = egui::TextStyle::Button.resolve(ui.style());
     let pad = 2.0 * ui.spacing().button_padding.x + ui.spacing().item_spacing.x;
     let row = |label: fn(Tab) -> &'static str| -> f32 {
         Tab::ALL
             .iter()
             .map(|t| {
-                let galley = ui.painter().layout_no_wrap(
-                    label(*t).to_owned(),
-                    font.clone(),
-                    egui::Color32::BLACK,
-                );
                 // Strong text is a little wider than the regular one measured here.
-                galley.size().x * 1.06 + pad
+                text_width(ui, label(*t), egui::TextStyle::Button) * 1.06 + pad
             })
             .sum()
     };
@@ -653,6 +647,15 @@ fn tab_labels(ui: &Ui, mode: Mode) -> (fn(Tab) -> &'static str, bool) {
     } else {
         (Tab::short_label, true)
     }
+}
+
+/// The width (points) of `text` on one line in `style`: what a row's fit is judged by.
+pub(super) fn text_width(ui: &Ui, text: &str, style: egui::TextStyle) -> f32 {
+    let font = style.resolve(ui.style());
+    ui.painter()
+        .layout_no_wrap(text.to_owned(), font, egui::Color32::BLACK)
+        .size()
+        .x
 }
 
 /// Narrowest central area (CSS px) that gets the 2 × 2 grid; narrower, one scrolling column.

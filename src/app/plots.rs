@@ -424,13 +424,7 @@ fn notice_words(
 
 /// Whether `text` and buttons `a` and `b` fit on one row of `ui`.
 fn fits_one_row(ui: &Ui, text: &str, a: &str, b: &str) -> bool {
-    let width = |t: &str, style: egui::TextStyle| {
-        let font = style.resolve(ui.style());
-        ui.painter()
-            .layout_no_wrap(t.to_owned(), font, egui::Color32::BLACK)
-            .size()
-            .x
-    };
+    let width = |t: &str, style| super::layout::text_width(ui, t, style);
     let pad = 2.0 * ui.spacing().button_padding.x + ui.spacing().item_spacing.x;
     width(text, egui::TextStyle::Body)
         + width(a, egui::TextStyle::Button)
