@@ -136,19 +136,26 @@ fn tuning_map_best_cell_is_the_brute_force_minimum() {
     assert_eq!((b.k_seat, b.c_seat, b.value), (k, c, value));
 }
 
-#[test]
-fn tune_and_frf_command_lines() {
-    let bin = env!("CARGO_BIN_EXE_ridelab");
-    let out = std::process::Command::new(bin)
-        .args(["tune", "--grid", "4", "--json", "--speed", "120"])
+/// `ridelab ARGS`'s standard output, the command having succeeded.
+fn ridelab_ok(args: &[&str]) -> String {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_ridelab"))
+        .args(args)
         .output()
         .unwrap();
     assert!(
         out.status.success(),
-        "{}",
+        "{args:?}: {}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    String::from_utf8(out.stdout).unwrap()
+}
+
+#[test]
+fn tune_and_frf_command_lines() {
+    let j: serde_json::Value = serde_json::from_str(&ridelab_ok(&[
+        "tune", "--grid", "4", "--json", "--speed", "120",
+    ]))
+    .unwrap();
     assert_eq!(j["metric"], "vdv");
     assert_eq!(j["k_seat"].as_array().unwrap().len(), 4);
     assert_eq!(j["values"].as_array().unwrap().len(), 4);
@@ -180,14 +187,10 @@ fn tune_and_frf_command_lines() {
         kb == ks[0] || kb == ks[3] || cb == cs[0] || cb == cs[3]
     );
 
-    let out = std::process::Command::new(bin)
-        .args([
-            "frf", "--points", "7", "--json", "--fmin", "0.5", "--fmax", "20",
-        ])
-        .output()
-        .unwrap();
-    assert!(out.status.success());
-    let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let j: serde_json::Value = serde_json::from_str(&ridelab_ok(&[
+        "frf", "--points", "7", "--json", "--fmin", "0.5", "--fmax", "20",
+    ]))
+    .unwrap();
     for key in ["freq_hz", "seat", "body", "pitch_rad_per_m"] {
         assert_eq!(j[key].as_array().unwrap().len(), 7, "{key}");
     }
@@ -204,7 +207,10 @@ fn tune_and_frf_command_lines() {
         vec!["frf", "--fmin", "0"],
         vec!["frf", "--points", "-3"],
     ] {
-        let out = std::process::Command::new(bin).args(&bad).output().unwrap();
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_ridelab"))
+            .args(&bad)
+            .output()
+            .unwrap();
         assert_eq!(out.status.code(), Some(2), "{bad:?}");
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(err.lines().count(), 1, "{bad:?}: {err}");
@@ -213,26 +219,16 @@ fn tune_and_frf_command_lines() {
 
 #[test]
 fn tune_ranges_from_the_command_line() {
-    let bin = env!("CARGO_BIN_EXE_ridelab");
     // Ranges from the command line: the axes span them; a best cell on the edge is said.
-    let out = std::process::Command::new(bin)
-        .args([
-            "tune",
-            "--grid",
-            "3",
-            "--k-seat-range",
-            "500:1000",
-            "--c-seat-range",
-            "50:80",
-        ])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8_lossy(&out.stdout);
+    let text = ridelab_ok(&[
+        "tune",
+        "--grid",
+        "3",
+        "--k-seat-range",
+        "500:1000",
+        "--c-seat-range",
+        "50:80",
+    ]);
     assert!(
         text.contains("k_seat 500–1000 N/m × c_seat 50–80 N·s/m (3 × 3)"),
         "{text}"

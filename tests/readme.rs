@@ -140,6 +140,11 @@ fn fixtures(dir: &Path) {
 fn run(dir: &Path, command: &str) -> String {
     let mut args = words(command);
     assert_eq!(args.remove(0), "ridelab", "{command}");
+    run_args(dir, args, command)
+}
+
+/// `ridelab ARGS` in `dir` (`command` names it in messages).
+fn run_args(dir: &Path, mut args: Vec<String>, command: &str) -> String {
     let redirect = args.iter().position(|a| a == ">").map(|i| {
         let target = args.split_off(i)[1].clone();
         // An absolute target (a system folder) lands in the scratch folder under its name.
@@ -216,7 +221,9 @@ fn the_readme_command_line_examples_run_as_written() {
     let comfort = |file: &str, extra: &[&str]| -> serde_json::Value {
         let mut args = vec!["comfort", file, "--json"];
         args.extend(extra);
-        serde_json::from_str(&run(&dir, &format!("ridelab {}", quote(&args)))).unwrap()
+        let what = format!("ridelab {}", args.join(" "));
+        let args = args.into_iter().map(str::to_owned).collect();
+        serde_json::from_str(&run_args(&dir, args, &what)).unwrap()
     };
     let phyphox = comfort("Raw Data.csv", &[]);
     assert_eq!(phyphox["source_format"], "phyphox", "{phyphox}");
@@ -244,18 +251,4 @@ fn the_readme_command_line_examples_run_as_written() {
     let completion = std::fs::read_to_string(dir.join("ridelab")).unwrap();
     assert!(completion.contains("ridelab") && completion.contains("simulate"));
     let _ = std::fs::remove_dir_all(&dir);
-}
-
-/// Arguments back into one command line (quoted where they hold a space).
-fn quote(args: &[&str]) -> String {
-    args.iter()
-        .map(|a| {
-            if a.contains(' ') {
-                format!("\"{a}\"")
-            } else {
-                (*a).to_owned()
-            }
-        })
-        .collect::<Vec<_>>()
-        .join(" ")
 }

@@ -542,15 +542,24 @@ fn every_tab_fits_a_phone_a_tablet_and_a_laptop() {
     }
 }
 
-#[test]
-fn on_a_phone_the_linear_tyres_notice_is_short_and_comes_under_the_seat() {
-    let (w, ht) = (390.0, 844.0);
+/// A phone's screen (CSS px).
+const PHONE: (f32, f32) = (390.0, 844.0);
+
+/// The app on a touch phone with its controls sheet opened by its button.
+fn phone_with_the_sheet_open() -> Harness<'static, RideLabApp> {
     let mut app = quiet();
     app.set_touch_screen(true);
-    let mut h = harness_at(w, ht, app);
+    let mut h = harness_at(PHONE.0, PHONE.1, app);
     h.run();
     h.get_by_label("Controls").click();
     h.run();
+    h
+}
+
+#[test]
+fn on_a_phone_the_linear_tyres_notice_is_short_and_comes_under_the_seat() {
+    let (w, _) = PHONE;
+    let mut h = phone_with_the_sheet_open();
     let controls = h.state().regions().controls.expect("the sheet is open");
     // The seat's panel comes first, above the sheet, and the notice under it.
     let seat = h.get_by_label_contains("Seat vertical").rect();
@@ -606,13 +615,7 @@ fn presenting_on_a_tablet_the_notice_takes_two_rows_inside_the_screen() {
 
 #[test]
 fn on_a_phone_a_swipe_after_a_slider_drag_scrolls_the_controls_at_once() {
-    let (w, ht) = (390.0, 844.0);
-    let mut app = quiet();
-    app.set_touch_screen(true);
-    let mut h = harness_at(w, ht, app);
-    h.run();
-    h.get_by_label("Controls").click();
-    h.run();
+    let mut h = phone_with_the_sheet_open();
     let slider = h.get_by_label("speed_kmh slider").rect();
     let at = |f: f32| pos2(slider.left() + f * slider.width(), slider.center().y);
     finger_drag(&mut h, at(0.3), at(0.6));
