@@ -13,7 +13,9 @@
 //! [`Settings::set`] and [`Settings::check_run`]), which re-runs the engine at once and asks the
 //! platform to save. Text is parsed only where it arrives ([`RideLabApp::set_value`]).
 
+mod announce;
 pub mod decimate;
+mod describe;
 pub mod extras;
 mod handle;
 mod io;
@@ -79,6 +81,9 @@ pub enum PlatformRequest {
     /// Open a file picker for an accelerometer record (`.csv`, `.txt`) and hand the chosen
     /// file to [`RideLabApp::record_opened`] ("Open record…").
     OpenRecord,
+    /// Say this sentence to screen readers (the page's polite live region): each new run's
+    /// result and the notices (`announce`).
+    Announce(String),
 }
 
 /// What the central plots show.
@@ -218,6 +223,8 @@ pub struct RideLabApp {
     plot_cache: decimate::PlotCache,
     tabs: tabs::TabViews,
     record: record::RecordView,
+    /// Say each run's result and the notices through the outbox ([`PlatformRequest::Announce`]).
+    announce: bool,
 }
 
 impl Default for RideLabApp {
@@ -245,6 +252,7 @@ impl Default for RideLabApp {
             plot_cache: decimate::PlotCache::default(),
             tabs: tabs::TabViews::default(),
             record: record::RecordView::default(),
+            announce: false,
         }
     }
 }
@@ -324,6 +332,7 @@ impl RideLabApp {
         } else {
             format!("{} refused: {e}{kept}", key.name())
         };
+        self.say(msg.clone());
         self.field_errors.insert(key, msg);
     }
 
@@ -424,6 +433,39 @@ impl RideLabApp {
         self.next_id += 1;
         self.run = runs::compute(self.next_id, &self.settings, self.clock);
         self.clamp_time();
+        if self.announce {
+            let text = match &self.run {
+                Ok(r) => announce::run_sentence(&r.summary),
+                Err(e) => announce::refusal_sentence(e),
+            };
+            self.say(text);
+        }
+    }
+
+    /// Turns on the announcements for screen readers: from now on each new run's result, each
+    /// notice and each refusal also go to the outbox as [`PlatformRequest::Announce`] (the
+    /// page's live region). Off by default.
+    pub fn set_announcements(&mut self, on: bool) {
+        self.announce = on;
+    }
+
+    /// Queues `text` for the live region, after what this frame already says.
+    fn say(&mut self, text: String) {
+        if !self.announce {
+            return;
+        }
+        let queued = self.outbox.iter_mut().find_map(|r| match r {
+            PlatformRequest::Announce(t) => Some(t),
+            _ => None,
+        });
+        match queued {
+            Some(t) if !t.contains(&text) => {
+                t.push(' ');
+                t.push_str(&text);
+            }
+            Some(_) => {}
+            None => self.outbox.push(PlatformRequest::Announce(text)),
+        }
     }
 
     fn clamp_time(&mut self) {
@@ -633,6 +675,7 @@ impl RideLabApp {
     fn notice(&mut self, text: impl Into<String>) {
         let text = text.into();
         if !self.notices.contains(&text) {
+            self.say(text.clone());
             self.notices.push(text);
         }
         const MAX: usize = 8;

@@ -210,6 +210,10 @@ fn slider_widget(
                 )
                 .accessible_name(format!("{name} slider"))
                 .on_hover_text(format!("{meaning} ({lo} … {hi} {unit})"));
+            // A screen reader says the value with its unit ("8000 N/m": aria-valuetext).
+            let said = format!("{} {unit}", super::format_sig(current, 6));
+            r.ctx
+                .accesskit_node_builder(r.id, |b| b.set_value(said.trim_end()));
             if r.changed() && v != current {
                 // Refusals are shown under the group.
                 let _ = app.set(key, Value::Number(v));

@@ -671,6 +671,16 @@ fn panel(
     if bands {
         band_labels(ui, &resp);
     }
+    let (title, _, _) = PANELS[dof];
+    let extra = if bands {
+        let edges: Vec<f64> = BANDS.iter().map(|b| b.0).collect();
+        super::describe::comfort_lines(run, &edges)
+    } else {
+        String::new()
+    };
+    let text = super::describe::curves(app, run, col, scale, unit, &extra);
+    let name = format!("{title}, {} [{unit}]", quantity(view, dof));
+    super::describe::expose(ui, resp.response.id, &name, &text);
     resp.inner
 }
 
@@ -749,20 +759,21 @@ fn road_plot(
             40,
         )
     };
-    base_plot(("ridelab_road", 0), shape, link, "mm")
-        .show(ui, |pui| {
-            for corner in 0..4 {
-                for [a, b] in s.airborne_intervals.get(corner) {
-                    pui.span(
-                        Span::new(format!("{} off the road", DOF_NAMES[4 + corner]), *a..=*b)
-                            .axis(egui_plot::Axis::X)
-                            .fill(shade(corner)),
-                    );
-                }
+    let resp = base_plot(("ridelab_road", 0), shape, link, "mm").show(ui, |pui| {
+        for corner in 0..4 {
+            for [a, b] in s.airborne_intervals.get(corner) {
+                pui.span(
+                    Span::new(format!("{} off the road", DOF_NAMES[4 + corner]), *a..=*b)
+                        .axis(egui_plot::Axis::X)
+                        .fill(shade(corner)),
+                );
             }
-            lines_and_cursor(pui, lines, time_s)
-        })
-        .inner
+        }
+        lines_and_cursor(pui, lines, time_s)
+    });
+    let text = super::describe::curves(app, run, COL_ROAD, 1000.0, "mm", "");
+    super::describe::expose(ui, resp.response.id, "Road under the wheels [mm]", &text);
+    resp.inner
 }
 
 /// Draws `lines` and the shared time cursor at `time_s` (s); returns the time clicked, which

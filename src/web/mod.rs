@@ -6,6 +6,7 @@
 //! | `platform` | the platform side of the app's [`PlatformRequest`] outbox: localStorage, URL hash (`replaceState`, `hashchange`), clipboard, downloads, file pickers; reading files dropped on the canvas (eframe's own `drop` listener delivers them in `RawInput::dropped_files`) |
 //! | `handle` | the typed JS handle `window.ridelab` (a `#[wasm_bindgen]` class, `RideLab` in the generated `.d.ts`) |
 //! | `fonts` | the fonts the page ships: subsets of egui's Ubuntu Light and Hack (`assets/fonts/`) |
+//! | `a11y` | accessibility: the DOM mirror of egui's AccessKit tree (`#ridelab_a11y`), the live region (`#ridelab_status`) |
 //! | `locator` | `window.ridelab.widgetRect(text)`, the widget locator of the browser tests: only with the cargo feature `test-locator` |
 //!
 //! Compiled for `wasm32` only (see `lib.rs`). `web/index.html` holds the canvas
@@ -19,6 +20,7 @@
 //!
 //! [`PlatformRequest`]: crate::app::PlatformRequest
 
+mod a11y;
 mod fonts;
 mod handle;
 #[cfg(feature = "test-locator")]
@@ -168,6 +170,8 @@ fn restore_app() -> RideLabApp {
     let mut app = RideLabApp::from_settings(platform::saved_settings().as_deref());
     app.set_clock(platform::now_ms);
     app.set_touch_screen(platform::touch_screen());
+    // Runs, notices and refusals are said in the live region (`a11y`), the link's own too.
+    app.set_announcements(true);
     app.apply_hash(&platform::current_hash());
     app
 }
@@ -188,6 +192,7 @@ async fn run() -> Result<(), String> {
         .and_then(|w| w.document())
         .ok_or("no window.document")?;
     let canvas = canvas(&document)?;
+    let canvas_el: web_sys::HtmlElement = canvas.clone().into();
     let shared: SharedRc = Rc::new(RefCell::new(Shared {
         app: restore_app(),
         ctx: None,
@@ -211,6 +216,13 @@ async fn run() -> Result<(), String> {
         .map_err(|err| format!("could not start the app: {err:?}"))?;
     handle::install(&shared)?;
     platform::listen_for_hash(&shared)?;
+    let ctx = shared.borrow().ctx.clone();
+    if let Some(ctx) = ctx
+        && let Err(e) = a11y::install(&ctx, &canvas_el)
+    {
+        // The app works without the mirror; say why a screen reader finds nothing.
+        web_sys::console::warn_1(&format!("RideLab: no accessibility mirror: {e}").into());
+    }
     if let Some(loading) = document.get_element_by_id(LOADING_ID) {
         loading.remove();
     }

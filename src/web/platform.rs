@@ -99,6 +99,10 @@ fn perform_one(shared: &SharedRc, req: PlatformRequest) -> Result<(), String> {
         PlatformRequest::OpenFile => open_file(shared, OPEN_ACCEPT, OpenAs::Content),
         PlatformRequest::OpenRecord => open_file(shared, RECORD_ACCEPT, OpenAs::Record),
         PlatformRequest::SavePicture { filename } => save_picture(shared, filename),
+        PlatformRequest::Announce(text) => {
+            super::a11y::announce(&text);
+            Ok(())
+        }
     }
 }
 

@@ -9,7 +9,8 @@
 // `node tests/browser/run.mjs` (builds both first unless RIDELAB_NO_BUILD=1).
 // Env: RIDELAB_DIST (default dist-test), RIDELAB_SMOKE_DIST (default dist), CHROMIUM (default /usr/bin/chromium),
 // RIDELAB_SKIP_SMOKE=1 (skip smoke.mjs), RIDELAB_SKIP_LAYOUT=1 (skip layout.mjs: phone, tablet, laptop, projector and
-// presentation layouts on dist-test/), RIDELAB_SKIP_LINKS=1 (skip links.mjs: bad links and stored settings on dist/).
+// presentation layouts on dist-test/), RIDELAB_SKIP_LINKS=1 (skip links.mjs: bad links and stored settings on dist/),
+// RIDELAB_SKIP_A11Y=1 (skip a11y.mjs: axe-core, the accessibility tree and the keyboard on dist-test/).
 //
 // Prints one `ok  `/`FAIL` line per check, figures as `figure: …` lines, and finally `N passed, M failed`;
 // exits non-zero on any failure. Screenshots and figures.json land in tests/browser/artifacts/ (gitignored).
@@ -178,6 +179,8 @@ if (process.env.RIDELAB_SKIP_SMOKE !== "1") await child("smoke.mjs", "smoke", "R
 if (process.env.RIDELAB_SKIP_LAYOUT !== "1") await child("layout.mjs", "layout", "RIDELAB_LAYOUT_PORT", dist);
 // links.mjs: bad links and stored settings never break the page (the published site).
 if (process.env.RIDELAB_SKIP_LINKS !== "1") await child("links.mjs", "links", "RIDELAB_LINKS_PORT", smokeDist);
+// a11y.mjs: axe-core, Chromium's accessibility tree and the keyboard alone (the DOM mirror, src/web/a11y).
+if (process.env.RIDELAB_SKIP_A11Y !== "1") await child("a11y.mjs", "a11y", "RIDELAB_A11Y_PORT", dist);
 
 // --- 2. this file's checks: one server at a random free port on 127.0.0.1 ----------------------------------
 const port = await freePort();

@@ -243,14 +243,16 @@ impl TuneView {
 
     fn controls(&mut self, ui: &mut egui::Ui, scenario: &Scenario) {
         ui.horizontal_wrapped(|ui| {
-            ui.label("metric:");
+            let name = ui.label("metric:").id;
             egui::ComboBox::from_id_salt("extras_tune_metric")
                 .selected_text(metric_label(self.settings.metric))
                 .show_ui(ui, |ui| {
                     for m in Metric::ALL {
                         ui.selectable_value(&mut self.settings.metric, m, metric_label(m));
                     }
-                });
+                })
+                .response
+                .labelled_by(name);
             ui.separator();
             ui.radio_value(
                 &mut self.all_speeds,
@@ -265,7 +267,7 @@ impl TuneView {
         });
         ui.horizontal_wrapped(|ui| {
             let mut mm = self.settings.travel_limit * 1000.0;
-            ui.label("seat travel limit:");
+            let name = ui.label("seat travel limit:").id;
             if ui
                 .add(
                     egui::DragValue::new(&mut mm)
@@ -273,19 +275,22 @@ impl TuneView {
                         .speed(0.5)
                         .suffix(" mm"),
                 )
+                .labelled_by(name)
                 .changed()
             {
                 self.settings.travel_limit = mm / 1000.0;
             }
             ui.separator();
-            ui.label("grid:");
+            let name = ui.label("grid:").id;
             egui::ComboBox::from_id_salt("extras_tune_grid")
                 .selected_text(format!("{0} × {0}", self.settings.grid))
                 .show_ui(ui, |ui| {
                     for g in [8usize, 16, 24, 32, 48] {
                         ui.selectable_value(&mut self.settings.grid, g, format!("{g} × {g}"));
                     }
-                });
+                })
+                .response
+                .labelled_by(name);
             ui.separator();
             let (mut k0, mut k1) = self.settings.k_range;
             let (mut c0, mut c1) = self.settings.c_range;
@@ -294,25 +299,29 @@ impl TuneView {
                 egui::DragValue::new(&mut k0)
                     .range(100.0..=k1 * 0.99)
                     .speed(50.0),
-            );
+            )
+            .accessible_name("k_seat from (N/m)");
             ui.label("–");
             ui.add(
                 egui::DragValue::new(&mut k1)
                     .range(k0 * 1.01..=1e7)
                     .speed(50.0),
-            );
+            )
+            .accessible_name("k_seat to (N/m)");
             ui.label("N/m   c:");
             ui.add(
                 egui::DragValue::new(&mut c0)
                     .range(1.0..=c1 * 0.99)
                     .speed(10.0),
-            );
+            )
+            .accessible_name("c_seat from (N·s/m)");
             ui.label("–");
             ui.add(
                 egui::DragValue::new(&mut c1)
                     .range(c0 * 1.01..=1e6)
                     .speed(10.0),
-            );
+            )
+            .accessible_name("c_seat to (N·s/m)");
             ui.label("N·s/m");
             self.settings.k_range = (k0, k1);
             self.settings.c_range = (c0, c1);

@@ -1,0 +1,234 @@
+//! Accessibility of the interface, driven headless with egui_kittest: every control in egui's
+//! AccessKit output has a name, on every tab of a phone (sheet closed and open), a laptop and
+//! presentation mode; sliders carry their value with its unit; runs, notices and refusals are
+//! announced through the outbox when announcements are on (never otherwise).
+
+#![cfg(not(target_arch = "wasm32"))]
+
+use egui::accesskit::Role;
+use egui::vec2;
+use egui_kittest::Harness;
+use egui_kittest::kittest::{NodeT, Queryable};
+use ridelab::app::{PlatformRequest, RideLabApp, Tab};
+
+fn harness_at(w: f32, h: f32, app: RideLabApp) -> Harness<'static, RideLabApp> {
+    Harness::builder()
+        .with_size(vec2(w, h))
+        .build_ui_state(|ui, app: &mut RideLabApp| app.ui(ui), app)
+}
+
+/// The app without the paper-study overlay (computed over frames), so that `run` settles.
+fn quiet() -> RideLabApp {
+    let mut app = RideLabApp::default();
+    app.set_study_mode(false);
+    app
+}
+
+/// Roles a user operates: each must have a name.
+fn is_control(role: Role) -> bool {
+    matches!(
+        role,
+        Role::Button
+            | Role::DefaultButton
+            | Role::CheckBox
+            | Role::RadioButton
+            | Role::Switch
+            | Role::ComboBox
+            | Role::EditableComboBox
+            | Role::Slider
+            | Role::SpinButton
+            | Role::TextInput
+            | Role::MultilineTextInput
+            | Role::SearchInput
+            | Role::Tab
+            | Role::Link
+            | Role::MenuItem
+            | Role::ListBoxOption
+    )
+}
+
+/// Every control (role, bounds) in the harness's AccessKit tree without a name.
+fn unnamed(h: &Harness<'_, RideLabApp>) -> Vec<String> {
+    h.root()
+        .children_recursive()
+        .filter_map(|n| {
+            let ak = n.accesskit_node();
+            let named = ak.label().is_some_and(|l| !l.trim().is_empty());
+            (is_control(ak.role()) && !named).then(|| {
+                format!(
+                    "{:?} at {:?} (value {:?})",
+                    ak.role(),
+                    ak.data().bounds(),
+                    ak.value()
+                )
+            })
+        })
+        .collect()
+}
+
+/// The labels of the tab buttons at this width: full, medium or short titles.
+fn click_tab(h: &mut Harness<'_, RideLabApp>, t: Tab, what: &str) {
+    let title = [t.label(), t.medium_label(), t.short_label()]
+        .into_iter()
+        .find(|l| h.query_by_label(l).is_some())
+        .unwrap_or_else(|| panic!("{what}: no tab {}", t.label()));
+    h.get_by_label(title).click();
+    // Some views compute over several frames (the tuning map) or animate: step, not settle.
+    h.run_steps(4);
+    assert_eq!(h.state().tab(), t, "{what}");
+}
+
+/// Walks every tab of `h` and collects the unnamed controls of each.
+fn walk_tabs(h: &mut Harness<'_, RideLabApp>, what: &str, missing: &mut Vec<String>) {
+    for t in Tab::ALL {
+        click_tab(h, t, what);
+        missing.extend(
+            unnamed(h)
+                .into_iter()
+                .map(|m| format!("{what}, {}: {m}", t.label())),
+        );
+    }
+}
+
+#[test]
+fn every_control_has_a_name_on_every_tab_and_layout() {
+    let mut missing = Vec::new();
+    // A laptop: the controls panel and the readout beside the plots.
+    let mut h = harness_at(1280.0, 720.0, quiet());
+    h.run();
+    walk_tabs(&mut h, "laptop", &mut missing);
+    // A phone: the plots first, then its controls sheet.
+    let mut app = quiet();
+    app.set_touch_screen(true);
+    let mut h = harness_at(390.0, 844.0, app);
+    h.run();
+    walk_tabs(&mut h, "phone", &mut missing);
+    click_tab(&mut h, Tab::TimeHistories, "phone");
+    h.get_by_label("Controls").click();
+    h.run();
+    assert!(h.state().regions().controls.is_some(), "the sheet is open");
+    missing.extend(unnamed(&h).into_iter().map(|m| format!("phone sheet: {m}")));
+    // Presentation mode (its tabs are in a menu of its bar), then its editor.
+    let mut h = harness_at(1280.0, 720.0, quiet());
+    h.state_mut().apply_hash("#present=1");
+    h.run();
+    missing.extend(
+        unnamed(&h)
+            .into_iter()
+            .map(|m| format!("presentation: {m}")),
+    );
+    h.get_by_label("Controls").click();
+    h.run();
+    missing.extend(
+        unnamed(&h)
+            .into_iter()
+            .map(|m| format!("presentation editor: {m}")),
+    );
+    assert!(
+        missing.is_empty(),
+        "{} unnamed controls:\n{}",
+        missing.len(),
+        missing.join("\n")
+    );
+}
+
+#[test]
+fn the_check_finds_an_unnamed_control() {
+    // The walk above would pass on an empty tree: here it must catch an icon-only button.
+    let mut h = Harness::builder()
+        .with_size(vec2(200.0, 100.0))
+        // (kittest's own check would stop at the unnamed button first.)
+        .with_accessibility_check(false)
+        .build_ui(|ui| {
+            ui.add(egui::Button::new(""));
+            ui.button("named").clicked();
+        });
+    h.run();
+    let found: Vec<_> = h
+        .root()
+        .children_recursive()
+        .filter(|n| is_control(n.accesskit_node().role()))
+        .map(|n| n.accesskit_node().label())
+        .collect();
+    assert_eq!(found.len(), 2, "{found:?}");
+    assert!(found.contains(&None), "{found:?}");
+}
+
+#[test]
+fn sliders_say_their_value_with_its_unit() {
+    let mut h = harness_at(1280.0, 720.0, quiet());
+    h.run();
+    h.state_mut().set_value("k_seat", "9000").unwrap();
+    h.run();
+    let slider = h.get_by_label("k_seat slider");
+    let ak = slider.accesskit_node();
+    assert_eq!(ak.role(), Role::Slider);
+    assert_eq!(ak.numeric_value(), Some(9000.0));
+    assert_eq!(ak.value().as_deref(), Some("9000 N/m"));
+    let speed = h.get_by_label("speed_kmh slider");
+    assert_eq!(
+        speed.accesskit_node().value().as_deref(),
+        Some("60 km/h"),
+        "the paper's speed"
+    );
+}
+
+/// The live-region sentences in `out`.
+fn announced(out: &[PlatformRequest]) -> Vec<&str> {
+    out.iter()
+        .filter_map(|r| match r {
+            PlatformRequest::Announce(t) => Some(t.as_str()),
+            _ => None,
+        })
+        .collect()
+}
+
+#[test]
+fn each_run_and_each_notice_is_announced_once_announcements_are_on() {
+    let mut app = quiet();
+    app.handle_set("speed_kmh", "90").unwrap();
+    assert!(
+        announced(&app.take_outbox()).is_empty(),
+        "off by default (the CLI-like uses and the other tests see no announcements)"
+    );
+    app.set_announcements(true);
+    app.handle_set("speed_kmh", "72").unwrap();
+    let out = app.take_outbox();
+    let said = announced(&out);
+    assert_eq!(said.len(), 1, "{said:?}");
+    let s = app.summary().unwrap();
+    // The sentence carries the run's own figures (rounded as written here).
+    let seat_mm = 1000.0 * s.peaks.get("x_seat").unwrap().value;
+    assert!(
+        said[0].starts_with("Road 1, 72 km/h: seat peak "),
+        "{}",
+        said[0]
+    );
+    assert!(
+        said[0].contains(&format!("{:.1} mm", seat_mm))
+            || said[0].contains(&format!("{:.0} mm", seat_mm)),
+        "{seat_mm} mm in {}",
+        said[0]
+    );
+    assert!(said[0].contains("a_w "), "{}", said[0]);
+    assert!(
+        said[0].contains(s.seat_comfort.class.label()),
+        "{}",
+        said[0]
+    );
+    // A refusal is said too, naming the field.
+    assert!(app.handle_set("speed_kmh", "fast").is_err());
+    let out = app.take_outbox();
+    let said = announced(&out);
+    assert_eq!(said.len(), 1, "{said:?}");
+    assert!(said[0].contains("speed_kmh"), "{}", said[0]);
+    // A refused link entry reaches the live region as its notice does.
+    app.apply_hash("#bogus_name=1");
+    let out = app.take_outbox();
+    let said = announced(&out).join(" ");
+    assert!(
+        app.notices().iter().any(|n| said.contains(n.as_str())),
+        "{said:?} vs {:?}",
+        app.notices()
+    );
+}
