@@ -232,3 +232,116 @@ fn each_run_and_each_notice_is_announced_once_announcements_are_on() {
         app.notices()
     );
 }
+
+#[test]
+fn the_tabs_form_a_tab_list_and_panels_have_headings() {
+    let mut h = harness_at(1280.0, 720.0, quiet());
+    h.run();
+    let lists: Vec<_> = h
+        .root()
+        .children_recursive()
+        .filter(|n| n.accesskit_node().role() == Role::TabList)
+        .collect();
+    assert_eq!(lists.len(), 1, "one tab list");
+    let tabs: Vec<String> = lists[0]
+        .children()
+        .filter_map(|n| n.accesskit_node().label())
+        .collect();
+    assert_eq!(tabs.len(), Tab::ALL.len(), "{tabs:?}");
+    for (name, t) in tabs.iter().zip(Tab::ALL) {
+        assert!(
+            [t.label(), t.medium_label(), t.short_label()].contains(&name.as_str()),
+            "{name} is not tab {} (in order, inside the list)",
+            t.label()
+        );
+    }
+    let headings: Vec<String> = h
+        .root()
+        .children_recursive()
+        .filter(|n| n.accesskit_node().role() == Role::Heading)
+        .filter_map(|n| n.accesskit_node().label())
+        .collect();
+    assert!(
+        headings.iter().any(|t| t.starts_with("RideLab"))
+            && headings.iter().any(|t| t == "Run figures"),
+        "{headings:?}"
+    );
+}
+
+#[test]
+fn plots_have_a_name_and_a_description_in_numbers() {
+    let mut h = harness_at(1280.0, 720.0, quiet());
+    h.run();
+    let images: Vec<(String, String)> = h
+        .root()
+        .children_recursive()
+        .filter(|n| n.accesskit_node().role() == Role::Image)
+        .map(|n| {
+            let ak = n.accesskit_node();
+            (
+                ak.label().unwrap_or_default(),
+                ak.description().unwrap_or_default(),
+            )
+        })
+        .collect();
+    assert_eq!(images.len(), 5, "four panels and the road: {images:?}");
+    let seat = images
+        .iter()
+        .find(|(name, _)| name.starts_with("Seat vertical"))
+        .expect("the seat's plot");
+    let s = h.state().summary().unwrap();
+    let p = s.peaks.get("x_seat").unwrap();
+    // Its description gives the run's peak (mm) and time, as the engine found them.
+    let mm = 1000.0 * p.value;
+    assert!(
+        seat.1.contains(&format!("{mm:.1} mm")) || seat.1.contains(&format!("{mm:.0} mm")),
+        "{mm} in {}",
+        seat.1
+    );
+    assert!(seat.1.contains(" s"), "{}", seat.1);
+}
+
+#[test]
+fn question_mark_lists_the_shortcuts_and_escape_closes_the_list_and_the_phone_sheet() {
+    let mut h = harness_at(1280.0, 720.0, quiet());
+    h.run();
+    assert!(!h.state().shortcuts_open());
+    h.event(egui::Event::Text("?".into()));
+    h.run();
+    assert!(h.state().shortcuts_open());
+    assert!(
+        h.query_by_label("Page Down / Page Up").is_some(),
+        "the list is shown"
+    );
+    h.key_press(egui::Key::Escape);
+    h.run();
+    assert!(!h.state().shortcuts_open());
+    // Its button opens it too.
+    h.get_by_label("Keyboard shortcuts").click();
+    h.run();
+    assert!(h.state().shortcuts_open());
+
+    let mut app = quiet();
+    app.set_touch_screen(true);
+    let mut h = harness_at(390.0, 844.0, app);
+    h.run();
+    h.get_by_label("Controls").click();
+    h.run();
+    assert!(h.state().controls_open());
+    h.key_press(egui::Key::Escape);
+    h.run();
+    assert!(!h.state().controls_open(), "Escape closes the sheet");
+}
+
+#[test]
+fn reduced_motion_stops_what_moves_by_itself() {
+    let mut app = quiet();
+    assert!(
+        app.animates_by_itself(),
+        "the modes view oscillates by default"
+    );
+    app.set_reduced_motion(false);
+    assert!(app.animates_by_itself());
+    app.set_reduced_motion(true);
+    assert!(!app.animates_by_itself());
+}

@@ -19,6 +19,18 @@ pub(super) fn expose(ui: &Ui, id: egui::Id, name: &str, description: &str) {
     });
 }
 
+/// Marks the label `r` a heading of `level` (1 the page's title, 2 a panel's).
+pub(super) fn heading(r: &egui::Response, level: usize) {
+    r.ctx.accesskit_node_builder(r.id, |b| {
+        // A label's text is its value; a heading's is its name.
+        if let Some(text) = b.value().map(str::to_owned) {
+            b.set_label(text);
+        }
+        b.set_role(egui::accesskit::Role::Heading);
+        b.set_level(level);
+    });
+}
+
 /// "peak 18.1 mm at 0.52 s" for column `col` of `s`, in display units (`scale`, `unit`).
 fn peak_text(s: &RunSummary, col: usize, scale: f64, unit: &str) -> Option<String> {
     let p = s.peaks.get(COLUMNS[col])?;

@@ -438,11 +438,12 @@ fn top_bar(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
         present_bar(app, ui, mode);
     } else {
         ui.horizontal_wrapped(|ui| {
-            ui.heading(match mode {
+            let h = ui.heading(match mode {
                 Mode::Phone => "RideLab",
                 Mode::Tablet => "RideLab — 8-DOF ride simulator",
                 Mode::Laptop | Mode::Projector => TITLE,
             });
+            super::describe::heading(&h, 1);
             if mode == Mode::Phone {
                 view_buttons(app, ui, mode);
                 more_menu(app, ui);
@@ -515,6 +516,7 @@ fn more_menu(app: &mut RideLabApp, ui: &mut Ui) {
 }
 
 fn file_buttons(app: &mut RideLabApp, ui: &mut Ui) {
+    super::keys::button(app, ui);
     if ui
         .button("Copy link")
         .on_hover_text("Copy a link to these settings")
@@ -667,6 +669,11 @@ fn central(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
         // (Presentation mode has them in a menu of its bar.)
         let (label, short) = tab_labels(ui, mode);
         ui.horizontal_wrapped(|ui| {
+            // The tabs form a tab list for screen readers (the page's mirror: role=tablist).
+            ui.ctx().accesskit_node_builder(ui.unique_id(), |b| {
+                b.set_role(egui::accesskit::Role::TabList);
+                b.set_label("Views");
+            });
             if short {
                 // Six short tabs on one row of a 390 px phone (or a squeezed centre).
                 ui.spacing_mut().button_padding.x = 6.0;

@@ -14,11 +14,14 @@
 //! platform to save. Text is parsed only where it arrives ([`RideLabApp::set_value`]).
 
 mod announce;
+#[cfg(test)]
+mod contrast;
 pub mod decimate;
 mod describe;
 pub mod extras;
 mod handle;
 mod io;
+mod keys;
 pub mod layout;
 mod panel;
 mod plots;
@@ -225,6 +228,8 @@ pub struct RideLabApp {
     record: record::RecordView,
     /// Say each run's result and the notices through the outbox ([`PlatformRequest::Announce`]).
     announce: bool,
+    /// The "Keyboard shortcuts" list is open (`keys`).
+    shortcuts_open: bool,
 }
 
 impl Default for RideLabApp {
@@ -253,6 +258,7 @@ impl Default for RideLabApp {
             tabs: tabs::TabViews::default(),
             record: record::RecordView::default(),
             announce: false,
+            shortcuts_open: false,
         }
     }
 }
@@ -263,8 +269,30 @@ pub const TITLE: &str = "RideLab — 8-DOF ride simulator (Newmark average accel
 impl RideLabApp {
     /// Draw the whole interface into `ui`, arranged for its width ([`layout`]).
     pub fn ui(&mut self, ui: &mut egui::Ui) {
+        keys::handle(self, ui.ctx());
         layout::show(self, ui);
+        keys::window(self, ui.ctx());
         record::drop_hint(ui.ctx());
+    }
+
+    /// The user asked for less motion (`prefers-reduced-motion: reduce`): nothing moves by
+    /// itself — the modes view starts still (drawn at its extreme; its "animate" box restarts
+    /// it) and the car animation waits for Play, as it always does.
+    pub fn set_reduced_motion(&mut self, reduce: bool) {
+        if reduce {
+            self.tabs.modes.animate = false;
+            self.tabs.car.playing = false;
+        }
+    }
+
+    /// Whether anything animates by itself (the modes view's oscillation, the car playing).
+    pub fn animates_by_itself(&self) -> bool {
+        self.tabs.modes.animate || self.tabs.car.playing
+    }
+
+    /// Whether the "Keyboard shortcuts" list is open.
+    pub fn shortcuts_open(&self) -> bool {
+        self.shortcuts_open
     }
 
     fn notice_area(&mut self, ui: &mut egui::Ui) {

@@ -193,7 +193,8 @@ fn legend_entries(app: &RideLabApp, run: &RunData, compact: bool) -> Vec<LegendE
             entries.push(LegendEntry {
                 label: format!("{v:.0}{unit}"),
                 color: theme::SPEEDS[i % theme::SPEEDS.len()],
-                dashed: false,
+                // Told apart by line style too, not by colour alone.
+                dashed: i % 2 == 1,
                 strong: (v - now).abs() < 1e-9,
             });
         }
@@ -625,6 +626,11 @@ fn panel(
                 lines.push(
                     Line::new(format!("{v:.0} km/h"), pts)
                         .color(theme::SPEEDS[i % theme::SPEEDS.len()])
+                        .style(if i % 2 == 1 {
+                            LineStyle::dashed_loose()
+                        } else {
+                            LineStyle::Solid
+                        })
                         .width(width),
                 );
             }

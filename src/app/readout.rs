@@ -126,7 +126,8 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
 
 fn body(app: &mut RideLabApp, ui: &mut Ui) {
     ui.add_space(4.0);
-    ui.heading("Run figures");
+    let h = ui.heading("Run figures");
+    super::describe::heading(&h, 2);
     let Some(run) = app.current().cloned() else {
         if let Some(e) = app.run_error() {
             theme::refusal(ui, e);

@@ -8,7 +8,7 @@ use crate::analysis::comfort::ComfortClass;
 /// Main text colour.
 pub const TEXT: Color32 = Color32::from_rgb(20, 20, 24);
 /// Warnings and refusals.
-pub const WARN: Color32 = Color32::from_rgb(190, 80, 0);
+pub const WARN: Color32 = Color32::from_rgb(175, 70, 0);
 /// Errors.
 pub const ERROR: Color32 = Color32::from_rgb(190, 20, 20);
 /// Notice background.
@@ -41,20 +41,21 @@ pub const CURRENT: Color32 = Color32::from_rgb(20, 20, 24);
 pub const BASELINE: Color32 = Color32::from_rgb(110, 110, 110);
 /// The time scrubber.
 pub const CURSOR: Color32 = Color32::from_rgb(200, 0, 120);
-/// Five colours for the paper's five speeds.
+/// Five colours for the paper's five speeds (Okabe–Ito hues, the light ones darkened to 3:1 on
+/// the panel's background: `contrast` tests it; odd ones are also dashed).
 pub const SPEEDS: [Color32; 5] = [
     Color32::from_rgb(0, 114, 178),
     Color32::from_rgb(0, 158, 115),
-    Color32::from_rgb(230, 159, 0),
+    Color32::from_rgb(180, 120, 0),
     Color32::from_rgb(213, 94, 0),
-    Color32::from_rgb(204, 121, 167),
+    Color32::from_rgb(190, 80, 150),
 ];
 /// Four colours for the wheels fl, rl, fr, rr.
 pub const WHEELS: [Color32; 4] = [
     Color32::from_rgb(0, 114, 178),
-    Color32::from_rgb(86, 180, 233),
+    Color32::from_rgb(50, 140, 200),
     Color32::from_rgb(213, 94, 0),
-    Color32::from_rgb(230, 159, 0),
+    Color32::from_rgb(180, 120, 0),
 ];
 
 /// Colour of a comfort class, green (not uncomfortable) to red (extremely uncomfortable).

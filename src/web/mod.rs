@@ -170,6 +170,7 @@ fn restore_app() -> RideLabApp {
     let mut app = RideLabApp::from_settings(platform::saved_settings().as_deref());
     app.set_clock(platform::now_ms);
     app.set_touch_screen(platform::touch_screen());
+    app.set_reduced_motion(platform::reduced_motion());
     // Runs, notices and refusals are said in the live region (`a11y`), the link's own too.
     app.set_announcements(true);
     app.apply_hash(&platform::current_hash());

@@ -261,6 +261,17 @@ pub(super) fn touch_screen() -> bool {
             .is_some_and(|m| m.matches())
 }
 
+/// Whether the user asked for less motion (`prefers-reduced-motion: reduce`).
+pub(super) fn reduced_motion() -> bool {
+    window()
+        .and_then(|w| {
+            w.match_media("(prefers-reduced-motion: reduce)")
+                .ok()
+                .flatten()
+        })
+        .is_some_and(|m| m.matches())
+}
+
 /// Sizes the canvas's drawing buffer to its CSS box × `devicePixelRatio` when the two
 /// disagree by more than a pixel; returns whether it did. Chromium's device emulation (DevTools'
 /// device mode, the headless phone tests) reports `devicePixelContentBoxSize` in CSS px,

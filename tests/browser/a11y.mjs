@@ -139,6 +139,12 @@ try {
     await activate(page, tabs[0], "tab");
     await page.waitForTimeout(300);
 
+    // The groups the panel starts with closed, opened through their DOM nodes.
+    for (const g of ["Tyres", "Masses and inertias", "Geometry (where the seat sits)"]) {
+      check(`the controls group "${g}" opens from its DOM node`, await activate(page, g));
+    }
+    await page.waitForTimeout(300);
+    await frames(page, 4);
     // The accessibility tree Chromium gives screen readers.
     const ax = await axTree(page);
     const sliders = ax.filter((n) => n.role === "slider");
@@ -196,8 +202,9 @@ try {
     const after = await settings(page);
     const said = await status(page);
     check("ArrowRight on the speed slider changes the run (settings())", /speed_kmh=/.test(after) && after !== before, `"${before}" -> "${after}"`);
-    const kmh = /speed_kmh=([\d.]+)/.exec(after)?.[1];
-    check("… and the live region says the new run", kmh && said.includes(`${Number(kmh)} km/h`) && /a_w/.test(said), said);
+    const kmh = Number(/speed_kmh=([\d.]+)/.exec(after)?.[1]);
+    const saidKmh = Number(/([\d.]+) km\/h:/.exec(said)?.[1]);
+    check("… and the live region says the new run", kmh > 0 && Math.abs(saidKmh - kmh) <= 0.001 * kmh && /a_w/.test(said), `${kmh} km/h: "${said}"`);
     await page.keyboard.press("End");
     await frames(page, 6);
     const end = await settings(page);

@@ -69,6 +69,12 @@ pub fn install(ctx: &egui::Context, canvas: &HtmlElement) -> Result<(), String> 
             .set_attribute("aria-label", "Text entry")
             .map_err(|e| format!("text agent label: {e:?}"))?;
     }
+    // The canvas is a picture of what the mirror says: out of the Tab order and hidden from
+    // screen readers (a click still focuses it, for egui's own keyboard handling).
+    canvas.set_tab_index(-1);
+    canvas
+        .set_attribute("aria-hidden", "true")
+        .map_err(|e| format!("canvas: {e:?}"))?;
     dom::listen(&container, canvas)?;
     STATE.with(|s| {
         *s.borrow_mut() = Some(State {

@@ -1,0 +1,93 @@
+//! WCAG 2.1 contrast of the interface's colours (relative luminance, ratio), and the tests
+//! that hold them to 4.5:1 for text and 3:1 for curves and the focus ring (1.4.3, 1.4.11) on
+//! the light theme's backgrounds. The app has one theme (light, `theme::apply`); the page's
+//! own background before the app starts is dark (`web/index.html`).
+
+use egui::Color32;
+
+/// WCAG relative luminance of an sRGB colour.
+pub fn luminance(c: Color32) -> f64 {
+    let lin = |v: u8| {
+        let s = f64::from(v) / 255.0;
+        if s <= 0.04045 {
+            s / 12.92
+        } else {
+            ((s + 0.055) / 1.055).powf(2.4)
+        }
+    };
+    0.2126 * lin(c.r()) + 0.7152 * lin(c.g()) + 0.0722 * lin(c.b())
+}
+
+/// WCAG contrast ratio of two colours (1 to 21).
+pub fn ratio(a: Color32, b: Color32) -> f64 {
+    let (la, lb) = (luminance(a), luminance(b));
+    (la.max(lb) + 0.05) / (la.min(lb) + 0.05)
+}
+
+/// The page's focus ring (`web/index.html`, `#ridelab_a11y .ak-c:focus-visible`): a yellow
+/// outline in a black border, so one of them stands out on any background.
+pub const FOCUS_RING: [Color32; 2] = [Color32::from_rgb(0xff, 0xd3, 0x3d), Color32::BLACK];
+
+#[cfg(test)]
+mod tests {
+    use super::super::theme;
+    use super::*;
+
+    /// The light theme's backgrounds: panels and windows, plots and fields, the notices.
+    fn backgrounds() -> [(&'static str, Color32); 3] {
+        let v = egui::Visuals::light();
+        [
+            ("panel", v.panel_fill),
+            ("field", v.extreme_bg_color),
+            ("notice", theme::NOTICE_FILL),
+        ]
+    }
+
+    #[test]
+    fn ratios_match_the_wcag_examples() {
+        // Closed forms: black on white is 21:1, a colour on itself 1:1, #767676 on white 4.54:1.
+        assert!((ratio(Color32::BLACK, Color32::WHITE) - 21.0).abs() < 1e-9);
+        assert!((ratio(theme::LIVE, theme::LIVE) - 1.0).abs() < 1e-12);
+        assert!((ratio(Color32::from_gray(0x76), Color32::WHITE) - 4.54).abs() < 0.01);
+    }
+
+    #[test]
+    fn text_has_4_5_to_1_on_every_background() {
+        let v = egui::Visuals::light();
+        for (what, c) in [
+            ("text", theme::TEXT),
+            ("warning", theme::WARN),
+            ("error", theme::ERROR),
+            ("egui's text", v.text_color()),
+        ] {
+            for (bg_name, bg) in backgrounds() {
+                let r = ratio(c, bg);
+                assert!(r >= 4.5, "{what} on {bg_name}: {r:.2}:1");
+            }
+        }
+    }
+
+    #[test]
+    fn curves_and_the_focus_ring_have_3_to_1() {
+        let v = egui::Visuals::light();
+        let mut curves = vec![
+            ("live", theme::LIVE),
+            ("current", theme::CURRENT),
+            ("baseline", theme::BASELINE),
+            ("cursor", theme::CURSOR),
+        ];
+        curves.extend(theme::SPEEDS.iter().map(|c| ("speed", *c)));
+        curves.extend(theme::WHEELS.iter().map(|c| ("wheel", *c)));
+        for (what, c) in curves {
+            for bg in [v.panel_fill, v.extreme_bg_color] {
+                let r = ratio(c, bg);
+                assert!(r >= 3.0, "{what} {c:?} on {bg:?}: {r:.2}:1");
+            }
+        }
+        // The ring on the app's light panels and on the page's dark background.
+        for bg in [v.panel_fill, Color32::from_rgb(0x1b, 0x1f, 0x24)] {
+            let best = FOCUS_RING.iter().map(|c| ratio(*c, bg)).fold(0.0, f64::max);
+            assert!(best >= 3.0, "focus ring on {bg:?}: {best:.2}:1");
+        }
+    }
+}

@@ -1,0 +1,105 @@
+//! The keyboard alone: the "Keyboard shortcuts" list (its button, or `?`), Escape closing it
+//! and a phone's controls sheet, and the list itself.
+
+use egui::{Context, Key, RichText};
+
+use super::RideLabApp;
+use super::layout::Mode;
+
+/// The shortcuts, as listed: keys, what they do.
+pub const SHORTCUTS: [(&str, &str); 9] = [
+    (
+        "Tab / Shift+Tab",
+        "the next / previous control, in reading order",
+    ),
+    (
+        "Enter or Space",
+        "press the button, tick the box, open the menu",
+    ),
+    (
+        "Left / Right (Down / Up) arrow",
+        "a slider or number one step down / up",
+    ),
+    (
+        "Page Down / Page Up",
+        "a slider a tenth of its range down / up",
+    ),
+    ("Home / End", "a slider to its lowest / highest value"),
+    (
+        "Escape",
+        "close this list, a menu or the phone's controls sheet",
+    ),
+    ("?", "this list"),
+    (
+        "Left / Right arrow, presenting",
+        "the paper's speed below / above",
+    ),
+    ("Enter in a typed field", "apply the value typed"),
+];
+
+/// `?` opens (or closes) the list, Escape closes it or else the phone's controls sheet; not
+/// while a text field takes the keys.
+pub(super) fn handle(app: &mut RideLabApp, ctx: &Context) {
+    if ctx.egui_wants_keyboard_input() {
+        return;
+    }
+    let (question, escape) = ctx.input(|i| {
+        let q = i.key_pressed(Key::Questionmark)
+            || i.events
+                .iter()
+                .any(|e| matches!(e, egui::Event::Text(t) if t == "?"));
+        (q, i.key_pressed(Key::Escape))
+    });
+    if question {
+        app.shortcuts_open = !app.shortcuts_open;
+    } else if escape {
+        if app.shortcuts_open {
+            app.shortcuts_open = false;
+        } else if app.layout_mode() == Mode::Phone && app.controls_open() {
+            app.set_controls_open(false);
+        }
+    }
+}
+
+/// The "Keyboard shortcuts" button (for the buttons row and the phone's "More" menu).
+pub(super) fn button(app: &mut RideLabApp, ui: &mut egui::Ui) {
+    if ui
+        .button("Keyboard shortcuts")
+        .on_hover_text("The keys that work the page (also ?)")
+        .clicked()
+    {
+        app.shortcuts_open = true;
+    }
+}
+
+/// The list, while open.
+pub(super) fn window(app: &mut RideLabApp, ctx: &Context) {
+    if !app.shortcuts_open {
+        return;
+    }
+    let mut open = true;
+    let mut close = false;
+    egui::Window::new("Keyboard shortcuts")
+        .open(&mut open)
+        .collapsible(false)
+        .resizable(false)
+        .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
+        .show(ctx, |ui| {
+            egui::Grid::new("ridelab_shortcuts")
+                .num_columns(2)
+                .striped(true)
+                .show(ui, |ui| {
+                    for (keys, what) in SHORTCUTS {
+                        ui.label(RichText::new(keys).strong());
+                        ui.label(what);
+                        ui.end_row();
+                    }
+                });
+            if ui.button("Close").clicked() {
+                close = true;
+            }
+        });
+    if !open || close {
+        app.shortcuts_open = false;
+    }
+}
