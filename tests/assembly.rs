@@ -191,7 +191,6 @@ fn static_loads_and_deflections_match_a_hand_calculation() {
             want[i]
         );
     }
-    assert_eq!(loads, v.static_tyre_loads());
     // deflections: tyres compress F/k_t, suspensions (F − m_w g)/k_s, the seat m_s g/k_p
     let kt = car.kt();
     let ks = [car.k_front, car.k_rear, car.k_front, car.k_rear];

@@ -329,40 +329,6 @@ fn streaming_meter_equals_offline_figures() {
 }
 
 #[test]
-fn measured_samples_uniform_and_jittered() {
-    let dt = 1e-3;
-    let f = 4.0;
-    let amp = 0.9;
-    let n = 60_000;
-    // Uniform times: identical to of_record.
-    let t: Vec<f64> = (0..n).map(|i| i as f64 * dt).collect();
-    let a: Vec<f64> = t
-        .iter()
-        .map(|t| amp * (2.0 * std::f64::consts::PI * f * t).sin())
-        .collect();
-    let direct = Comfort::of_record(dt, &a).unwrap();
-    let from_t = Comfort::of_samples(&t, &a).unwrap();
-    assert!(rel(from_t.aw_rms, direct.aw_rms) < 1e-9);
-
-    // Jittered times (±20 % of a step): resampled to the median step, nearly the same.
-    let tj: Vec<f64> = (0..n)
-        .map(|i| i as f64 * dt + 0.2 * dt * ((i as f64 * 1.7).sin()))
-        .collect();
-    let aj: Vec<f64> = tj
-        .iter()
-        .map(|t| amp * (2.0 * std::f64::consts::PI * f * t).sin())
-        .collect();
-    let jit = Comfort::of_samples(&tj, &aj).unwrap();
-    assert!(
-        rel(jit.aw_rms, direct.aw_rms) < 0.005,
-        "{} vs {}",
-        jit.aw_rms,
-        direct.aw_rms
-    );
-    assert!(rel(jit.vdv, direct.vdv) < 0.01);
-}
-
-#[test]
 fn bad_input_is_refused_with_the_field_named() {
     let field = |r: Result<Comfort, ridelab::InputError>| r.unwrap_err().field;
     assert_eq!(field(Comfort::of_record(0.0, &[1.0, 2.0])), "dt");
@@ -372,18 +338,6 @@ fn bad_input_is_refused_with_the_field_named() {
         field(Comfort::of_record(1e-3, &[0.0, f64::NAN, 1.0])),
         "a[1]"
     );
-    assert_eq!(field(Comfort::of_samples(&[0.0], &[1.0])), "t");
-    assert_eq!(field(Comfort::of_samples(&[0.0, 1.0], &[1.0])), "a");
-    let mut t: Vec<f64> = (0..30).map(|i| i as f64 * 0.01).collect();
-    let a = vec![0.1; 30];
-    t[17] = t[16];
-    assert_eq!(field(Comfort::of_samples(&t, &a)), "t[17]");
-    t[17] = f64::INFINITY;
-    assert_eq!(field(Comfort::of_samples(&t, &a)), "t[17]");
-    let t: Vec<f64> = (0..30).map(|i| i as f64 * 0.01).collect();
-    let mut a2 = a.clone();
-    a2[5] = f64::NEG_INFINITY;
-    assert_eq!(field(Comfort::of_samples(&t, &a2)), "a[5]");
     assert_eq!(
         ComfortMeter::new(Weighting::Wd, -1.0).unwrap_err().field,
         "dt"

@@ -24,7 +24,10 @@ use std::process::Command;
 
 use common::iso_weighting;
 use proptest::prelude::*;
-use ridelab::analysis::record::{Axis, RecordOptions, assess_record, assess_seat, record_series};
+use ridelab::analysis::record::bounds::PLOT_POINTS;
+use ridelab::analysis::record::{
+    Axis, RecordOptions, RecordSeries, assess_record, assess_seat, open_record,
+};
 use serde_json::Value;
 
 const G0: f64 = 9.80665;
@@ -623,32 +626,200 @@ fn seat_figures(json: &str) -> RecordReportJson {
     }
 }
 
+/// Checks the plot series against the report's figures: each line bounded and in time
+/// order; the raw line's points are the record's samples (the signal written, within the
+/// resampling's error `raw_tol`); the weighted line keeps the weighted peak (crest factor ×
+/// a_w) and the running r.m.s. its maximum, MTVV, both to round-off (the same pass); with
+/// `steady` (whole cycles in 1 s) the running r.m.s. settles at the analog a_w.
+fn check_series(s: &RecordSeries, j: &Value, sig: &Signal, raw_tol: f64, steady: bool) {
+    assert_eq!(s.axes.len(), 3);
+    assert!(rel(s.sample_rate_hz, f(j, &["sample_rate_hz"])) < 1e-12);
+    assert!((s.duration_s - f(j, &["duration_s"])).abs() < 1.5 / s.sample_rate_hz);
+    for (i, ax) in s.axes.iter().enumerate() {
+        let name = ["x", "y", "z"][i];
+        assert_eq!(ax.axis, name);
+        assert_eq!(ax.role.label(), j["axes"][name]["role"].as_str().unwrap());
+        for line in [&ax.raw, &ax.weighted, &ax.running_rms] {
+            assert!(
+                line.len() <= PLOT_POINTS && line.len() > 100,
+                "{name}: {}",
+                line.len()
+            );
+            assert!(
+                line.windows(2).all(|w| w[0][0] < w[1][0]),
+                "{name}: time order"
+            );
+            assert!(line[0][0] < 0.01 * s.duration_s);
+            assert!(line[line.len() - 1][0] > 0.99 * s.duration_s);
+        }
+        for &[t, v] in &ax.raw {
+            let want = sig.at(t)[i];
+            assert!(
+                (v - want).abs() <= raw_tol * sig.amp[i],
+                "{name} at {t}: {v} vs {want}"
+            );
+        }
+        let offset = f(j, &["axes", name, "offset_removed"]);
+        assert!(
+            (ax.offset - offset).abs() <= 1e-12 * offset.abs().max(1.0),
+            "{name}"
+        );
+        let peak = ax.weighted.iter().fold(0.0f64, |m, p| m.max(p[1].abs()));
+        let aw = f(j, &["axes", name, "aw_rms"]);
+        let crest = f(j, &["axes", name, "crest_factor"]);
+        assert!(
+            rel(peak, crest * aw) < 1e-9,
+            "{name}: {peak} vs {}",
+            crest * aw
+        );
+        let top = ax.running_rms.iter().fold(0.0f64, |m, p| m.max(p[1]));
+        let mtvv = f(j, &["axes", name, "mtvv"]);
+        assert!(rel(top, mtvv) < 1e-9, "{name}: {top} vs {mtvv}");
+        if !steady {
+            continue;
+        }
+        // a steady sine's running r.m.s. settles at its a_w after the first seconds
+        let late: Vec<f64> = ax
+            .running_rms
+            .iter()
+            .filter(|p| p[0] > 3.0)
+            .map(|p| p[1])
+            .collect();
+        let want = sig.aw(i, ax.role.label() == "vertical");
+        assert!(
+            late.iter().all(|v| rel(*v, want) < 0.05),
+            "{name}: settles at {want}"
+        );
+    }
+}
+
 #[test]
 fn plot_series_agree_with_the_figures() {
     let sig = Signal::standard().with_gravity([0.0, 0.0, G0]);
     let t = times(100.0, 20.0, 0.05, 0.0);
     let text = phyphox(&sig, &t, ",", false);
-    let s = record_series(&text, Some("Raw Data.csv"), &default()).unwrap();
+    let opened = open_record(&text, Some("Raw Data.csv"), &default()).unwrap();
     let j = json(&text, "Raw Data.csv", &default());
-    assert_eq!(s.axes.len(), 3);
-    assert!(rel(s.sample_rate_hz, f(&j, &["sample_rate_hz"])) < 1e-12);
-    for (i, ax) in s.axes.iter().enumerate() {
-        let name = ["x", "y", "z"][i];
-        assert_eq!(ax.axis, name);
-        assert_eq!(ax.raw.len(), s.t.len());
-        assert_eq!(ax.weighted.len(), s.t.len());
-        assert_eq!(ax.running_rms.len(), s.t.len());
-        // the raw series is the record as written (gravity included)
-        let k = s.t.len() / 2;
-        let want = sig.at(s.t[k])[i];
-        assert!((ax.raw[k] - want).abs() < 0.01 * sig.amp[i], "{name}");
-        // r.m.s. of the weighted series ≈ a_w; its running r.m.s. peaks at MTVV
-        let rms =
-            (ax.weighted.iter().map(|v| v * v).sum::<f64>() / ax.weighted.len() as f64).sqrt();
-        assert!(rel(rms, f(&j, &["axes", name, "aw_rms"])) < 0.01, "{name}");
-        let top = ax.running_rms.iter().fold(0.0f64, |m, v| m.max(*v));
-        assert!(rel(top, f(&j, &["axes", name, "mtvv"])) < 0.01, "{name}");
+    // the report is assess_record's
+    let report = assess_record(&text, Some("Raw Data.csv"), &default()).unwrap();
+    assert_eq!(opened.report, report);
+    check_series(&opened.series, &j, &sig, 0.01, true);
+}
+
+/// Slow sines for a 1 Hz record (content below its 0.5 Hz Nyquist frequency).
+fn slow_signal() -> Signal {
+    Signal {
+        f: [0.11, 0.17, 0.23],
+        amp: [0.5, 0.3, 0.8],
+        phase: [0.3, 0.7, 1.1],
+        stat: [0.0, 0.0, G0],
     }
+}
+
+/// Counts the bytes this thread holds and their peak (a counting allocator over `System`),
+/// so a test can bound the memory of one call whatever the other tests' threads do.
+struct Counting;
+
+thread_local! {
+    static LIVE: std::cell::Cell<isize> = const { std::cell::Cell::new(0) };
+    static PEAK: std::cell::Cell<isize> = const { std::cell::Cell::new(0) };
+}
+
+fn track(delta: isize) {
+    let _ = LIVE.try_with(|l| {
+        l.set(l.get() + delta);
+        let _ = PEAK.try_with(|p| p.set(p.get().max(l.get())));
+    });
+}
+
+unsafe impl std::alloc::GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
+        let p = unsafe { std::alloc::System.alloc(layout) };
+        if !p.is_null() {
+            track(layout.size() as isize);
+        }
+        p
+    }
+
+    unsafe fn dealloc(&self, p: *mut u8, layout: std::alloc::Layout) {
+        unsafe { std::alloc::System.dealloc(p, layout) };
+        track(-(layout.size() as isize));
+    }
+}
+
+#[global_allocator]
+static COUNTING: Counting = Counting;
+
+/// The most bytes held at once by `f`, beyond what was held before it.
+fn peak_bytes<R>(f: impl FnOnce() -> R) -> (R, usize) {
+    let base = LIVE.with(|l| l.get());
+    PEAK.with(|p| p.set(base));
+    let r = f();
+    (r, (PEAK.with(|p| p.get()) - base).max(0) as usize)
+}
+
+#[test]
+fn memory_does_not_grow_with_the_upsampling() {
+    // a 1 Hz record of 5 minutes is weighted at 990 Hz: 297 000 samples per axis, 2.4 MB
+    // each if stored (twice: weighted and its running r.m.s.); streamed, the whole opening
+    // (reading, grid, the three passes, the series) holds less than 2 MiB, and 15 minutes
+    // hold less than 1 MiB more than 5
+    let sig = slow_signal();
+    let short = generic(&sig, &times(1.0, 300.0, 0.0, 0.0));
+    let long = generic(&sig, &times(1.0, 900.0, 0.0, 0.0));
+    let (r, short_peak) = peak_bytes(|| open_record(&short, Some("slow.csv"), &default()));
+    assert_eq!(r.unwrap().series.axes.len(), 3);
+    let (r, long_peak) = peak_bytes(|| open_record(&long, Some("slow.csv"), &default()));
+    assert!(r.is_ok());
+    eprintln!("peak: 5 min {short_peak} B, 15 min {long_peak} B");
+    assert!(short_peak < 2 << 20, "{short_peak} B");
+    assert!(
+        long_peak < short_peak + (1 << 20),
+        "{long_peak} B vs {short_peak} B"
+    );
+}
+
+#[test]
+fn series_are_bounded_whatever_the_rate_and_length() {
+    // 10 minutes at 1 Hz (upsampled 990×: 594 000 samples per axis weighted) and at 1 kHz
+    // (600 000 samples, not upsampled): both lines within the bound, the same figures as the
+    // report, the report within 1 % of the analog weighting (the 1 Hz record's sines sit
+    // in Wk/Wd's steep band-limiting skirt, where a 1 % error in f is 2 % in |W|: checked on
+    // the exact frequencies written)
+    let fast = Signal::standard().with_gravity([0.0, 0.0, G0]);
+    for (rate, sig, steady) in [(1.0, slow_signal(), false), (1000.0, fast, true)] {
+        let t = times(rate, 600.0, 0.0, 0.0);
+        let text = generic(&sig, &t);
+        let opened = open_record(&text, Some("long.csv"), &default()).unwrap();
+        let j = json(&text, "long.csv", &default());
+        let report = assess_record(&text, Some("long.csv"), &default()).unwrap();
+        assert_eq!(opened.report, report, "{rate} Hz");
+        check_series(&opened.series, &j, &sig, 1e-9, steady);
+        check_axes(&j, &sig, 2, 0.01);
+    }
+}
+
+#[test]
+fn a_record_too_long_to_analyse_is_refused_at_its_last_line() {
+    // 210 001 samples at 1 Hz: upsampled 990× that is 2.08·10⁸ samples per axis, over the
+    // bound of 2·10⁸: refused naming the file and the last line, before any grid is built
+    let n = 210_000;
+    let mut text = String::from("t,a\n");
+    for k in 0..=n {
+        text.push_str(&format!("{k},{}\n", (k % 7) as f64 * 0.1));
+    }
+    let e = open_record(&text, Some("year.csv"), &default()).unwrap_err();
+    assert_eq!(
+        e.field,
+        format!("year.csv: csv line {}, column 1 (t)", n + 2),
+        "{e}"
+    );
+    assert!(
+        e.message.contains("samples per axis") && e.message.contains("2e8"),
+        "{e}"
+    );
+    let e2 = assess_record(&text, Some("year.csv"), &default()).unwrap_err();
+    assert_eq!(e2, e);
 }
 
 #[test]
@@ -918,10 +1089,11 @@ fn command_line_reads_the_apps_files() {
 }
 
 #[test]
-fn simulate_column_keeps_todays_figures() {
-    // `ridelab comfort run.csv --column a_seat` on a simulate CSV: the figures of today's
-    // computation (Comfort::of_samples on t and a_seat, Wk from rest) within 0.1 %, the peak
-    // exactly (the record has no gravity: its peak is |a| as recorded)
+fn simulate_column_gives_the_analog_figures() {
+    // `ridelab comfort run.csv --column a_seat` on a file in `ridelab simulate`'s layout (its
+    // header, as the command writes it) whose a_seat is a 5 Hz sine of amplitude A at 1 kHz
+    // over 60 s: a_w = A/√2·|Wk(5 Hz)|, VDV = B·(3T/8)^¼ and MTVV = B/√2 with B = A·|Wk|
+    // (a steady sine: ∫ sin⁴ = 3T/8), the peak the largest |a| written (no gravity)
     let dir = std::env::temp_dir().join(format!("ridelab-record-sim-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let sim = dir.join("run.csv");
@@ -931,28 +1103,41 @@ fn simulate_column_keeps_todays_figures() {
             .status
             .success()
     );
-    let text = std::fs::read_to_string(sim).unwrap();
-    let mut rows = text.lines();
-    let head: Vec<&str> = rows.next().unwrap().split(',').collect();
+    let written = std::fs::read_to_string(sim).unwrap();
+    let header = written.lines().next().unwrap().to_owned();
+    let head: Vec<&str> = header.split(',').collect();
     let ai = head.iter().position(|c| *c == "a_seat").unwrap();
-    let (mut t, mut a) = (Vec::new(), Vec::new());
-    for r in rows {
-        let c: Vec<f64> = r.split(',').map(|x| x.parse().unwrap()).collect();
-        t.push(c[0]);
-        a.push(c[ai]);
+    assert_eq!(head[0], "t");
+    let (f0, secs, rate) = (5.0, 60.0, 1000.0);
+    let wk = iso_weighting(f0, true);
+    let amp = 0.65 * 2f64.sqrt() / wk; // a_w 0.65 m/s²: mid "fairly uncomfortable"
+    let mut text = header.clone() + "\n";
+    let mut peak = 0.0f64;
+    for k in 0..=(secs * rate) as usize {
+        let t = k as f64 / rate;
+        let a = amp * (2.0 * PI * f0 * t).sin();
+        peak = peak.max(a.abs());
+        let mut row = vec!["0".to_owned(); head.len()];
+        row[0] = format!("{t}");
+        row[ai] = format!("{a}");
+        text.push_str(&row.join(","));
+        text.push('\n');
     }
-    let today = ridelab::analysis::comfort::Comfort::of_samples(&t, &a).unwrap();
+    std::fs::write(sim, text).unwrap();
     let o = ridelab(&["comfort", sim, "--column", "a_seat", "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let j: Value = serde_json::from_slice(&o.stdout).unwrap();
-    assert!(
-        rel(f(&j, &["aw_rms"]), today.aw_rms) < 1e-3,
-        "{j} vs {today:?}"
-    );
-    assert!(rel(f(&j, &["vdv"]), today.vdv) < 1e-3);
-    assert!(rel(f(&j, &["mtvv"]), today.mtvv) < 1e-3);
-    assert_eq!(f(&j, &["peak"]), today.peak);
-    assert_eq!(j["class"], serde_json::to_value(today.class).unwrap());
+    let b = amp * wk;
+    let aw = b / 2f64.sqrt();
+    let vdv = b * (3.0 * secs / 8.0).powf(0.25);
+    for (k, want, tol) in [("aw_rms", aw, 5e-3), ("vdv", vdv, 5e-3), ("mtvv", aw, 1e-2)] {
+        let got = f(&j, &[k]);
+        assert!(rel(got, want) < tol, "{k}: {got} vs {want} ({j})");
+    }
+    assert_eq!(f(&j, &["peak"]), peak);
+    assert_eq!(j["class"], "fairly uncomfortable");
     assert_eq!(j["column"], "a_seat");
+    assert_eq!(j["weighting"], "Wk");
     let _ = std::fs::remove_dir_all(dir);
 }
 
@@ -1035,7 +1220,7 @@ proptest! {
     fn random_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..400)) {
         let text = String::from_utf8_lossy(&bytes);
         let _ = assess_record(&text, Some("r.csv"), &default());
-        let _ = record_series(&text, None, &default());
+        let _ = open_record(&text, None, &default());
         let _ = assess_seat(&text, None, &text, None, &default());
     }
 
@@ -1070,8 +1255,14 @@ proptest! {
                         prop_assert!(v.is_finite() && v >= 0.0, "{a}.{k} = {v}");
                     }
                 }
-                let s = record_series(&text, None, &default()).unwrap();
-                prop_assert!(s.axes.iter().all(|a| a.weighted.iter().all(|v| v.is_finite())));
+                let o = open_record(&text, None, &default()).unwrap();
+                prop_assert_eq!(o.report, r);
+                for a in &o.series.axes {
+                    for line in [&a.raw, &a.weighted, &a.running_rms] {
+                        prop_assert!(line.len() <= PLOT_POINTS);
+                        prop_assert!(line.iter().all(|p| p[0].is_finite() && p[1].is_finite()));
+                    }
+                }
             }
             Err(e) => prop_assert!(!e.message.is_empty()),
         }

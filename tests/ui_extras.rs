@@ -10,8 +10,7 @@ use egui_kittest::kittest::Queryable;
 use proptest::prelude::*;
 use ridelab::analysis::tune::TuneSettings;
 use ridelab::app::extras::{
-    CarView, ContactMarks, Extras, ExtrasAction, car::G_HEIGHT, car_pose, cell_at, cell_rect,
-    estimate_speed,
+    CarView, ContactMarks, Extras, ExtrasAction, car_pose, car_pose::G_HEIGHT, cell_at, cell_rect,
 };
 use ridelab::model::contact::TyreContact;
 use ridelab::model::vehicle::{Param, Vehicle};
@@ -290,9 +289,6 @@ fn scrubber_moves_the_car() {
     );
     // The pub geometry function agrees with what was drawn.
     assert_eq!(car_pose(&s.vehicle, &s.response, t1, e), pose);
-    // The run's speed is recovered from the road under the axles (60 km/h).
-    let v = estimate_speed(&s.response, s.vehicle.wheelbase()).expect("speed");
-    assert!((v * 3.6 - 60.0).abs() < 3.0, "speed {} km/h", v * 3.6);
 }
 
 #[test]

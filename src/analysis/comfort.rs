@@ -107,20 +107,6 @@ impl Comfort {
         Ok(meter.finish())
     }
 
-    /// Figures of a measured record with sample times `t` (s) and accelerations `a` (m/s²),
-    /// e.g. a phone accelerometer CSV, weighted with Wk.
-    ///
-    /// Refuses fewer than 2 samples, unequal lengths, non-finite values (field "t[i]" or
-    /// "a[i]") and time not strictly increasing (field "t[i]", the first offending sample).
-    /// If every time step is within 1 % of the median step, the record is used as it is with
-    /// dt = the median step; otherwise it is first resampled by linear interpolation onto a
-    /// uniform grid of the median step starting at `t[0]` (ending at or before the last
-    /// sample).
-    pub fn of_samples(t: &[f64], a: &[f64]) -> Result<Comfort, InputError> {
-        let (dt, a) = uniform_record(t, a)?;
-        Comfort::of_record(dt, &a)
-    }
-
     /// A warning when the crest factor exceeds 9, where ISO 2631-1 says the r.m.s. method
     /// understates shocks; `None` otherwise.
     pub fn crest_warning(&self) -> Option<String> {
@@ -146,62 +132,6 @@ fn check_record(a: &[f64]) -> Result<(), InputError> {
         ));
     }
     Ok(())
-}
-
-/// Validates a timed record and returns (dt, uniformly sampled accelerations).
-fn uniform_record(t: &[f64], a: &[f64]) -> Result<(f64, Vec<f64>), InputError> {
-    if t.len() < 2 {
-        return Err(InputError::new(
-            "t",
-            format!("need at least 2 samples (got {})", t.len()),
-        ));
-    }
-    if a.len() != t.len() {
-        return Err(InputError::new(
-            "a",
-            format!("{} accelerations for {} times", a.len(), t.len()),
-        ));
-    }
-    for (i, &ti) in t.iter().enumerate() {
-        if !ti.is_finite() {
-            return Err(InputError::new(
-                format!("t[{i}]"),
-                format!("{ti} is not a finite number"),
-            ));
-        }
-        if i > 0 && ti <= t[i - 1] {
-            return Err(InputError::new(
-                format!("t[{i}]"),
-                format!("time {ti} s does not increase (previous {} s)", t[i - 1]),
-            ));
-        }
-    }
-    check_record(a)?;
-    let mut steps: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
-    steps.sort_by(f64::total_cmp);
-    let n = steps.len();
-    let h = if n % 2 == 1 {
-        steps[n / 2]
-    } else {
-        0.5 * (steps[n / 2 - 1] + steps[n / 2])
-    };
-    let uniform = (steps[0] - h).abs() <= 0.01 * h && (steps[n - 1] - h).abs() <= 0.01 * h;
-    if uniform {
-        return Ok((h, a.to_vec()));
-    }
-    let t0 = t[0];
-    let m = ((t[t.len() - 1] - t0) / h + 1e-9).floor() as usize + 1;
-    let mut out = Vec::with_capacity(m);
-    let mut j = 0;
-    for k in 0..m {
-        let tk = (t0 + k as f64 * h).min(t[t.len() - 1]);
-        while j + 2 < t.len() && t[j + 1] < tk {
-            j += 1;
-        }
-        let u = ((tk - t[j]) / (t[j + 1] - t[j])).clamp(0.0, 1.0);
-        out.push(a[j] + u * (a[j + 1] - a[j]));
-    }
-    Ok((h, out))
 }
 
 /// The Wk-weighted record a_w (m/s²) of accelerations `a` (m/s²) sampled every `dt_s` (s),
@@ -308,6 +238,14 @@ impl ComfortMeter {
     /// Adds one acceleration sample `a` (m/s², unweighted).
     #[inline(always)]
     pub fn push(&mut self, a: f64) {
+        self.step(a);
+    }
+
+    /// Adds one acceleration sample `a` (m/s², unweighted) like [`push`](Self::push) and
+    /// returns its weighted value a_w (m/s²) and the 1 s running r.m.s. ending at it (m/s²):
+    /// entry by entry what [`weighted`] and [`running_rms`] give for the record so far.
+    #[inline(always)]
+    pub fn step(&mut self, a: f64) -> (f64, f64) {
         let aw = self.filter.process(a);
         let sq = aw * aw;
         self.n += 1;
@@ -319,6 +257,7 @@ impl ComfortMeter {
         }
         self.peak_weighted = self.peak_weighted.max(aw.abs());
         self.peak_raw = self.peak_raw.max(a.abs());
+        (aw, (window_sum / self.window.len() as f64).max(0.0).sqrt())
     }
 
     /// Number of samples pushed.
@@ -370,27 +309,6 @@ mod tests {
             let direct: f64 = vals[lo..=i].iter().sum();
             assert!((s - direct).abs() < 1e-12, "{i}: {s} vs {direct}");
         }
-    }
-
-    #[test]
-    fn resampling_is_linear_on_the_median_step() {
-        // Steps 0.1, 0.1, 0.2 (non-uniform): median 0.1, grid 0, 0.1, …, 0.4.
-        let t = [0.0, 0.1, 0.2, 0.4];
-        let a = [0.0, 1.0, 2.0, 4.0];
-        let (dt, r) = uniform_record(&t, &a).unwrap();
-        assert!((dt - 0.1).abs() < 1e-15);
-        assert_eq!(r.len(), 5);
-        for (k, v) in r.iter().enumerate() {
-            assert!((v - k as f64).abs() < 1e-9, "{k}: {v}");
-        }
-    }
-
-    #[test]
-    fn nearly_uniform_record_is_kept() {
-        let t = [0.0, 0.01, 0.02005, 0.03];
-        let (dt, r) = uniform_record(&t, &[1.0, 2.0, 3.0, 4.0]).unwrap();
-        assert_eq!(r, vec![1.0, 2.0, 3.0, 4.0]);
-        assert!((dt - 0.01).abs() < 1e-4);
     }
 
     #[test]

@@ -1,8 +1,9 @@
 //! What is computed from the model or a record: ISO 2631-1 weightings and comfort figures,
-//! natural modes, frequency response, the seat-tuning map, and measured accelerometer records
+//! natural modes, frequency response, the seat-tuning map and its contour lines, and measured accelerometer records
 //! (phone exports) assessed on three axes.
 
 pub mod comfort;
+pub mod contour;
 pub mod frf;
 pub mod modes;
 pub mod record;

@@ -11,37 +11,10 @@ pub const MAX_POINTS: usize = 2000;
 
 /// Reduces (x, y) to at most `max_points` points: the series is cut into `max_points / 2`
 /// consecutive buckets and each bucket contributes its minimum and maximum, in time order.
-/// Shorter series are returned whole. The global extremes always survive.
+/// Shorter series are returned whole. The global extremes always survive. (The engine's
+/// decimator, which also draws a record's lines: [`crate::analysis::record::decimate`].)
 pub fn min_max(x: &[f64], y: &[f64], max_points: usize) -> Vec<[f64; 2]> {
-    let n = x.len().min(y.len());
-    if n <= max_points.max(2) {
-        return (0..n).map(|i| [x[i], y[i]]).collect();
-    }
-    let buckets = (max_points / 2).max(1);
-    let mut out = Vec::with_capacity(2 * buckets);
-    for b in 0..buckets {
-        let lo = b * n / buckets;
-        let hi = ((b + 1) * n / buckets).max(lo + 1).min(n);
-        let (mut imin, mut imax) = (lo, lo);
-        for i in lo..hi {
-            if y[i] < y[imin] {
-                imin = i;
-            }
-            if y[i] > y[imax] {
-                imax = i;
-            }
-        }
-        let (a, c) = if imin <= imax {
-            (imin, imax)
-        } else {
-            (imax, imin)
-        };
-        out.push([x[a], y[a]]);
-        if c != a {
-            out.push([x[c], y[c]]);
-        }
-    }
-    out
+    crate::analysis::record::decimate::min_max(x, y, max_points)
 }
 
 /// Decimated lines by (run id, column), scaled to display units.

@@ -213,7 +213,7 @@ impl RideLabApp {
     /// The name of a file about the current run: `ridelab-<road>-<speed>kmh.<ext>`.
     pub fn run_filename(&self, ext: &str) -> String {
         let sc = &self.settings.scenario;
-        let speed = super::format_sig(sc.speed_kmh, 6).replace('.', "_");
+        let speed = super::format::format_sig(sc.speed_kmh, 6).replace('.', "_");
         format!("ridelab-{}-{speed}kmh.{ext}", sc.road.name())
     }
 

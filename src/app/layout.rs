@@ -24,83 +24,13 @@
 
 use egui::{Panel, Rect, RichText, Ui};
 
+pub use super::mode::Mode;
+
+use super::format::{format_sig, text_width};
 use super::theme::{self, Look};
 use super::{PlatformRequest, RideLabApp, TITLE, Tab, View, panel, plots, readout};
 use crate::pipeline::scenario::PAPER_SPEEDS_KMH;
 use crate::settings::{Key, Value};
-
-/// The arrangement for a width; see the module's table.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Mode {
-    /// Narrower than [`Mode::TABLET_FROM`]: one column, controls in a sheet.
-    Phone,
-    /// From [`Mode::TABLET_FROM`]: side panels hidden until asked for, readout strip.
-    Tablet,
-    /// From [`Mode::LAPTOP_FROM`]: both side panels, narrow, hideable.
-    Laptop,
-    /// From [`Mode::PROJECTOR_FROM`]: both side panels at full width.
-    Projector,
-}
-
-impl Mode {
-    /// Smallest width (CSS px) of the tablet arrangement.
-    pub const TABLET_FROM: f32 = 700.0;
-    /// Smallest width (CSS px) of the laptop arrangement.
-    pub const LAPTOP_FROM: f32 = 1100.0;
-    /// Smallest width (CSS px) of the projector arrangement.
-    pub const PROJECTOR_FROM: f32 = 1600.0;
-
-    /// The arrangement for a screen `width` CSS px wide.
-    pub fn of_width(width: f32) -> Self {
-        if width < Self::TABLET_FROM {
-            Mode::Phone
-        } else if width < Self::LAPTOP_FROM {
-            Mode::Tablet
-        } else if width < Self::PROJECTOR_FROM {
-            Mode::Laptop
-        } else {
-            Mode::Projector
-        }
-    }
-
-    /// `phone`, `tablet`, `laptop` or `projector`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Mode::Phone => "phone",
-            Mode::Tablet => "tablet",
-            Mode::Laptop => "laptop",
-            Mode::Projector => "projector",
-        }
-    }
-
-    /// Whether the controls are shown before the user asks.
-    fn controls_by_default(self) -> bool {
-        matches!(self, Mode::Laptop | Mode::Projector)
-    }
-
-    /// Whether the full readout panel is shown before the user asks (else the strip).
-    fn readout_by_default(self) -> bool {
-        matches!(self, Mode::Laptop | Mode::Projector)
-    }
-
-    /// Default and smallest width (CSS px) of the controls' side panel.
-    fn controls_width(self) -> (f32, f32) {
-        match self {
-            Mode::Phone | Mode::Tablet => (340.0, 300.0),
-            Mode::Laptop => (320.0, 290.0),
-            Mode::Projector => (500.0, 360.0),
-        }
-    }
-
-    /// Default and smallest width (CSS px) of the readout's side panel.
-    fn readout_width(self) -> (f32, f32) {
-        match self {
-            Mode::Phone | Mode::Tablet => (300.0, 260.0),
-            Mode::Laptop => (270.0, 240.0),
-            Mode::Projector => (380.0, 300.0),
-        }
-    }
-}
 
 /// The rectangles (egui points) of the three regions in the last frame, `None` when hidden.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -576,7 +506,7 @@ fn present_bar(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
         ui.label(
             RichText::new(format!(
                 "{} km/h",
-                super::format_sig(app.settings.scenario.speed_kmh, 4)
+                format_sig(app.settings.scenario.speed_kmh, 4)
             ))
             .heading(),
         );
@@ -647,15 +577,6 @@ fn tab_labels(ui: &Ui, mode: Mode) -> (fn(Tab) -> &'static str, bool) {
     } else {
         (Tab::short_label, true)
     }
-}
-
-/// The width (points) of `text` on one line in `style`: what a row's fit is judged by.
-pub(super) fn text_width(ui: &Ui, text: &str, style: egui::TextStyle) -> f32 {
-    let font = style.resolve(ui.style());
-    ui.painter()
-        .layout_no_wrap(text.to_owned(), font, egui::Color32::BLACK)
-        .size()
-        .x
 }
 
 /// Narrowest central area (CSS px) that gets the 2 × 2 grid; narrower, one scrolling column.

@@ -13,18 +13,25 @@
 //! [`Settings::set`] and [`Settings::check_run`]), which re-runs the engine at once and asks the
 //! platform to save. Text is parsed only where it arrives ([`RideLabApp::set_value`]).
 
+mod bands;
+mod contact_notice;
 pub mod decimate;
 pub mod extras;
+mod format;
 mod handle;
 mod io;
 pub mod layout;
+mod legend;
+mod mode;
 mod panel;
 mod plots;
 mod readout;
 mod record;
 mod runs;
+mod tab;
 mod tabs;
 mod theme;
+mod view;
 
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -38,9 +45,12 @@ use crate::pipeline::response::RunSummary;
 use crate::pipeline::scenario::Scenario;
 use crate::road::RoadSpec;
 use crate::settings::{Key, Value};
+use format::display_value;
 pub use record::FileKind;
 pub use runs::UI_MAX_STEPS;
 use runs::{Baseline, RunData, RunResult, Study};
+pub use tab::Tab;
+pub use view::View;
 
 /// What the app asks of the platform (the browser glue), collected by
 /// [`RideLabApp::take_outbox`].
@@ -79,106 +89,6 @@ pub enum PlatformRequest {
     /// Open a file picker for an accelerometer record (`.csv`, `.txt`) and hand the chosen
     /// file to [`RideLabApp::record_opened`] ("Open record…").
     OpenRecord,
-}
-
-/// What the central plots show.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum View {
-    /// Displacements (mm; pitch and roll in degrees).
-    Displacement,
-    /// Velocities (mm/s; deg/s).
-    Velocity,
-    /// Accelerations (m/s²; deg/s²), with the ISO 2631-1 comfort bands.
-    Acceleration,
-    /// Inertial forces f_seat, f_body (N) and moments m_pitch, m_roll (N·m).
-    Force,
-}
-
-impl View {
-    /// All views, in selector order.
-    pub const ALL: [View; 4] = [
-        View::Displacement,
-        View::Velocity,
-        View::Acceleration,
-        View::Force,
-    ];
-
-    /// The selector label.
-    pub fn label(self) -> &'static str {
-        match self {
-            View::Displacement => "Displacement",
-            View::Velocity => "Velocity",
-            View::Acceleration => "Acceleration",
-            View::Force => "Force",
-        }
-    }
-}
-
-/// The central tabs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Tab {
-    /// The paper's four panels and the road.
-    TimeHistories,
-    /// A measured accelerometer record: per-axis plots, ISO 2631-1 figures, the model.
-    Record,
-    /// Seat stiffness × damping comfort map (extras).
-    TuningMap,
-    /// Frequency response (extras).
-    FrequencyResponse,
-    /// Mode shapes (extras).
-    Modes,
-    /// Animated car (extras).
-    Animation,
-    /// About the model (extras).
-    About,
-}
-
-impl Tab {
-    /// All tabs, in order.
-    pub const ALL: [Tab; 7] = [
-        Tab::TimeHistories,
-        Tab::Record,
-        Tab::TuningMap,
-        Tab::FrequencyResponse,
-        Tab::Modes,
-        Tab::Animation,
-        Tab::About,
-    ];
-
-    /// The tab's title.
-    pub fn label(self) -> &'static str {
-        match self {
-            Tab::TimeHistories => "Time histories",
-            Tab::Record => "Record",
-            Tab::TuningMap => "Seat tuning map",
-            Tab::FrequencyResponse => "Frequency response",
-            Tab::Modes => "Modes",
-            Tab::Animation => "Animation",
-            Tab::About => "About the model",
-        }
-    }
-
-    /// The tab's title where the full ones do not fit on one row (the full title on hover).
-    pub fn medium_label(self) -> &'static str {
-        match self {
-            Tab::TuningMap => "Tuning map",
-            Tab::About => "About",
-            other => other.label(),
-        }
-    }
-
-    /// The tab's title on a phone (the full title on hover).
-    pub fn short_label(self) -> &'static str {
-        match self {
-            Tab::TimeHistories => "Time",
-            Tab::TuningMap => "Tuning",
-            Tab::FrequencyResponse => "FRF",
-            Tab::Modes => "Modes",
-            Tab::Animation => "Animate",
-            Tab::Record => "Record",
-            Tab::About => "About",
-        }
-    }
 }
 
 /// Which part of the settings a "Reset" button restores.
@@ -640,36 +550,5 @@ impl RideLabApp {
             let extra = self.notices.len() - MAX;
             self.notices.drain(..extra);
         }
-    }
-}
-
-/// A setting's value as shown to people: numbers to 6 significant digits.
-pub(crate) fn display_value(v: Value, key: Key) -> String {
-    match v {
-        Value::Number(x) => format_sig(x, 6),
-        other => other.text(key),
-    }
-}
-
-/// `v` with at most `sig` significant digits, without trailing zeros or exponent for
-/// ordinary magnitudes.
-pub(crate) fn format_sig(v: f64, sig: usize) -> String {
-    if v == 0.0 || !v.is_finite() {
-        return if v == 0.0 {
-            "0".to_owned()
-        } else {
-            v.to_string()
-        };
-    }
-    let mag = v.abs().log10().floor() as i32;
-    if !(-4..=9).contains(&mag) {
-        return format!("{:.*e}", sig.saturating_sub(1), v);
-    }
-    let decimals = (sig as i32 - 1 - mag).max(0) as usize;
-    let s = format!("{v:.decimals$}");
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_owned()
-    } else {
-        s
     }
 }

@@ -9,7 +9,8 @@
 
 use egui::{CollapsingHeader, RichText, Slider, SliderClamping, TextEdit, Ui};
 
-use super::{ResetScope, RideLabApp, format_sig, theme};
+use super::format::{display_value, format_sig};
+use super::{ResetScope, RideLabApp, theme};
 use crate::model::contact::TyreContact;
 use crate::model::vehicle::{Group, PARAMETERS};
 use crate::road::{Coherence, IsoClass, RoadKind, RoadParam, Side};
@@ -246,7 +247,7 @@ fn text_field(app: &mut RideLabApp, ui: &mut Ui, key: Key, label: egui::Id, widt
     let shown = app
         .settings
         .get(key)
-        .map(|v| super::display_value(v, key))
+        .map(|v| display_value(v, key))
         .unwrap_or_default();
     let mut text = app.edits.get(&key).cloned().unwrap_or(shown);
     let r = ui

@@ -7,21 +7,14 @@
 use egui::{Color32, RichText, Ui, Vec2b};
 use egui_plot::{Line, LineStyle, Plot, Span, VLine};
 
+use super::contact_notice::{NoticeForm, contact_notice};
+use super::format::format_sig;
+use super::legend::{LegendEntry, legend, legend_items, text_rows};
 use super::runs::RunData;
-use super::{RideLabApp, View, format_sig, theme};
+use super::{RideLabApp, View, bands, theme};
 use crate::model::contact::TyreContact;
 use crate::model::vehicle::DOF_NAMES;
 use crate::pipeline::simulate::{COL_A, COL_F, COL_ROAD, COL_V, COL_X};
-use crate::settings::{Key, Value};
-
-/// The ISO 2631-1 Annex C band edges (m/s²) and the class from each edge up.
-pub(super) const BANDS: [(f64, f64, &str); 5] = [
-    (0.315, 0.5, "a little uncomfortable"),
-    (0.5, 0.8, "fairly uncomfortable"),
-    (0.8, 1.25, "uncomfortable"),
-    (1.25, 2.0, "very uncomfortable"),
-    (2.0, 1e6, "extremely uncomfortable"),
-];
 
 /// One of the four panels: title, DOF index (0 seat … 3 roll), whether angular.
 const PANELS: [(&str, usize, bool); 4] = [
@@ -157,18 +150,6 @@ fn header(app: &mut RideLabApp, ui: &mut Ui, compact: bool) {
     });
 }
 
-/// One entry of a shared legend (drawn outside the plots by [`legend`]).
-pub(crate) struct LegendEntry {
-    /// The curve's name.
-    pub label: String,
-    /// Its colour.
-    pub color: Color32,
-    /// Drawn dashed.
-    pub dashed: bool,
-    /// Drawn bold (the current speed).
-    pub strong: bool,
-}
-
 /// The curves of the four panels: the baseline, then the five speeds (the current one
 /// strong) or the live run. `compact` (a phone): the unit once, after the last speed.
 fn legend_entries(app: &RideLabApp, run: &RunData, compact: bool) -> Vec<LegendEntry> {
@@ -207,10 +188,7 @@ fn legend_entries(app: &RideLabApp, run: &RunData, compact: bool) -> Vec<LegendE
         }
     } else {
         entries.push(LegendEntry {
-            label: format!(
-                "{} km/h",
-                super::format_sig(run.settings.scenario.speed_kmh, 4)
-            ),
+            label: format!("{} km/h", format_sig(run.settings.scenario.speed_kmh, 4)),
             color: theme::LIVE,
             dashed: false,
             strong: true,
@@ -228,61 +206,7 @@ fn is_paper_speed(speed: f64) -> bool {
 
 /// The legend name of the run shown when its speed is not one of the paper's.
 fn current_label(speed: f64) -> String {
-    format!("{} km/h (now)", super::format_sig(speed, 4))
-}
-
-/// A row of coloured swatches and labels (wraps on a narrow screen).
-pub(crate) fn legend(ui: &mut Ui, entries: &[LegendEntry]) {
-    text_rows(ui, |ui| legend_items(ui, entries));
-}
-
-/// A wrapping row of text only: its lines as high as the text, not as a (touch-sized) button.
-fn text_rows<R>(ui: &mut Ui, add: impl FnOnce(&mut Ui) -> R) -> R {
-    ui.scope(|ui| {
-        ui.spacing_mut().interact_size.y = 0.0;
-        ui.horizontal_wrapped(add).inner
-    })
-    .inner
-}
-
-fn legend_items(ui: &mut Ui, entries: &[LegendEntry]) {
-    for e in entries {
-        legend_item(ui, e);
-    }
-}
-
-/// One swatch and its label, allocated as one piece so that a wrapping row moves them to the
-/// next line together (a nested horizontal layout would not wrap).
-fn legend_item(ui: &mut Ui, e: &LegendEntry) {
-    let text = RichText::new(e.label.as_str()).color(theme::TEXT);
-    let text = if e.strong { text.strong() } else { text };
-    let galley = egui::WidgetText::from(text).into_galley(
-        ui,
-        Some(egui::TextWrapMode::Extend),
-        f32::INFINITY,
-        egui::TextStyle::Body,
-    );
-    let (swatch_w, gap, after) = (24.0, 4.0, 6.0);
-    let size = egui::vec2(
-        swatch_w + gap + galley.size().x + after,
-        galley.size().y.max(12.0),
-    );
-    let (rect, response) = ui.allocate_exact_size(size, egui::Sense::hover());
-    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, galley.text()));
-    let y = rect.center().y;
-    let stroke = egui::Stroke::new(if e.strong { 4.0 } else { 3.0 }, e.color);
-    let ends = [
-        egui::pos2(rect.left(), y),
-        egui::pos2(rect.left() + swatch_w, y),
-    ];
-    if e.dashed {
-        ui.painter()
-            .extend(egui::Shape::dashed_line(&ends, stroke, 5.0, 3.0));
-    } else {
-        ui.painter().line_segment(ends, stroke);
-    }
-    let pos = egui::pos2(rect.left() + swatch_w + gap, y - galley.size().y / 2.0);
-    ui.painter().galley(pos, galley, theme::TEXT);
+    format!("{} km/h (now)", format_sig(speed, 4))
 }
 
 /// The legend of the road plot: the four wheels (rear ones dashed, as drawn).
@@ -314,136 +238,6 @@ fn road_title(ui: &mut Ui, run: &RunData) {
             }));
         }
     });
-}
-
-/// Above the plots: with the paper's linear tyre, where a wheel would leave the road (the
-/// curves after it are not physical) and a one-click switch to the lift-off model — or to
-/// compare, the linear run pinned as the baseline first; with lift-off, how long each wheel
-/// flew.
-fn contact_notice(app: &mut RideLabApp, ui: &mut Ui, run: &RunData, form: NoticeForm) {
-    let s = &run.summary;
-    let Some(first) = s.first_liftoff_s else {
-        return;
-    };
-    let flights: Vec<String> = (0..4)
-        .filter(|&i| *s.airborne_s.get(i) > 0.0)
-        .map(|i| {
-            format!(
-                "{} {} s",
-                DOF_NAMES[4 + i],
-                format_sig(*s.airborne_s.get(i), 2)
-            )
-        })
-        .collect();
-    if s.tyre_contact == TyreContact::Liftoff {
-        ui.label(
-            RichText::new(format!(
-                "Lift-off model: a wheel first leaves the road at {} s; time in the air: {}.",
-                format_sig(first, 3),
-                flights.join(", ")
-            ))
-            .small(),
-        );
-        return;
-    }
-    let mut switch = None;
-    let (text, leave, compare) = notice_words(form, first, &flights);
-    theme::notice_frame().show(ui, |ui| {
-        // One row only where the text and both buttons fit on it (else two rows).
-        let one_row = form == NoticeForm::OneRow && fits_one_row(ui, &text, leave, compare);
-        let text = RichText::new(&text).color(theme::TEXT);
-        let buttons = |ui: &mut Ui, switch: &mut Option<bool>| {
-            if ui
-                .button(leave)
-                .on_hover_text("tyre_contact = liftoff: the tyre only pushes")
-                .clicked()
-            {
-                *switch = Some(false);
-            }
-            if ui
-                .button(compare)
-                .on_hover_text("The linear run stays drawn dashed as the baseline")
-                .clicked()
-            {
-                *switch = Some(true);
-            }
-        };
-        if one_row {
-            ui.horizontal(|ui| {
-                ui.add(egui::Label::new(text).extend());
-                buttons(ui, &mut switch);
-            });
-        } else {
-            ui.add(egui::Label::new(text).wrap());
-            ui.horizontal_wrapped(|ui| buttons(ui, &mut switch));
-        }
-    });
-    if let Some(pin) = switch {
-        if pin {
-            app.pin_baseline();
-        }
-        let _ = app.set(Key::TyreContact, Value::TyreContact(TyreContact::Liftoff));
-    }
-}
-
-/// The notice's text and its two buttons' labels in `form`.
-fn notice_words(
-    form: NoticeForm,
-    first: f64,
-    flights: &[String],
-) -> (String, &'static str, &'static str) {
-    let compact = form != NoticeForm::Full;
-    let text = if form == NoticeForm::OneRow {
-        format!(
-            "Not physical after {} s: the paper's tyre pulls the wheels back.",
-            format_sig(first, 3)
-        )
-    } else if compact {
-        format!(
-            "Not physical after {} s: the paper's linear tyre pulls the wheels back onto the road.",
-            format_sig(first, 3)
-        )
-    } else {
-        format!(
-            "The paper's linear tyre pulls the wheels back onto the road: from {} s a real wheel \
-             would be off it ({}), so the curves after that are not physical.",
-            format_sig(first, 3),
-            flights.join(", ")
-        )
-    };
-    let (leave, compare) = if compact {
-        ("Let them leave the road", "Pin, then switch")
-    } else {
-        (
-            "Let the wheels leave the road",
-            "Compare: pin this run, then switch",
-        )
-    };
-    (text, leave, compare)
-}
-
-/// Whether `text` and buttons `a` and `b` fit on one row of `ui`.
-fn fits_one_row(ui: &Ui, text: &str, a: &str, b: &str) -> bool {
-    let width = |t: &str, style| super::layout::text_width(ui, t, style);
-    let pad = 2.0 * ui.spacing().button_padding.x + ui.spacing().item_spacing.x;
-    width(text, egui::TextStyle::Body)
-        + width(a, egui::TextStyle::Button)
-        + width(b, egui::TextStyle::Button)
-        + 2.0 * pad
-        + ui.spacing().item_spacing.x
-        <= ui.available_width()
-}
-
-/// How much room the linear tyre's notice takes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum NoticeForm {
-    /// Above the plots: the wheels' times off the road and the two buttons.
-    Full,
-    /// A phone's column, under the seat's plot: two short lines, two short buttons on one row
-    /// (the wheels' times are in the readout's warnings).
-    Short,
-    /// Presentation mode: the short text and its buttons on one row, the plots keep the room.
-    OneRow,
 }
 
 /// The panel's title: `Seat vertical — x_seat [mm]`.
@@ -642,10 +436,7 @@ fn panel(
         let pts = app.plot_cache.get(run.id, &run.response, col, scale);
         lines.push(
             Line::new(
-                format!(
-                    "{} km/h",
-                    super::format_sig(run.settings.scenario.speed_kmh, 4)
-                ),
+                format!("{} km/h", format_sig(run.settings.scenario.speed_kmh, 4)),
                 pts,
             )
             .color(theme::LIVE)
@@ -656,8 +447,8 @@ fn panel(
     let time_s = app.time_s;
     let resp = base_plot(("ridelab_panel", dof), shape, link, unit).show(ui, |pui| {
         if bands {
-            for (i, (lo, hi, _)) in BANDS.iter().enumerate() {
-                let fill = band_fill(i);
+            for (i, (lo, hi, _)) in bands::BANDS.iter().enumerate() {
+                let fill = bands::band_fill(i);
                 pui.span(Span::new("", *lo..=*hi).axis(egui_plot::Axis::Y).fill(fill));
                 pui.span(
                     Span::new("", -*hi..=-*lo)
@@ -669,49 +460,9 @@ fn panel(
         lines_and_cursor(pui, lines, time_s)
     });
     if bands {
-        band_labels(ui, &resp);
+        bands::signed_labels(ui, &resp.transform);
     }
     resp.inner
-}
-
-pub(super) fn band_fill(i: usize) -> Color32 {
-    let c = [
-        Color32::from_rgba_unmultiplied(150, 200, 0, 28),
-        Color32::from_rgba_unmultiplied(230, 200, 0, 32),
-        Color32::from_rgba_unmultiplied(240, 140, 0, 34),
-        Color32::from_rgba_unmultiplied(230, 70, 0, 34),
-        Color32::from_rgba_unmultiplied(200, 0, 20, 34),
-    ];
-    c[i.min(c.len() - 1)]
-}
-
-/// Labels the band edges that are on screen, at the right edge of the plot.
-fn band_labels(ui: &Ui, resp: &egui_plot::PlotResponse<Option<f64>>) {
-    let tr = &resp.transform;
-    let frame = *tr.frame();
-    let b = tr.bounds();
-    let painter = ui.painter().with_clip_rect(frame);
-    let font = egui::FontId::proportional(12.0);
-    for (lo, _, name) in BANDS {
-        for sign in [1.0, -1.0] {
-            let y = sign * lo;
-            if y > b.min()[1] && y < b.max()[1] {
-                let pos = tr.position_from_point(&egui_plot::PlotPoint::new(b.min()[0], y));
-                let anchor = if sign > 0.0 {
-                    egui::Align2::LEFT_BOTTOM
-                } else {
-                    egui::Align2::LEFT_TOP
-                };
-                painter.text(
-                    egui::pos2(frame.left() + 4.0, pos.y),
-                    anchor,
-                    format!("{lo} m/s² {name}"),
-                    font.clone(),
-                    Color32::from_rgb(120, 70, 0),
-                );
-            }
-        }
-    }
 }
 
 /// The road profile under the four wheels vs time; returns the time clicked, if any.

@@ -6,8 +6,9 @@
 
 use egui::{RichText, Ui};
 
-use super::layout::Mode;
-use super::{RideLabApp, format_sig, theme};
+use super::format::format_sig;
+use super::mode::Mode;
+use super::{RideLabApp, theme};
 use crate::pipeline::response::RunSummary;
 
 /// A figure of the readout: label, unit, and how to read it from a summary.

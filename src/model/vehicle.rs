@@ -406,12 +406,6 @@ impl Vehicle {
         }
         self.contact.validate()
     }
-
-    /// Static equilibrium under gravity: tyre loads (N, compression positive) in corner
-    /// order fl, rl, fr, rr. Their sum is the total weight.
-    pub fn static_tyre_loads(&self) -> [f64; 4] {
-        crate::model::assembly::Assembly::new(self).static_tyre_loads()
-    }
 }
 
 #[cfg(test)]

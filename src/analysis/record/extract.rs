@@ -11,6 +11,7 @@
 //! Integer times (ns timestamps, ~1.7·10¹⁸) are differenced exactly before becoming f64.
 //! Times may also be clock readings `HH:MM:SS.sss` or `HH:MM:SS:mmm` (seconds of the day).
 
+use super::bounds::MAX_SAMPLES;
 use super::detect::{Channel, Column, Layout, SourceFormat, TimeUnit};
 use crate::error::InputError;
 use crate::text::sheet::{Row, Sheet};
@@ -97,6 +98,16 @@ pub fn read_record(
     name: Option<&str>,
     column: Option<&str>,
 ) -> Result<Record, InputError> {
+    read_at_most(text, name, column, MAX_SAMPLES)
+}
+
+/// [`read_record`], refusing the row after `max` samples (naming its line) before storing it.
+fn read_at_most(
+    text: &str,
+    name: Option<&str>,
+    column: Option<&str>,
+    max: usize,
+) -> Result<Record, InputError> {
     let mut sheet = Sheet::open(text, name)?;
     let header = sheet.header().cloned();
     let field = |line: usize| match name {
@@ -108,7 +119,7 @@ pub fn read_record(
         return Err(InputError::new(sheet.file_field(), "the file is empty"));
     }
     let layout = super::detect::layout(header.as_ref(), first_len.unwrap_or(0), column, &field)?;
-    let mut reader = Reader::new(&layout, &field);
+    let mut reader = Reader::new(&layout, &field, max);
     while let Some(row) = sheet.next_row()? {
         reader.push(&row)?;
     }
@@ -199,6 +210,7 @@ fn parse_clock(cell: &str) -> Option<f64> {
 
 struct Reader<'l> {
     layout: &'l Layout,
+    max: usize,
     field: &'l dyn Fn(usize) -> String,
     needed: usize,
     origin: Option<RawTime>,
@@ -209,7 +221,7 @@ struct Reader<'l> {
 }
 
 impl<'l> Reader<'l> {
-    fn new(layout: &'l Layout, field: &'l dyn Fn(usize) -> String) -> Self {
+    fn new(layout: &'l Layout, field: &'l dyn Fn(usize) -> String, max: usize) -> Self {
         let needed = layout
             .channels
             .iter()
@@ -220,6 +232,7 @@ impl<'l> Reader<'l> {
             + 1;
         Self {
             layout,
+            max,
             field,
             needed,
             origin: None,
@@ -242,6 +255,16 @@ impl<'l> Reader<'l> {
                     "expected at least {} columns, found {}",
                     self.needed,
                     row.len()
+                ),
+            ));
+        }
+        if self.rel.len() >= self.max {
+            return Err(InputError::new(
+                (self.field)(row.line),
+                format!(
+                    "the record has more than {} samples, the most read from one file: cut it \
+                     into parts",
+                    self.max
                 ),
             ));
         }
@@ -412,6 +435,15 @@ mod tests {
         assert_eq!(r.t, vec![0.0, 0.01]);
         let e = r.epoch_s.unwrap();
         assert!((e - 1_698_241_234.567_890_1).abs() < 1e-6, "{e}");
+    }
+
+    #[test]
+    fn rows_beyond_the_bound_are_refused_at_their_line() {
+        let text = "t,a\n0,1\n0.01,2\n0.02,3\n0.03,4\n";
+        assert_eq!(read_at_most(text, None, None, 4).unwrap().t.len(), 4);
+        let e = read_at_most(text, Some("f.csv"), None, 3).unwrap_err();
+        assert_eq!(e.field, "f.csv: csv line 5");
+        assert!(e.message.contains("more than 3 samples"), "{e}");
     }
 
     #[test]

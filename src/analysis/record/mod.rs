@@ -3,13 +3,21 @@
 //!
 //! | file | what |
 //! |------|------|
+//! | [`bounds`] | the sizes a record may have (samples read, samples analysed, plot points) |
 //! | [`detect`] | the header → format, time column and unit, acceleration columns and units |
 //! | [`extract`] | rows → times (s) and accelerations (m/s²), checked |
 //! | [`resample`] | rate, jitter, gaps; uniform grid; upsampling to ≥ 990 Hz |
-//! | [`assess`] | per-axis a_w, VDV, MTVV, crest factor; totals; gravity and axes |
+//! | [`prepared`] | a record after its timing checks, on its uniform grid; its info block |
+//! | [`orientation`] | which axis is vertical, fore-aft, lateral; gravity |
+//! | [`channel`] | one channel's weighting pass: figures and, from the same pass, plot lines |
+//! | [`decimate`] | min/max decimation for drawing, as the samples come |
+//! | [`assess`] | per-axis a_w, VDV, MTVV, crest factor; totals; the reports |
 //! | [`seat`] | SEAT of a seat record over a floor record |
-//! | [`series`] | plot series: raw, weighted, 1 s running r.m.s. |
+//! | [`series`] | plot series: raw, weighted, 1 s running r.m.s., bounded |
 //! | [`text`] | the text report |
+//!
+//! The files use each other top-down in this order (bounds, detect, extract, resample,
+//! prepared, orientation, decimate, channel, seat, assess, series, text): none reaches back.
 //!
 //! Formats read (as their apps export them): phyphox "Raw Data.csv" in all its CSV
 //! variants (comma / tab / semicolon, decimal point or comma), Sensor Logger
@@ -19,12 +27,18 @@
 //! road-profile reader.
 //!
 //! Entry points: [`assess_record`] (what `ridelab comfort FILE --json` prints and
-//! `window.ridelab.assessRecord(csvText)` returns), [`assess_seat`] (`--floor`),
-//! [`record_series`] (for a plot), [`has_time_header`] (a record or a road profile?).
+//! `window.ridelab.assessRecord(csvText)` returns), [`open_record`] (the same report and the
+//! plot series, from one reading and one weighting pass per axis), [`assess_seat`]
+//! (`--floor`), [`has_time_header`] (a record or a road profile?).
 
 pub mod assess;
+pub mod bounds;
+pub mod channel;
+pub mod decimate;
 pub mod detect;
 pub mod extract;
+pub mod orientation;
+pub mod prepared;
 pub mod resample;
 pub mod seat;
 pub mod series;
@@ -32,13 +46,15 @@ pub mod text;
 
 use serde::Serialize;
 
-pub use assess::{Role, SingleReport, TriaxialReport};
+pub use assess::{SingleReport, TriaxialReport};
 pub use detect::SourceFormat;
+pub use orientation::Role;
+pub use prepared::{Prepared, RecordInfo};
 pub use seat::SeatTransmissibility;
-pub use series::RecordSeries;
+pub use series::{AxisSeries, RecordSeries};
 
 use crate::error::InputError;
-use assess::{Orientation, Prepared};
+use orientation::Orientation;
 
 /// An axis of the record (the phone's or the sensor's own x, y, z).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
@@ -229,13 +245,33 @@ fn vertical_channel(p: &Prepared, options: &RecordOptions) -> Result<usize, Inpu
     Ok(o.vertical.index())
 }
 
-/// Plot series of the record `text`: per axis the recorded, weighted and 1 s running r.m.s.
-/// accelerations on the uniform grid.
-pub fn record_series(
+/// A record read once and assessed: its report (exactly [`assess_record`]'s) and its plot
+/// series, both from one weighting pass per axis.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OpenedRecord {
+    /// The ISO 2631-1 report.
+    pub report: RecordReport,
+    /// The plot series, each line bounded ([`bounds::PLOT_POINTS`]).
+    pub series: RecordSeries,
+}
+
+/// The report and the plot series of the CSV record `text` (what the page shows when a
+/// record is opened): the file is read and put on its grid once, each axis weighted once.
+pub fn open_record(
     text: &str,
     name: Option<&str>,
     options: &RecordOptions,
-) -> Result<RecordSeries, InputError> {
+) -> Result<OpenedRecord, InputError> {
     let p = prepare(text, name, options)?;
-    series::series(&p, options.vertical, options.fore_aft)
+    if p.grid.len() == 3 {
+        let (o, figs) = assess::triaxial(&p, options.vertical, options.fore_aft, true)?;
+        let report = RecordReport::ThreeAxis(assess::triaxial_report_of(&p, &o, &figs));
+        let series = series::triaxial_series(&p, &o, figs);
+        Ok(OpenedRecord { report, series })
+    } else {
+        let f = assess::single(&p, true)?;
+        let report = RecordReport::Single(assess::single_report_of(&p, &f));
+        let series = series::single_series(&p, f);
+        Ok(OpenedRecord { report, series })
+    }
 }

@@ -6,15 +6,16 @@
 //!   same instant (a phyphox or `t,a` record has only times from its own start).
 //! - The figures are computed on the common time span only (at least 1 s), each record on
 //!   its own uniform grid cut to that span, its mean removed and weighted with Wk from rest
-//!   at the span's start, exactly as a whole record is (see [`super::assess`]).
+//!   at the span's start, exactly as a whole record is (see [`super::channel`]).
 //! - SEAT (%) = 100 · a_w(seat) / a_w(floor); the VDV form 100 · VDV(seat) / VDV(floor).
 //! - Axes: the vertical axis of each record (its gravity axis, z, or `--vertical`, which
 //!   applies to both), or the single column.
 
 use serde::Serialize;
 
-use super::assess::{MIN_DURATION_S, Prepared, channel_figures};
+use super::channel::channel_figures;
 use super::detect::SourceFormat;
+use super::prepared::{MIN_DURATION_S, Prepared};
 use crate::analysis::weighting::Weighting;
 use crate::error::InputError;
 

@@ -3,7 +3,8 @@
 
 use std::fmt::Write as _;
 
-use super::assess::{RecordInfo, SingleReport, TriaxialReport};
+use super::assess::{SingleReport, TriaxialReport};
+use super::prepared::RecordInfo;
 use super::seat::{Alignment, SeatTransmissibility};
 use super::{Axis, RecordReport};
 

@@ -6,7 +6,7 @@ use egui_plot::{
     GridInput, GridMark, HoverPosition, Line, LineStyle, Plot, PlotPoints, Text, VLine,
 };
 
-use crate::app::plots::{LegendEntry, legend};
+use crate::app::legend::{LegendEntry, legend};
 
 use crate::analysis::frf::{FrequencyResponse, frequency_response};
 use crate::analysis::modes::Modes;

@@ -7,14 +7,19 @@
 
 mod about;
 pub mod car;
+mod car_drawing;
+pub mod car_pose;
 pub mod frf;
+mod heatmap;
 pub mod modes;
 pub mod tune;
 
-pub use car::{CarPose, CarView, ContactMarks, car_pose, estimate_speed, interpolate_row};
+pub use car::CarView;
+pub use car_pose::{CarPose, ContactMarks, car_pose, interpolate_row};
 pub use frf::FrfView;
+pub use heatmap::{cell_at, cell_rect};
 pub use modes::ModesView;
-pub use tune::{TuneView, cell_at, cell_rect};
+pub use tune::TuneView;
 
 use egui::Color32;
 

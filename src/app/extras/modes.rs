@@ -3,7 +3,8 @@
 
 use egui::{Align2, FontId, vec2};
 
-use super::car::{CarCanvas, CarPose, draw_rear, draw_side};
+use super::car_drawing::{CarCanvas, draw_rear, draw_side};
+use super::car_pose::CarPose;
 use crate::analysis::modes::Modes;
 use crate::model::assembly::Assembly;
 use crate::model::vehicle::{NDOF, Vehicle};

@@ -5,8 +5,9 @@
 //! overlaid on the record's vertical axis. Also the rule that routes an opened or dropped file
 //! by its content ([`FileKind::of`]) and the hint shown while a file is dragged over the page.
 //!
-//! The engine does every computation (figures, weighting, running r.m.s.); this module only
-//! decimates for drawing ([`super::decimate::min_max`]) and lays out. The readout panel's
+//! The engine does every computation (figures, weighting, running r.m.s., and the record's
+//! lines decimated for drawing: [`record::open_record`]); this module lays out, and decimates
+//! only the model's run for its overlay ([`super::decimate::min_max`]). The readout panel's
 //! part is in [`readout`].
 
 use egui::{RichText, Ui, Vec2b};
@@ -16,10 +17,12 @@ mod readout;
 
 pub(super) use readout::show as readout;
 
+use super::format::format_sig;
+use super::legend::{LegendEntry, legend};
 use super::runs::RunData;
-use super::{RideLabApp, Tab, decimate, format_sig, plots, theme};
+use super::{RideLabApp, Tab, bands, decimate, theme};
 use crate::analysis::comfort::{Comfort, running_rms, weighted};
-use crate::analysis::record::{self, RecordOptions, RecordReport, RecordSeries, Role};
+use crate::analysis::record::{self, OpenedRecord, RecordOptions, RecordReport, Role};
 use crate::analysis::weighting::Weighting;
 use crate::pipeline::simulate::COL_A;
 
@@ -108,28 +111,24 @@ struct ModelLines {
 }
 
 impl Loaded {
-    fn new(name: &str, report: RecordReport, series: RecordSeries) -> Self {
-        let t = &series.t;
-        let line = |y: &[f64]| decimate::min_max(t, y, decimate::MAX_POINTS);
+    fn new(name: &str, opened: OpenedRecord) -> Self {
+        let OpenedRecord { report, series } = opened;
         let axes = series
             .axes
-            .iter()
-            .map(|a| {
-                let raw: Vec<f64> = a.raw.iter().map(|v| v - a.offset).collect();
-                AxisLines {
-                    axis: a.axis.clone(),
-                    role: a.role,
-                    weighting: a.weighting,
-                    offset: a.offset,
-                    raw: line(&raw),
-                    weighted: line(&a.weighted),
-                    rms: line(&a.running_rms),
-                }
+            .into_iter()
+            .map(|a| AxisLines {
+                raw: a.raw.iter().map(|&[t, v]| [t, v - a.offset]).collect(),
+                axis: a.axis,
+                role: a.role,
+                weighting: a.weighting,
+                offset: a.offset,
+                weighted: a.weighted,
+                rms: a.running_rms,
             })
             .collect();
         Self {
             name: name.to_owned(),
-            duration_s: t.last().copied().unwrap_or(0.0),
+            duration_s: series.duration_s,
             report,
             axes,
         }
@@ -159,13 +158,9 @@ impl RideLabApp {
     /// front. A refusal is a notice naming the file, the line and the column; nothing else
     /// changes (the record shown before stays).
     pub fn record_opened(&mut self, name: &str, text: &str) {
-        let options = RecordOptions::default();
-        let read = record::assess_record(text, Some(name), &options).and_then(|report| {
-            record::record_series(text, Some(name), &options).map(|s| (report, s))
-        });
-        match read {
-            Ok((report, series)) => {
-                let loaded = Loaded::new(name, report, series);
+        match record::open_record(text, Some(name), &RecordOptions::default()) {
+            Ok(opened) => {
+                let loaded = Loaded::new(name, opened);
                 self.notice(format!(
                     "Record loaded from {name} (shown in the Record tab)."
                 ));
@@ -279,7 +274,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
     let title_h = 22.0 + gap;
     let h = ((avail.y - n * title_h) / n - gap).max(140.0);
     let link = egui::Id::unique("ridelab_record_link");
-    plots::legend(ui, &record_legend(model.and_then(|m| m.as_ref().ok())));
+    legend(ui, &record_legend(model.and_then(|m| m.as_ref().ok())));
     egui::ScrollArea::vertical()
         .auto_shrink([false, false])
         .show(ui, |ui| {
@@ -378,8 +373,8 @@ const MODEL_C: egui::Color32 = theme::SPEEDS[1];
 const MODEL_RMS_C: egui::Color32 = theme::SPEEDS[3];
 
 /// One legend above the axes' plots (none inside a plot, where it would hide the curves).
-fn record_legend(model: Option<&ModelLines>) -> Vec<plots::LegendEntry> {
-    let entry = |label: String, color, dashed| plots::LegendEntry {
+fn record_legend(model: Option<&ModelLines>) -> Vec<LegendEntry> {
+    let entry = |label: String, color, dashed| LegendEntry {
         label,
         color,
         dashed,
@@ -466,54 +461,18 @@ fn axis_plot(
         .y_axis_min_width(48.0)
         .show(ui, |pui| {
             // The Annex C bands are for r.m.s. values: drawn above zero, under the running r.m.s.
-            for (k, (lo, hi, _)) in plots::BANDS.iter().enumerate() {
+            for (k, (lo, hi, _)) in bands::BANDS.iter().enumerate() {
                 pui.span(
                     Span::new("", *lo..=*hi)
                         .axis(egui_plot::Axis::Y)
-                        .fill(plots::band_fill(k)),
+                        .fill(bands::band_fill(k)),
                 );
             }
             for l in lines {
                 pui.line(l);
             }
         });
-    band_labels(ui, &resp);
-}
-
-/// Names the band edges on screen, at the plot's left edge, leaving out those too close to
-/// the one below to be read.
-fn band_labels(ui: &Ui, resp: &egui_plot::PlotResponse<()>) {
-    let tr = &resp.transform;
-    let frame = *tr.frame();
-    let b = tr.bounds();
-    let painter = ui.painter().with_clip_rect(frame);
-    let font = egui::FontId::proportional(12.0);
-    let mut below = f32::INFINITY;
-    for (lo, _, name) in plots::BANDS {
-        if !(lo > b.min()[1] && lo < b.max()[1]) {
-            continue;
-        }
-        let y = tr
-            .position_from_point(&egui_plot::PlotPoint::new(b.min()[0], lo))
-            .y;
-        if below - y < 15.0 {
-            continue;
-        }
-        below = y;
-        // Above its edge, or below it when the edge is near the top of the plot.
-        let anchor = if y - frame.top() < 16.0 {
-            egui::Align2::LEFT_TOP
-        } else {
-            egui::Align2::LEFT_BOTTOM
-        };
-        painter.text(
-            egui::pos2(frame.left() + 4.0, y),
-            anchor,
-            format!("{lo} m/s² {name}"),
-            font.clone(),
-            egui::Color32::from_rgb(120, 70, 0),
-        );
-    }
+    bands::labels_above_zero(ui, &resp.transform);
 }
 
 // ---- dragging a file over the page -----------------------------------------------------------

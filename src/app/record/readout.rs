@@ -9,7 +9,8 @@ use super::{ModelLines, shown_mean};
 use crate::analysis::comfort::Comfort;
 use crate::analysis::record::{self, RecordReport, Role, TriaxialReport};
 use crate::analysis::weighting::Weighting;
-use crate::app::{RideLabApp, format_sig, theme};
+use crate::app::format::format_sig;
+use crate::app::{RideLabApp, theme};
 
 /// The record's figures in the readout panel (while the Record tab is shown); `false` if no
 /// record is open (the panel then shows the run's readout).

@@ -1,0 +1,68 @@
+//! The central tabs and their titles at three widths (full, medium, a phone's).
+
+/// The central tabs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Tab {
+    /// The paper's four panels and the road.
+    TimeHistories,
+    /// A measured accelerometer record: per-axis plots, ISO 2631-1 figures, the model.
+    Record,
+    /// Seat stiffness × damping comfort map (extras).
+    TuningMap,
+    /// Frequency response (extras).
+    FrequencyResponse,
+    /// Mode shapes (extras).
+    Modes,
+    /// Animated car (extras).
+    Animation,
+    /// About the model (extras).
+    About,
+}
+
+impl Tab {
+    /// All tabs, in order.
+    pub const ALL: [Tab; 7] = [
+        Tab::TimeHistories,
+        Tab::Record,
+        Tab::TuningMap,
+        Tab::FrequencyResponse,
+        Tab::Modes,
+        Tab::Animation,
+        Tab::About,
+    ];
+
+    /// The tab's title.
+    pub fn label(self) -> &'static str {
+        match self {
+            Tab::TimeHistories => "Time histories",
+            Tab::Record => "Record",
+            Tab::TuningMap => "Seat tuning map",
+            Tab::FrequencyResponse => "Frequency response",
+            Tab::Modes => "Modes",
+            Tab::Animation => "Animation",
+            Tab::About => "About the model",
+        }
+    }
+
+    /// The tab's title where the full ones do not fit on one row (the full title on hover).
+    pub fn medium_label(self) -> &'static str {
+        match self {
+            Tab::TuningMap => "Tuning map",
+            Tab::About => "About",
+            other => other.label(),
+        }
+    }
+
+    /// The tab's title on a phone (the full title on hover).
+    pub fn short_label(self) -> &'static str {
+        match self {
+            Tab::TimeHistories => "Time",
+            Tab::TuningMap => "Tuning",
+            Tab::FrequencyResponse => "FRF",
+            Tab::Modes => "Modes",
+            Tab::Animation => "Animate",
+            Tab::Record => "Record",
+            Tab::About => "About",
+        }
+    }
+}
