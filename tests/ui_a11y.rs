@@ -287,7 +287,7 @@ fn plots_have_a_name_and_a_description_in_numbers() {
     assert_eq!(images.len(), 5, "four panels and the road: {images:?}");
     let seat = images
         .iter()
-        .find(|(name, _)| name.starts_with("Seat vertical"))
+        .find(|(name, _)| name.starts_with("Plot of seat vertical"))
         .expect("the seat's plot");
     let s = h.state().summary().unwrap();
     let p = s.peaks.get("x_seat").unwrap();

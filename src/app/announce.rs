@@ -2,7 +2,7 @@
 //! [`super::PlatformRequest::Announce`]): each new run's result in one sentence, built from the
 //! engine's [`RunSummary`], and the notices and refusals as they appear.
 
-use super::format_sig;
+use super::format::format_sig;
 use crate::InputError;
 use crate::model::contact::TyreContact;
 use crate::pipeline::response::RunSummary;

@@ -5,8 +5,9 @@
 
 use egui::Ui;
 
+use super::RideLabApp;
+use super::format::format_sig;
 use super::runs::RunData;
-use super::{RideLabApp, format_sig};
 use crate::pipeline::response::RunSummary;
 use crate::pipeline::simulate::COLUMNS;
 

@@ -4,7 +4,7 @@
 use egui::{Context, Key, RichText};
 
 use super::RideLabApp;
-use super::layout::Mode;
+use super::mode::Mode;
 
 /// The shortcuts, as listed: keys, what they do.
 pub const SHORTCUTS: [(&str, &str); 9] = [

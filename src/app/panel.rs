@@ -9,7 +9,8 @@
 
 use egui::{CollapsingHeader, RichText, Slider, SliderClamping, TextEdit, Ui};
 
-use super::{ResetScope, RideLabApp, format_sig, theme};
+use super::format::{display_value, format_sig};
+use super::{ResetScope, RideLabApp, theme};
 use crate::model::contact::TyreContact;
 use crate::model::vehicle::{Group, PARAMETERS};
 use crate::road::{Coherence, IsoClass, RoadKind, RoadParam, Side};
@@ -211,7 +212,7 @@ fn slider_widget(
                 .accessible_name(format!("{name} slider"))
                 .on_hover_text(format!("{meaning} ({lo} … {hi} {unit})"));
             // A screen reader says the value with its unit ("8000 N/m": aria-valuetext).
-            let said = format!("{} {unit}", super::format_sig(current, 6));
+            let said = format!("{} {unit}", super::format::format_sig(current, 6));
             r.ctx
                 .accesskit_node_builder(r.id, |b| b.set_value(said.trim_end()));
             if r.changed() && v != current {
@@ -250,7 +251,7 @@ fn text_field(app: &mut RideLabApp, ui: &mut Ui, key: Key, label: egui::Id, widt
     let shown = app
         .settings
         .get(key)
-        .map(|v| super::display_value(v, key))
+        .map(|v| display_value(v, key))
         .unwrap_or_default();
     let mut text = app.edits.get(&key).cloned().unwrap_or(shown);
     let r = ui
