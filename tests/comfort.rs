@@ -326,6 +326,20 @@ fn streaming_meter_equals_offline_figures() {
     assert!(rel(offline.crest_factor, peak / rms) < 1e-12);
     let raw_peak = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     assert_eq!(offline.peak, raw_peak);
+
+    // `step` gives, sample by sample, the weighted value and the running r.m.s. ending at it:
+    // the stored record's, and the direct window's at the end.
+    let mut stepped = ComfortMeter::new(Weighting::Wk, dt).unwrap();
+    let traced: Vec<(f64, f64)> = a.iter().map(|&x| stepped.step(x)).collect();
+    for (i, &(w, r)) in traced.iter().enumerate() {
+        assert_eq!(w, aw[i], "a_w at {i}");
+        assert!(
+            (r - run[i]).abs() <= 1e-12 * run[i].max(1e-9),
+            "running r.m.s. at {i}"
+        );
+    }
+    assert!(rel(traced[traced.len() - 1].1, last) < 1e-12);
+    assert_eq!(stepped.finish(), offline);
 }
 
 #[test]
