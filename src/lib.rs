@@ -11,7 +11,8 @@
 //! | [`road`] | road profiles under the two wheel tracks |
 //! | [`solver`] | the Newmark integrator, linear and piecewise-linear (switches located) |
 //! | [`pipeline`] | scenario, run loop, results, the paper's study |
-//! | [`analysis`] | ISO 2631-1 comfort, measured records (three axes, SEAT), modes, frequency response, seat-tuning map |
+//! | [`analysis`] | ISO 2631-1 comfort, measured records (three axes, SEAT), modes, frequency response, seat-tuning map, Welch spectra |
+//! | [`seat`] | the seat on a measured floor: prediction, identification from a floor + seat pair, standard inputs, tuning |
 //! | [`settings`] | every setting by typed key: the one check, the `name=value&…` codec, parameter files |
 //! | [`text`] | CSV tokenising shared by the readers of road profiles and records |
 //! | [`error`] | the one input error type, naming the field |
@@ -24,6 +25,7 @@ pub mod error;
 pub mod model;
 pub mod pipeline;
 pub mod road;
+pub mod seat;
 pub mod settings;
 pub mod solver;
 pub mod text;

@@ -11,6 +11,7 @@ mod modes;
 mod output;
 mod params;
 mod report;
+mod seat;
 mod setup;
 mod simulate;
 mod tune;
@@ -54,6 +55,8 @@ pub enum Command {
     Tune(tune::Args),
     /// Frequency response of seat, body and pitch to a harmonic road.
     Frf(frf::Args),
+    /// The seat on a measured floor: prediction, identification from a seat record, standard inputs, tuning.
+    Seat(seat::Args),
     /// Prints a shell completion script (bash, zsh, fish, elvish, powershell).
     Completions {
         /// The shell.
@@ -81,6 +84,7 @@ where
         Command::Params(a) => params::run(&a, out),
         Command::Tune(a) => tune::run(&a, out),
         Command::Frf(a) => frf::run(&a, out),
+        Command::Seat(a) => seat::run(&a, out),
         Command::Completions { shell } => {
             let mut buf = Vec::new();
             clap_complete::generate(shell, &mut Cli::command(), "ridelab", &mut buf);
@@ -91,7 +95,7 @@ where
 
 /// The commands, for refusals.
 const COMMANDS: &str =
-    "simulate, report, comfort, modes, params, tune, frf, completions; see 'ridelab --help'";
+    "simulate, report, comfort, modes, params, tune, frf, seat, completions; see 'ridelab --help'";
 
 /// A clap error: help and version go to `out`; a usage error becomes one line naming the
 /// option (clap's message without its usage block and tips).

@@ -2,6 +2,7 @@
 
 use crate::error::InputError;
 use crate::model::contact::Contact;
+use crate::model::occupant::Occupant;
 
 /// Number of degrees of freedom of the full-vehicle model.
 pub const NDOF: usize = 8;
@@ -79,6 +80,9 @@ pub struct Vehicle {
     /// Tyre contact and end stops (beyond the paper). Default: the paper's linear tyres, no
     /// end stops.
     pub contact: Contact,
+    /// The occupant of the seat column on a measured floor ([`crate::seat`]; the 8-DOF car
+    /// does not use it). Default: rigid, Giacomin's 75 kg model for `one_dof`.
+    pub occupant: Occupant,
 }
 
 impl Default for Vehicle {
@@ -301,6 +305,7 @@ impl Vehicle {
             seat_from_front: 1.0,
             seat_from_left: 0.4,
             contact: Contact::default(),
+            occupant: Occupant::default(),
         }
     }
 
@@ -404,6 +409,7 @@ impl Vehicle {
                 ),
             ));
         }
+        self.occupant.validate(self.m_seat)?;
         self.contact.validate()
     }
 

@@ -9,9 +9,9 @@
 //! xoshiro256** generator through an inverse FFT built on the `libm` crate and IEEE arithmetic
 //! only, so one seed gives a bit-identical road natively and in wasm32 (see `random.rs`).
 
-mod fft;
+pub(crate) mod fft;
 mod measured;
-mod random;
+pub(crate) mod random;
 mod spec;
 
 pub use measured::MeasuredProfile;

@@ -28,7 +28,7 @@ fn value_of(key: Key, json: &serde_json::Value) -> Result<Value, InputError> {
             .and_then(|x| key.value(&x.to_string())),
         // Words (`liftoff`, `none`) are strings; a number must be a JSON number.
         serde_json::Value::String(s) if key.kind() != crate::settings::Kind::Number => key.value(s),
-        serde_json::Value::Null if key.kind() == crate::settings::Kind::NumberOr("none") => {
+        serde_json::Value::Null if matches!(key.kind(), crate::settings::Kind::NumberOr(_)) => {
             Ok(Value::Unset)
         }
         other => Err(InputError::new(

@@ -3,6 +3,7 @@
 
 use crate::error::{InputError, parse_number};
 use crate::model::contact::TyreContact;
+use crate::model::occupant::{OccupantModel, OccupantParam};
 use crate::model::vehicle::{PARAMETERS, Param};
 use crate::road::{Coherence, IsoClass, RoadKind, RoadParam, Side};
 use crate::settings::Value;
@@ -42,6 +43,11 @@ pub enum Key {
     Beta,
     /// A road setting (`bump_height`, `side`, …); it applies only to the roads that have it.
     RoadParam(RoadParam),
+    /// `occupant`: `rigid` or `one_dof` (the seat column on a measured floor).
+    Occupant,
+    /// `occupant_mass` (kg), `occupant_m1` (kg), `occupant_k1` (N/m), `occupant_c1` (N·s/m);
+    /// the last three may be `auto` (follow `occupant_mass`).
+    OccupantParam(OccupantParam),
 }
 
 /// What a key's value is.
@@ -63,6 +69,8 @@ pub enum Kind {
     TyreContact,
     /// An unsigned integer (the seed).
     Seed,
+    /// An occupant model.
+    Occupant,
 }
 
 impl Key {
@@ -79,6 +87,10 @@ impl Key {
                 Key::KSeatStop,
                 Key::SuspStroke,
                 Key::KSuspStop,
+                Key::Occupant,
+            ])
+            .chain(OccupantParam::ALL.into_iter().map(Key::OccupantParam))
+            .chain([
                 Key::Road,
                 Key::SpeedKmh,
                 Key::Dt,
@@ -106,6 +118,8 @@ impl Key {
             Key::Gamma => "gamma",
             Key::Beta => "beta",
             Key::RoadParam(p) => p.name(),
+            Key::Occupant => "occupant",
+            Key::OccupantParam(p) => p.name(),
         }
     }
 
@@ -176,6 +190,8 @@ impl Key {
                 | Key::KSeatStop
                 | Key::SuspStroke
                 | Key::KSuspStop
+                | Key::Occupant
+                | Key::OccupantParam(_)
         )
     }
 
@@ -190,6 +206,9 @@ impl Key {
             Key::RoadParam(RoadParam::IsoClass) => Kind::IsoClass,
             Key::RoadParam(RoadParam::Coherence) => Kind::Coherence,
             Key::RoadParam(RoadParam::Seed) => Kind::Seed,
+            Key::Occupant => Kind::Occupant,
+            Key::OccupantParam(OccupantParam::Mass) => Kind::Number,
+            Key::OccupantParam(_) => Kind::NumberOr("auto"),
             _ => Kind::Number,
         }
     }
@@ -210,6 +229,7 @@ impl Key {
             Kind::IsoClass => IsoClass::from_name(t).map(Value::IsoClass),
             Kind::Coherence => Coherence::from_name(t).map(Value::Coherence),
             Kind::TyreContact => TyreContact::from_name(t).map(Value::TyreContact),
+            Kind::Occupant => OccupantModel::from_name(t).map(Value::Occupant),
             Kind::Seed => t.parse().map(Value::Seed).map_err(|_| {
                 InputError::new(
                     name,

@@ -80,6 +80,8 @@ impl Settings {
             Key::Duration => Value::optional(sc.duration),
             Key::Gamma => Value::Number(sc.gamma),
             Key::Beta => Value::Number(sc.beta),
+            Key::Occupant => Value::Occupant(v.occupant.model),
+            Key::OccupantParam(p) => Value::optional(v.occupant.get(p)),
             Key::RoadParam(p) if !road.has(p) => return None,
             Key::RoadParam(p) => {
                 use crate::road::RoadParam as R;
@@ -141,6 +143,8 @@ impl Settings {
             (Key::KSuspStop, Value::Number(x)) => {
                 v.contact.k_susp_stop = bounded(key, x, false, MAX_STOP_STIFFNESS, "N/m")?;
             }
+            (Key::Occupant, Value::Occupant(m)) => v.occupant.model = m,
+            (Key::OccupantParam(p), _) => v.occupant.put(p, number)?,
             (Key::Road, Value::Road(kind)) if kind == sc.road.kind => {}
             (Key::Road, Value::Road(RoadKind::Measured)) => {
                 return Err(InputError::new(

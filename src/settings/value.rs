@@ -1,6 +1,7 @@
 //! A setting's typed value ([`Value`]) and its text form for links, files and the CLI.
 
 use crate::model::contact::TyreContact;
+use crate::model::occupant::OccupantModel;
 use crate::road::{Coherence, IsoClass, RoadKind, Side};
 use crate::settings::key::{Key, Kind};
 
@@ -23,6 +24,8 @@ pub enum Value {
     TyreContact(TyreContact),
     /// A random road seed.
     Seed(u64),
+    /// The occupant model of the seat column.
+    Occupant(OccupantModel),
 }
 
 impl Value {
@@ -54,6 +57,7 @@ impl Value {
             Value::Coherence(c) => c.name().to_owned(),
             Value::TyreContact(c) => c.name().to_owned(),
             Value::Seed(s) => s.to_string(),
+            Value::Occupant(m) => m.name().to_owned(),
         }
     }
 
@@ -69,6 +73,7 @@ impl Value {
                 | (Kind::Coherence, Value::Coherence(_))
                 | (Kind::TyreContact, Value::TyreContact(_))
                 | (Kind::Seed, Value::Seed(_))
+                | (Kind::Occupant, Value::Occupant(_))
         )
     }
 }

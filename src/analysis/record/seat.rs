@@ -61,14 +61,22 @@ pub struct SeatTransmissibility {
     pub floor_sample_rate_hz: f64,
 }
 
-/// SEAT from channel `seat_ch` of `seat` and `floor_ch` of `floor`; refusals name the floor
-/// file (`floor_field`).
-pub fn transmissibility(
-    seat: &Prepared,
-    seat_ch: usize,
-    floor: &Prepared,
-    floor_ch: usize,
-) -> Result<SeatTransmissibility, InputError> {
+/// The common time span of a seat record and a floor record, on the seat record's clock.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Span {
+    /// How the records were aligned.
+    pub aligned_by: Alignment,
+    /// The floor record's first sample on the seat record's clock (s).
+    pub shift: f64,
+    /// Start of the common span on the seat record's clock (s).
+    pub lo: f64,
+    /// End of the common span on the seat record's clock (s).
+    pub hi: f64,
+}
+
+/// The span `seat` and `floor` share (by their timestamps, else their starts), at least
+/// [`MIN_DURATION_S`] long; the refusal names the floor file and both spans.
+pub fn common_span(seat: &Prepared, floor: &Prepared) -> Result<Span, InputError> {
     let (aligned_by, shift) = match (seat.record.epoch_s, floor.record.epoch_s) {
         (Some(s), Some(f)) => (Alignment::Epoch, f - s),
         _ => (Alignment::Start, 0.0),
@@ -92,6 +100,28 @@ pub fn transmissibility(
             ),
         ));
     }
+    Ok(Span {
+        aligned_by,
+        shift,
+        lo,
+        hi,
+    })
+}
+
+/// SEAT from channel `seat_ch` of `seat` and `floor_ch` of `floor`; refusals name the floor
+/// file (`floor_field`).
+pub fn transmissibility(
+    seat: &Prepared,
+    seat_ch: usize,
+    floor: &Prepared,
+    floor_ch: usize,
+) -> Result<SeatTransmissibility, InputError> {
+    let Span {
+        aligned_by,
+        shift,
+        lo,
+        hi,
+    } = common_span(seat, floor)?;
     let cut = |p: &Prepared, ch: usize, offset: f64| -> Vec<f64> {
         let g = &p.grid[ch];
         let k0 = ((lo - offset) / p.h - 1e-9).ceil().max(0.0) as usize;
