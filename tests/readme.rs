@@ -122,6 +122,33 @@ fn fixtures(dir: &Path) {
         "seat.csv",
         sensor_logger(epoch, |t| floor(t).map(|a| 0.7 * a)),
     );
+    // Two phones on a seat (`ridelab seat --floor … --seat …`): 2 min at 100 Hz, the floor a
+    // flat-spectrum multisine (0.5–20 Hz every 0.05 Hz), the seat pan its exact steady
+    // response through a 1-DOF seat of f_n 1.8 Hz, ζ 0.3.
+    let (mut ride_floor, mut ride_seat) = (String::from("t,a\n"), String::from("t,a\n"));
+    let tones: Vec<(f64, f64, f64, f64)> = (10..=400)
+        .map(|k| {
+            let f = f64::from(k) * 0.05;
+            let phase = 2.0 * PI * ((f64::from(k) * 0.618_034).fract());
+            let r = f / 1.8;
+            let (nr, ni, dr, di) = (1.0, 0.6 * r, 1.0 - r * r, 0.6 * r);
+            let d = dr * dr + di * di;
+            let (tr, ti) = ((nr * dr + ni * di) / d, (ni * dr - nr * di) / d);
+            (f, phase, tr.hypot(ti), ti.atan2(tr))
+        })
+        .collect();
+    for i in 0..=12_000 {
+        let t = f64::from(i) / 100.0;
+        let (mut a, mut b) = (0.0, 0.0);
+        for &(f, p, g, q) in &tones {
+            a += 0.05 * (2.0 * PI * f * t + p).sin();
+            b += 0.05 * g * (2.0 * PI * f * t + p + q).sin();
+        }
+        let _ = writeln!(ride_floor, "{t},{a}");
+        let _ = writeln!(ride_seat, "{t},{b}");
+    }
+    write("ride_floor.csv", ride_floor);
+    write("ride_seat.csv", ride_seat);
     // Upright in a holder: gravity on y, the car's vertical.
     write(
         "TotalAcceleration.csv",
@@ -150,7 +177,7 @@ fn run_args(dir: &Path, mut args: Vec<String>, command: &str) -> String {
         // An absolute target (a system folder) lands in the scratch folder under its name.
         dir.join(Path::new(&target).file_name().unwrap())
     });
-    if args[0] == "tune" {
+    if args[0] == "tune" || (args[0] == "seat" && args.iter().any(|a| a == "--tune")) {
         match args.iter().position(|a| a == "--grid") {
             Some(i) => args[i + 1] = "3".into(),
             None => args.extend(["--grid".into(), "3".into()]),
@@ -202,8 +229,13 @@ fn the_readme_command_line_examples_run_as_written() {
                 } else {
                     std::fs::read_to_string(dir.join(target)).expect(target)
                 };
+                let header = match (args[1].as_str(), has("--input")) {
+                    ("seat", true) => "t,a\n",
+                    ("seat", false) => "t,a_floor,a_seat,travel\n",
+                    _ => "t,x_seat,x_body,",
+                };
                 assert!(
-                    csv.starts_with("t,x_seat,x_body,") && csv.lines().count() > 100,
+                    csv.starts_with(header) && csv.lines().count() > 100,
                     "`{command}`: {} lines",
                     csv.lines().count()
                 );
@@ -248,6 +280,46 @@ fn the_readme_command_line_examples_run_as_written() {
         car["k_seat"], 8000.0,
         "the paper's seat in `ridelab params > car.json`"
     );
+    // The two-phone example identifies the seat the records were made from.
+    let ride = |extra: &[&str]| -> serde_json::Value {
+        let mut args = vec![
+            "seat",
+            "--floor",
+            "ride_floor.csv",
+            "--seat",
+            "ride_seat.csv",
+            "--json",
+        ];
+        args.extend(extra);
+        let what = format!("ridelab {}", args.join(" "));
+        serde_json::from_str(&run_args(
+            &dir,
+            args.into_iter().map(str::to_owned).collect(),
+            &what,
+        ))
+        .unwrap()
+    };
+    let id = ride(&[]);
+    let f_n = id["identified"]["f_n_hz"].as_f64().unwrap();
+    let zeta = id["identified"]["zeta"].as_f64().unwrap();
+    assert!(
+        (f_n / 1.8 - 1.0).abs() < 0.02 && (zeta / 0.3 - 1.0).abs() < 0.1,
+        "{f_n} {zeta}"
+    );
+    // The softer, better damped seat of the worked example isolates EM1, the paper's amplifies.
+    let seat = |extra: &[&str]| -> f64 {
+        let mut args = vec!["seat", "--floor", "em1.csv", "--json"];
+        args.extend(extra);
+        let what = format!("ridelab {}", args.join(" "));
+        let v: serde_json::Value = serde_json::from_str(&run_args(
+            &dir,
+            args.into_iter().map(str::to_owned).collect(),
+            &what,
+        ))
+        .unwrap();
+        v["seat_percent"].as_f64().unwrap()
+    };
+    assert!(seat(&[]) > 100.0 && seat(&["--set", "k_seat=4000", "--set", "c_seat=800"]) < 100.0);
     let completion = std::fs::read_to_string(dir.join("ridelab")).unwrap();
     assert!(completion.contains("ridelab") && completion.contains("simulate"));
     let _ = std::fs::remove_dir_all(&dir);

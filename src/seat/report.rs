@@ -143,7 +143,7 @@ impl SeatReport {
         let c = &self.column;
         let mut s = String::new();
         s.push_str(&format!(
-            "Seat on the floor record ({} axis, {:.1} s at {:.1} Hz; seat and weighting at {:.0} Hz)\n",
+            "Seat on the floor record (channel {}, {:.1} s at {:.1} Hz; seat and weighting at {:.0} Hz)\n",
             self.record.channel,
             self.record.duration_s,
             self.record.sample_rate_hz,
