@@ -228,6 +228,11 @@ fn a_sine_floor_gives_the_transmissibility_rigid_and_one_dof() {
             let xt = &x[x.len() - 1 - len..x.len() - 1];
             let got = amplitude(tail, fs, f) / amplitude(xt, fs, f);
             let want = transmissibility(&col, f);
+            eprintln!(
+                "sine {:?} {f} Hz: |T| error {:.4} %",
+                col.occupant.model,
+                100.0 * common::rel(got, want)
+            );
             assert!(
                 common::rel(got, want) < 0.005,
                 "{:?} at {f} Hz: |T| {got} vs {want}",
@@ -260,6 +265,10 @@ fn seat_of_a_linear_seat_on_a_class_psd_is_the_frequency_domain_integral() {
                 f += df;
             }
             let want = 100.0 * (num / den).sqrt();
+            eprintln!(
+                "PSD {name} {:?}: SEAT {got:.2} % vs {want:.2} %",
+                col.occupant.model
+            );
             assert!(
                 common::rel(got, want) < 0.02,
                 "{name} {:?}: SEAT {got:.2} % vs {want:.2} %",
@@ -347,6 +356,12 @@ fn newmark_matches_an_rk4_reference_with_and_without_end_stops() {
         let mut meter = ComfortMeter::new(Weighting::Wk, dt).unwrap();
         reference.iter().for_each(|&v| meter.push(v));
         let r = meter.finish();
+        eprintln!(
+            "RK4 stroke {stroke:?}: a_w error {:.4} %, VDV error {:.4} %, hits {}",
+            100.0 * common::rel(p.seat.aw_rms, r.aw_rms),
+            100.0 * common::rel(p.seat.vdv, r.vdv),
+            p.end_stop_hits
+        );
         assert!(
             common::rel(p.seat.aw_rms, r.aw_rms) < 0.005,
             "stroke {stroke:?}: a_w {} vs RK4 {}",
@@ -437,6 +452,16 @@ fn identification_recovers_a_known_seat_from_noisy_records() {
     )
     .unwrap();
     let id = r.identified.as_ref().unwrap();
+    eprintln!(
+        "identified f_n {:.4} Hz ({:.2} %), ζ {:.4} ({:.2} %), coherence {:.3}, SEAT measured {:.2} % predicted {:.2} %",
+        id.f_n_hz,
+        100.0 * common::rel(id.f_n_hz, f_n),
+        id.zeta,
+        100.0 * common::rel(id.zeta, zeta),
+        id.coherence_mean,
+        r.measured.as_ref().unwrap().seat_percent,
+        id.seat_percent
+    );
     assert!(
         common::rel(id.f_n_hz, f_n) < 0.02,
         "f_n {} vs {f_n}",
@@ -560,6 +585,12 @@ fn standard_inputs_have_their_class_psd_and_rms() {
         let class = InputClass::from_name("input", spec.0).unwrap();
         let x = class.generate(400.0, fs, 3).unwrap();
         assert_eq!(x.len(), 80_001);
+        let mut worst: f64 = 0.0;
+        eprintln!(
+            "{}: r.m.s. error {:.4} %",
+            spec.0,
+            100.0 * common::rel(rms(&x), spec.6)
+        );
         assert!(
             common::rel(rms(&x), spec.6) < 0.02,
             "{}: r.m.s. {}",
@@ -578,6 +609,7 @@ fn standard_inputs_have_their_class_psd_and_rms() {
             // octaves holding under 1 % of the power are judged on the band's total
             let total = spec.6 * spec.6 / (spec.7 - 0.89);
             if want > 0.01 * total {
+                worst = worst.max(common::rel(got, want));
                 assert!(
                     common::rel(got, want) < 0.10,
                     "{} {lo:.2}–{hi:.2} Hz: Welch {got:.4e} vs class {want:.4e}",
@@ -592,6 +624,7 @@ fn standard_inputs_have_their_class_psd_and_rms() {
             }
             lo = hi;
         }
+        eprintln!("{}: worst octave PSD error {:.2} %", spec.0, 100.0 * worst);
         // the class's PSD function is the one typed here
         for fk in [1.0, 2.0, 3.3, 7.0, 10.0] {
             assert!(
