@@ -280,6 +280,15 @@ fn the_readme_command_line_examples_run_as_written() {
         car["k_seat"], 8000.0,
         "the paper's seat in `ridelab params > car.json`"
     );
+    seat_examples_say_what_they_do(&dir);
+    let completion = std::fs::read_to_string(dir.join("ridelab")).unwrap();
+    assert!(completion.contains("ridelab") && completion.contains("simulate"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// What the `ridelab seat` examples say: the two-phone pair identifies the seat it was made
+/// from; the worked example's softer seat isolates EM1 where the paper's amplifies it.
+fn seat_examples_say_what_they_do(dir: &Path) {
     // The two-phone example identifies the seat the records were made from.
     let ride = |extra: &[&str]| -> serde_json::Value {
         let mut args = vec![
@@ -293,7 +302,7 @@ fn the_readme_command_line_examples_run_as_written() {
         args.extend(extra);
         let what = format!("ridelab {}", args.join(" "));
         serde_json::from_str(&run_args(
-            &dir,
+            dir,
             args.into_iter().map(str::to_owned).collect(),
             &what,
         ))
@@ -312,7 +321,7 @@ fn the_readme_command_line_examples_run_as_written() {
         args.extend(extra);
         let what = format!("ridelab {}", args.join(" "));
         let v: serde_json::Value = serde_json::from_str(&run_args(
-            &dir,
+            dir,
             args.into_iter().map(str::to_owned).collect(),
             &what,
         ))
@@ -320,7 +329,4 @@ fn the_readme_command_line_examples_run_as_written() {
         v["seat_percent"].as_f64().unwrap()
     };
     assert!(seat(&[]) > 100.0 && seat(&["--set", "k_seat=4000", "--set", "c_seat=800"]) < 100.0);
-    let completion = std::fs::read_to_string(dir.join("ridelab")).unwrap();
-    assert!(completion.contains("ridelab") && completion.contains("simulate"));
-    let _ = std::fs::remove_dir_all(&dir);
 }
