@@ -703,6 +703,15 @@ fn the_command_line_writes_an_input_and_reports_the_contract_fields() {
             "{path} in {j}"
         );
     }
+    // the page's seatOnFloor(floorCsv) is the same JSON
+    let page = ridelab::seat::seat_on_floor_json(&text, None, &Vehicle::paper()).unwrap();
+    assert_eq!(
+        page.trim(),
+        cli(&["seat", "--floor", fp, "--json"]).unwrap().trim()
+    );
+    let bad = ridelab::seat::seat_on_floor_json("t,a\n0,1\n0.01,x\n", None, &Vehicle::paper())
+        .unwrap_err();
+    assert!(bad.field.contains("line 3"), "{bad}");
     let seat = j["seat_percent"].as_f64().unwrap();
     assert!(
         common::rel(

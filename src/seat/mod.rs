@@ -27,4 +27,4 @@ pub mod tune;
 pub use column::SeatColumn;
 pub use floor::Floor;
 pub use inputs::InputClass;
-pub use report::{RecordText, SeatReport, seat_on_floor};
+pub use report::{RecordText, SeatReport, seat_on_floor, seat_on_floor_json};

@@ -277,3 +277,24 @@ pub fn history_csv(rows: &[[f64; 4]]) -> String {
     }
     out
 }
+
+/// The JSON of [`seat_on_floor`] on CSV texts without file names, the records' own columns
+/// read: what the page's `window.ridelab.seatOnFloor(floorCsv, seatCsv?)` returns with the
+/// page's vehicle, and what `ridelab seat --floor FLOOR [--seat SEAT] --json` prints. The
+/// error is `field: message`, naming the line and the column of bad input.
+pub fn seat_on_floor_json(
+    floor_csv: &str,
+    seat_csv: Option<&str>,
+    vehicle: &Vehicle,
+) -> Result<String, InputError> {
+    seat_on_floor(
+        RecordText {
+            text: floor_csv,
+            name: None,
+        },
+        seat_csv.map(|text| RecordText { text, name: None }),
+        vehicle,
+        &RecordOptions::default(),
+    )
+    .map(|r| r.to_json())
+}
