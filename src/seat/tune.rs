@@ -74,8 +74,30 @@ pub struct FloorTuneMap {
     pub map: TuneMap,
 }
 
-/// The map of `metric` over `settings`' ranges for `column` (its other settings) on `floor`.
-pub fn tune_on_floor(
+/// One cell: the metric and the largest travel of `column` with `k`, `c` on `floor`.
+fn cell(
+    column: &SeatColumn,
+    floor: &Floor,
+    metric: FloorMetric,
+    k: f64,
+    c: f64,
+) -> Result<(f64, f64), InputError> {
+    let col = SeatColumn {
+        k_seat: k,
+        c_seat: c,
+        ..*column
+    };
+    let p = predict(&col, floor, |_| {})?;
+    let v = match metric {
+        FloorMetric::Aw => p.seat.aw_rms,
+        FloorMetric::Vdv => p.seat.vdv,
+        FloorMetric::Seat => 100.0 * p.seat.aw_rms / floor.comfort.aw_rms,
+    };
+    Ok((v, p.travel_max_m))
+}
+
+/// The empty map (NaN cells) after the checks every map makes.
+fn empty_map(
     column: &SeatColumn,
     floor: &Floor,
     settings: &TuneSettings,
@@ -83,58 +105,158 @@ pub fn tune_on_floor(
 ) -> Result<FloorTuneMap, InputError> {
     settings.validate()?;
     column.validate()?;
-    let ks = settings.axis(settings.k_range);
-    let cs = settings.axis(settings.c_range);
-    let limit = column.seat_stroke.unwrap_or(settings.travel_limit);
-    let floor_aw = floor.comfort.aw_rms;
-    if metric == FloorMetric::Seat && floor_aw <= 0.0 {
+    if metric == FloorMetric::Seat && floor.comfort.aw_rms <= 0.0 {
         return Err(InputError::new(
             "--floor",
             "the floor record has no vibration: SEAT is undefined",
         ));
     }
-    let cell = |k: f64, c: f64| -> Result<(f64, f64), InputError> {
-        let col = SeatColumn {
-            k_seat: k,
-            c_seat: c,
-            ..*column
-        };
-        let p = predict(&col, floor, |_| {})?;
-        let v = match metric {
-            FloorMetric::Aw => p.seat.aw_rms,
-            FloorMetric::Vdv => p.seat.vdv,
-            FloorMetric::Seat => 100.0 * p.seat.aw_rms / floor_aw,
-        };
-        Ok((v, p.travel_max_m))
-    };
+    let n = settings.grid;
+    let k_seat = settings.axis(settings.k_range);
+    let c_seat = settings.axis(settings.c_range);
     // A refusal of the run itself (not of one cell) surfaces here.
-    cell(ks[0], cs[0])?;
+    cell(column, floor, metric, k_seat[0], c_seat[0])?;
+    Ok(FloorTuneMap {
+        shown: metric,
+        floor_aw_rms: floor.comfort.aw_rms,
+        floor_vdv: floor.comfort.vdv,
+        map: TuneMap {
+            metric: metric.base(),
+            k_seat,
+            c_seat,
+            values: vec![vec![f64::NAN; n]; n],
+            travel: vec![vec![f64::NAN; n]; n],
+            travel_limit: column.seat_stroke.unwrap_or(settings.travel_limit),
+            best: None,
+        },
+    })
+}
+
+/// The map of `metric` over `settings`' ranges for `column` (its other settings) on `floor`,
+/// a row per task on every core natively.
+pub fn tune_on_floor(
+    column: &SeatColumn,
+    floor: &Floor,
+    settings: &TuneSettings,
+    metric: FloorMetric,
+) -> Result<FloorTuneMap, InputError> {
+    let mut out = empty_map(column, floor, settings, metric)?;
+    let map = &mut out.map;
+    let (ks, cs) = (&map.k_seat, &map.c_seat);
     let rows = crate::pipeline::parallel::map(ks.len(), |i| {
         cs.iter()
-            .map(|&c| cell(ks[i], c).unwrap_or((f64::NAN, f64::NAN)))
+            .map(|&c| cell(column, floor, metric, ks[i], c).unwrap_or((f64::NAN, f64::NAN)))
             .collect::<Vec<_>>()
     });
-    let n = settings.grid;
-    let mut map = TuneMap {
-        metric: metric.base(),
-        k_seat: ks,
-        c_seat: cs,
-        values: vec![vec![f64::NAN; n]; n],
-        travel: vec![vec![f64::NAN; n]; n],
-        travel_limit: limit,
-        best: None,
-    };
     for (i, row) in rows.into_iter().enumerate() {
         for (j, (v, t)) in row.into_iter().flatten().enumerate() {
             map.values[i][j] = v;
             map.travel[i][j] = t;
         }
     }
-    map.best = map.best_within(limit);
-    Ok(FloorTuneMap {
-        shown: metric,
-        floor_aw_rms: floor_aw,
-        floor_vdv: floor.comfort.vdv,
-        map,
-    })
+    map.best = map.best_within(map.travel_limit);
+    Ok(out)
+}
+
+/// A map on a floor computed cell by cell (for the page: one cell per slice of a frame).
+#[derive(Debug, Clone)]
+pub struct FloorTuneJob {
+    column: SeatColumn,
+    floor: Floor,
+    metric: FloorMetric,
+    out: FloorTuneMap,
+    next: usize,
+}
+
+impl FloorTuneJob {
+    /// A job over `settings`' ranges for `column` on `floor`.
+    pub fn new(
+        column: SeatColumn,
+        floor: Floor,
+        settings: &TuneSettings,
+        metric: FloorMetric,
+    ) -> Result<Self, InputError> {
+        let out = empty_map(&column, &floor, settings, metric)?;
+        Ok(Self {
+            column,
+            floor,
+            metric,
+            out,
+            next: 0,
+        })
+    }
+
+    /// Number of cells.
+    pub fn cells(&self) -> usize {
+        self.out.map.k_seat.len() * self.out.map.c_seat.len()
+    }
+
+    /// Fraction done, 0 to 1.
+    pub fn progress(&self) -> f64 {
+        self.next as f64 / self.cells() as f64
+    }
+
+    /// Whether every cell is computed.
+    pub fn is_done(&self) -> bool {
+        self.next >= self.cells()
+    }
+
+    /// Computes the next cell (a refused cell stays NaN); false when already complete.
+    pub fn step(&mut self) -> bool {
+        if self.is_done() {
+            return false;
+        }
+        let n = self.out.map.c_seat.len();
+        let (i, j) = (self.next / n, self.next % n);
+        let (k, c) = (self.out.map.k_seat[i], self.out.map.c_seat[j]);
+        if let Ok((v, t)) = cell(&self.column, &self.floor, self.metric, k, c) {
+            self.out.map.values[i][j] = v;
+            self.out.map.travel[i][j] = t;
+        }
+        self.next += 1;
+        if self.is_done() {
+            self.out.map.best = self.out.map.best_within(self.out.map.travel_limit);
+        }
+        true
+    }
+
+    /// The map so far (cells not yet computed are NaN; `best` is set when done).
+    pub fn map(&self) -> &FloorTuneMap {
+        &self.out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::vehicle::Vehicle;
+    use crate::seat::inputs::InputClass;
+
+    #[test]
+    fn the_job_gives_the_map_of_tune_on_floor() {
+        let x = InputClass::from_name("input", "EM8")
+            .unwrap()
+            .generate(20.0, 200.0, 4)
+            .unwrap();
+        let floor = Floor::from_samples(&x, 1.0 / 200.0, "em8").unwrap();
+        let column = SeatColumn::of(&Vehicle::paper());
+        let settings = TuneSettings {
+            grid: 3,
+            ..TuneSettings::default()
+        };
+        let all = tune_on_floor(&column, &floor, &settings, FloorMetric::Seat).unwrap();
+        let mut job = FloorTuneJob::new(column, floor, &settings, FloorMetric::Seat).unwrap();
+        while job.step() {}
+        assert_eq!(job.map(), &all);
+        assert!(all.map.values.iter().flatten().all(|v| v.is_finite()));
+        // SEAT is a_w over the floor's a_w: the best cell is the lowest a_w within the limit
+        let best = all.map.best.unwrap();
+        for (i, row) in all.map.values.iter().enumerate() {
+            for (j, v) in row.iter().enumerate() {
+                if all.map.travel[i][j] <= all.map.travel_limit {
+                    assert!(best.value <= *v);
+                }
+            }
+        }
+    }
 }
