@@ -10,7 +10,8 @@ use serde::Serialize;
 
 use crate::analysis::comfort::{Comfort, ComfortClass, ComfortMeter};
 use crate::analysis::record::RecordOptions;
-use crate::analysis::record::assess::{MIN_DURATION_S, MIN_SAMPLES, Orientation, Prepared, mean};
+use crate::analysis::record::orientation::Orientation;
+use crate::analysis::record::prepared::{MIN_DURATION_S, MIN_SAMPLES, Prepared, mean};
 use crate::analysis::record::resample::{Upsampler, upsample_factor};
 use crate::analysis::weighting::Weighting;
 use crate::error::InputError;

@@ -20,7 +20,7 @@
 
 use serde::Serialize;
 
-use crate::analysis::record::assess::{Prepared, mean};
+use crate::analysis::record::prepared::{Prepared, mean};
 use crate::analysis::record::resample::to_uniform;
 use crate::analysis::record::seat::common_span;
 use crate::analysis::spectrum::{CrossSpectra, segments, welch};
