@@ -1,6 +1,6 @@
 //! The source reads top-down: no import cycle between files, and each top-level folder uses
-//! only the ones below it (error < limits < text < model, road < solver < analysis < seat <
-//! pipeline < settings < cli, app < web). The checker reads the `use` lines and the paths of
+//! only the ones below it (error < limits < text < model, road < solver < analysis < pipeline <
+//! seat < settings < cli, app < web). The checker reads the `use` lines and the paths of
 //! `src/**/*.rs` (`crate::…`, `super::…`, `self::…`, and a `mod.rs`'s own children by name);
 //! it uses nothing of the engine.
 //!
@@ -339,6 +339,7 @@ const LAYERS: &[&[&str]] = &[
     &["solver"],
     &["analysis"],
     &["pipeline"],
+    &["seat"],
     &["settings"],
     &["cli", "app"],
     &["web"],
