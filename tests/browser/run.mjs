@@ -9,7 +9,9 @@
 // `node tests/browser/run.mjs` (builds both first unless RIDELAB_NO_BUILD=1).
 // Env: RIDELAB_DIST (default dist-test), RIDELAB_SMOKE_DIST (default dist), CHROMIUM (default /usr/bin/chromium),
 // RIDELAB_SKIP_SMOKE=1 (skip smoke.mjs), RIDELAB_SKIP_LAYOUT=1 (skip layout.mjs: phone, tablet, laptop, projector and
-// presentation layouts on dist-test/), RIDELAB_SKIP_LINKS=1 (skip links.mjs: bad links and stored settings on dist/).
+// presentation layouts on dist-test/), RIDELAB_SKIP_LINKS=1 (skip links.mjs: bad links and stored settings on dist/),
+// RIDELAB_MONKEY=1 (also run monkey.mjs: 3 minutes of seeded random input on dist-test/; RIDELAB_MONKEY_SEED replays;
+// opt-in until it has been run on a built site once).
 //
 // Prints one `ok  `/`FAIL` line per check, figures as `figure: …` lines, and finally `N passed, M failed`;
 // exits non-zero on any failure. Screenshots and figures.json land in tests/browser/artifacts/ (gitignored).
@@ -178,6 +180,10 @@ if (process.env.RIDELAB_SKIP_SMOKE !== "1") await child("smoke.mjs", "smoke", "R
 if (process.env.RIDELAB_SKIP_LAYOUT !== "1") await child("layout.mjs", "layout", "RIDELAB_LAYOUT_PORT", dist);
 // links.mjs: bad links and stored settings never break the page (the published site).
 if (process.env.RIDELAB_SKIP_LINKS !== "1") await child("links.mjs", "links", "RIDELAB_LINKS_PORT", smokeDist);
+// monkey.mjs: three minutes of seeded random input and file drops on the test build (it finds tabs with the
+// locator); no panic, no console error, memory flat after the first minute. Opt-in (RIDELAB_MONKEY=1) until it
+// has run once on a built site.
+if (process.env.RIDELAB_MONKEY === "1") await child("monkey.mjs", "monkey", "RIDELAB_MONKEY_PORT", dist);
 
 // --- 2. this file's checks: one server at a random free port on 127.0.0.1 ----------------------------------
 const port = await freePort();
