@@ -10,17 +10,19 @@
 //! | [`model`] | the vehicle's parameters, the elements that assemble M, C, K, and beyond the paper tyres that leave the road and end stops |
 //! | [`road`] | road profiles under the two wheel tracks |
 //! | [`solver`] | the Newmark integrator, linear and piecewise-linear (switches located) |
-//! | [`pipeline`] | scenario, run loop, results, the paper's study |
+//! | [`pipeline`] | scenario, plan, prepared run, run loops, results (stored, streamed, summarised), the paper's study, the tuning map's runs |
 //! | [`analysis`] | ISO 2631-1 comfort, measured records (three axes, SEAT), modes, frequency response, seat-tuning map |
 //! | [`settings`] | every setting by typed key: the one check, the `name=value&…` codec, parameter files |
 //! | [`text`] | CSV tokenising shared by the readers of road profiles and records |
 //! | [`error`] | the one input error type, naming the field |
+//! | [`limits`] | every bound in one place: smallest step, the command line's and the page's budgets in steps and bytes, the comfort window, the tuning budget, the rule for a coarse fixed step |
 //! | `cli` | the `ridelab` command line (native only) |
 //! | `app` | the egui interface (feature `app`) |
 //! | `web` | the browser glue (wasm32 only) |
 
 pub mod analysis;
 pub mod error;
+pub mod limits;
 pub mod model;
 pub mod pipeline;
 pub mod road;

@@ -525,3 +525,107 @@ fn bad_contact_settings_are_refused() {
         "seat_stroke=none",
     ]);
 }
+
+/// [`refused`], and the stderr line.
+fn refusal(args: &[&str], field: &str) -> String {
+    refused(args, field);
+    stderr(&ridelab(args))
+}
+
+#[test]
+fn the_issues_steps_are_refused_not_panics() {
+    // `--dt 1e-100 --duration 1e-100` panicked ("capacity overflow", exit 101).
+    refused(
+        &["simulate", "--dt", "1e-100", "--duration", "1e-100"],
+        "dt",
+    );
+    // A step whose 1 s comfort window would hold 10⁹ samples.
+    refused(&["simulate", "--dt", "1e-9", "--duration", "1e-4"], "dt");
+    // A fixed step that steps over the bump: exit 0 and a flat response before.
+    let err = refusal(
+        &[
+            "simulate",
+            "--road",
+            "bump",
+            "--set",
+            "bump_width=0.1",
+            "--set",
+            "bump_height=0.01",
+            "--speed",
+            "180",
+            "--dt",
+            "0.01",
+        ],
+        "dt",
+    );
+    assert!(
+        err.contains("narrowest bump") && err.contains("4.000e-5"),
+        "{err}"
+    );
+}
+
+#[test]
+fn simulate_streams_its_rows_and_warns_of_a_coarse_step() {
+    let dir = scratch("stream");
+    let out = dir.join("bump.csv");
+    let o = ridelab(&[
+        "simulate",
+        "--road",
+        "bump",
+        "--set",
+        "bump_width=0.1",
+        "--set",
+        "bump_height=0.01",
+        "--speed",
+        "180",
+        "--dt",
+        "0.001",
+        "--duration",
+        "0.5",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let err = stderr(&o);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains(
+            "ridelab: warning: dt = 0.001 s takes only 2.0 steps over the road's narrowest bump"
+        ),
+        "{err}"
+    );
+    let csv = std::fs::read_to_string(&out).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert!(lines[0].starts_with("t,x_seat,"), "{}", lines[0]);
+    assert_eq!(lines.len(), 1 + 501, "header and 501 rows (0.5 s at 1 ms)");
+    // The same rows as the stored response's CSV: streaming changes nothing but memory.
+    let o = ridelab(&[
+        "simulate",
+        "--road",
+        "bump",
+        "--set",
+        "bump_width=0.1",
+        "--set",
+        "bump_height=0.01",
+        "--speed",
+        "180",
+        "--dt",
+        "0.001",
+        "--duration",
+        "0.5",
+    ]);
+    assert_eq!(stdout(&o), csv, "stdout and --out alike");
+    let mut s = ridelab::settings::Settings::default();
+    s.apply_query(
+        "road=bump&bump_width=0.1&bump_height=0.01&speed_kmh=180&dt=0.001&duration=0.5",
+        ridelab::limits::CLI,
+    );
+    let (_, resp, _) = ridelab::pipeline::study::simulate(&s.vehicle, &s.scenario).unwrap();
+    assert_eq!(resp.to_csv(), csv);
+    // the bump is in the road column: not stepped over
+    let road_fl = lines[1..]
+        .iter()
+        .map(|l| l.split(',').nth(25).unwrap().parse::<f64>().unwrap())
+        .fold(0.0, f64::max);
+    assert!(road_fl > 0.005, "{road_fl}");
+    let _ = std::fs::remove_dir_all(dir);
+}

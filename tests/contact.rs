@@ -531,7 +531,7 @@ fn phys_peak(r: &Response, name: &str) -> f64 {
 
 #[test]
 fn the_linear_tyres_airborne_time_is_what_the_warnings_said() {
-    let (_, resp, s) = simulate(&Vehicle::paper(), &Scenario::default()).unwrap();
+    let (plan, resp, s) = simulate(&Vehicle::paper(), &Scenario::default()).unwrap();
     assert_eq!(s.tyre_contact, TyreContact::Linear);
     let loads = physical::Model::new(&PAPER, &Physical::liftoff()).loads;
     for (c, load) in loads.iter().enumerate() {
@@ -546,7 +546,43 @@ fn the_linear_tyres_airborne_time_is_what_the_warnings_said() {
         let sum: f64 = s.airborne_intervals.get(c).iter().map(|[a, b]| b - a).sum();
         assert!((sum - air).abs() < 1e-9);
     }
-    assert!((s.first_liftoff_s.unwrap() - 0.3444).abs() < 1e-9);
+    // The first lift-off, against the independent RK4 reference of the paper's linear model
+    // (the tyre may pull) on the same grid: the first instant any tyre's dynamic tension
+    // exceeds its static load, located between the reference's rows. The engine counts rows,
+    // so its first lift-off is the first row at or after that instant: within one step.
+    let linear = Physical {
+        liftoff: false,
+        ..Physical::liftoff()
+    };
+    let sub = ((plan.dt / 5e-5).ceil() as usize).max(4);
+    let reference = physical::solve(
+        &PAPER,
+        &linear,
+        paper1,
+        60.0 / 3.6,
+        plan.dt,
+        plan.steps,
+        sub,
+    );
+    let over = |r: &physical::Sample, c: usize| r.force[5 + c] - loads[c];
+    let crossing = (0..4)
+        .filter_map(|c| {
+            reference.rows.windows(2).find_map(|w| {
+                let (a, b) = (over(&w[0], c), over(&w[1], c));
+                (a <= 0.0 && b > 0.0).then(|| w[0].t + (w[1].t - w[0].t) * a / (a - b))
+            })
+        })
+        .fold(f64::INFINITY, f64::min);
+    let first = s.first_liftoff_s.unwrap();
+    eprintln!(
+        "first lift-off: engine row {first} s, reference crossing {crossing} s, dt {}",
+        plan.dt
+    );
+    assert!(
+        crossing <= first + 0.05 * plan.dt && first < crossing + 1.05 * plan.dt,
+        "engine {first} s vs reference {crossing} s (dt {})",
+        plan.dt
+    );
 }
 
 /// An element whose every piece is left at once: the states never settle.
@@ -609,9 +645,101 @@ fn a_step_whose_states_cycle_is_refused() {
         e.message.contains("restless") && e.message.contains("cycling"),
         "{e}"
     );
-    assert!(seen > 30);
+    assert_eq!(seen, 0, "no switch of a refused step is reported");
     assert_eq!(s, before, "the state is left at the step's start");
     assert_eq!(nm.pieces(), &[0]);
+}
+
+/// An element that leaves piece 0 when its input `w` turns negative, onto a piece whose law
+/// cannot be factored (a NaN stiffness).
+struct Poisoned;
+
+impl PiecewiseElement<1, 1> for Poisoned {
+    fn row(&self) -> SVector<f64, 1> {
+        SVector::from([1.0])
+    }
+    fn piece_at(&self, _: f64, _: f64, w: &SVector<f64, 1>) -> u8 {
+        u8::from(w[0] <= 0.0)
+    }
+    fn margin(&self, p: u8, _: f64, _: f64, w: &SVector<f64, 1>) -> f64 {
+        if p == 0 { w[0] } else { -w[0] }
+    }
+    fn next_piece(&self, p: u8, _: f64, _: f64, _: &SVector<f64, 1>) -> u8 {
+        1 - p
+    }
+    fn law(&self, p: u8) -> Law<1> {
+        Law {
+            k: if p == 0 { 0.0 } else { f64::NAN },
+            ..Law::zero()
+        }
+    }
+    fn name(&self) -> &str {
+        "poisoned"
+    }
+}
+
+#[test]
+fn a_step_whose_new_state_cannot_be_factored_leaves_everything_as_it_was() {
+    let one = SMatrix::<f64, 1, 1>::new(1.0);
+    let dt = 1e-3;
+    let w_start = SVector::<f64, 1>::from([1.0]);
+    let d = SVector::from([0.1]);
+    let mut nm = PiecewiseNewmark::new(
+        one,
+        one * 0.0,
+        one,
+        SMatrix::zeros(),
+        vec![Poisoned],
+        &d,
+        &SVector::zeros(),
+        &w_start,
+        dt,
+        0.5,
+        0.25,
+    )
+    .unwrap();
+    let mut s = State {
+        d,
+        v: SVector::zeros(),
+        a: SVector::zeros(),
+    };
+    s.a = nm.acceleration(&s.d, &s.v, &w_start);
+    let before = s;
+    // The input turns negative half-way through the step: the element switches there, onto
+    // its NaN piece, which the solver cannot factor.
+    let ramp = |t: f64| SVector::<f64, 1>::from([1.0 - t / (0.5 * dt)]);
+    let mut seen = 0;
+    let e = nm
+        .step(&mut s, 0.0, &ramp(dt), ramp, |_| seen += 1)
+        .unwrap_err();
+    assert_eq!(e.field, "dt", "{e}");
+    assert_eq!(seen, 0, "no switch of a refused step is reported");
+    assert_eq!(s, before, "the state is left at the step's start");
+    assert_eq!(nm.pieces(), &[0], "the element is back on its piece");
+    // The solver's own state is the step's start too: a step that stays on piece 0 runs,
+    // exactly as a fresh solver's does.
+    let mut fresh = PiecewiseNewmark::new(
+        one,
+        one * 0.0,
+        one,
+        SMatrix::zeros(),
+        vec![Poisoned],
+        &d,
+        &SVector::zeros(),
+        &w_start,
+        dt,
+        0.5,
+        0.25,
+    )
+    .unwrap();
+    let mut s_fresh = before;
+    nm.step(&mut s, 0.0, &w_start, |_| w_start, |_| seen += 1)
+        .unwrap();
+    fresh
+        .step(&mut s_fresh, 0.0, &w_start, |_| w_start, |_| seen += 1)
+        .unwrap();
+    assert_eq!(s, s_fresh);
+    assert_eq!(seen, 0);
 }
 
 #[test]

@@ -2,10 +2,11 @@
 //! limit, and the `ridelab frf` / `ridelab tune` command lines.
 
 use ridelab::analysis::frf::frequency_response;
-use ridelab::analysis::tune::{Metric, TuneSettings, tune};
+use ridelab::analysis::tune::{Metric, TuneSettings};
 use ridelab::model::vehicle::{Param, Vehicle};
 use ridelab::pipeline::scenario::Scenario;
 use ridelab::pipeline::study::simulate;
+use ridelab::pipeline::tune::tune;
 use ridelab::road::{RoadKind, RoadSpec};
 
 /// Steady-state amplitude of a column over the last whole periods before `t_end` (s).

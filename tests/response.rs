@@ -442,10 +442,18 @@ fn step_limit_is_enforced() {
     let over = sc.clone().with_duration(at_limit + dt);
     let e = plan(&vehicle, &over, &asm, &road).unwrap_err();
     assert_eq!(e.field, "dt");
-    // a tiny step with the default duration is refused before anything is allocated
-    let e = simulate(&vehicle, &Scenario::default().with_dt(1e-9)).unwrap_err();
+    // the smallest step with the default duration is refused before anything is allocated
+    let e = simulate(&vehicle, &Scenario::default().with_dt(1e-7)).unwrap_err();
     assert_eq!(e.field, "dt");
     assert!(e.message.contains("20000000"), "{e}");
+    // and a step below the smallest is refused on its own
+    let e = simulate(&vehicle, &Scenario::default().with_dt(1e-9)).unwrap_err();
+    assert_eq!(e.field, "dt");
+    assert!(e.message.contains("at least 1e-7"), "{e}");
+    // a stored run is refused for its bytes: 20 M rows would be 6.7 GB
+    let e = simulate(&vehicle, &sc).unwrap_err();
+    assert_eq!(e.field, "dt");
+    assert!(e.message.contains("rows stored"), "{e}");
 }
 
 #[test]

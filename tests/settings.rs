@@ -7,8 +7,8 @@
 
 use proptest::prelude::*;
 use ridelab::app::{PlatformRequest, RideLabApp, UI_MAX_STEPS};
+use ridelab::limits::CLI;
 use ridelab::model::vehicle::Vehicle;
-use ridelab::pipeline::scenario::MAX_STEPS;
 use ridelab::settings::{Key, Settings, Value, query};
 
 /// The links of the issue, each with the entry its notice must name.
@@ -17,7 +17,7 @@ const BAD_LINKS: [(&str, &str); 5] = [
     ("#k_seat=1e308", "k_seat"),
     ("#dt=1e-300", "dt"),
     ("#duration=1e300", "duration"),
-    ("#=paper9", "(empty name)"),
+    ("#=paper9", "=paper9"),
 ];
 
 fn saved(out: &[PlatformRequest]) -> Option<&str> {
@@ -106,7 +106,7 @@ fn corrupt_stored_settings_are_dropped_with_notices_keeping_the_valid_entries() 
     assert_eq!(app.vehicle().k_seat, 8000.0);
     assert_eq!(app.scenario().speed_kmh, 60.0);
     let n = app.notices().join("\n");
-    for name in ["speed_kmh", "k_seat", "%%%", "(empty name)", "dt"] {
+    for name in ["speed_kmh", "k_seat", "%%%", "=x", "dt"] {
         assert!(
             n.contains(&format!("Saved settings: ignored {name}")),
             "{name}: {n}"
@@ -126,7 +126,7 @@ fn a_combination_the_engine_refuses_is_left_out_naming_the_entry() {
     let n = app.notices().join("\n");
     assert!(n.contains("Link: ignored"), "{n}");
     let plan = app.settings().check_run(UI_MAX_STEPS).unwrap();
-    assert!(plan.steps <= UI_MAX_STEPS);
+    assert!(plan.steps <= UI_MAX_STEPS.max_steps);
 }
 
 #[test]
@@ -161,7 +161,7 @@ fn refused_sets_keep_the_run() {
 
 #[test]
 fn step_limit_messages_point_the_right_way() {
-    let refusal = |text: &str, limit: u64| {
+    let refusal = |text: &str, limit: ridelab::limits::Budget| {
         let mut s = Settings::default();
         for e in text.split('&') {
             let (k, v) = query::parse_entry(e).unwrap();
@@ -170,11 +170,11 @@ fn step_limit_messages_point_the_right_way() {
         s.check_run(limit).unwrap_err()
     };
     // A high speed makes the automatic step follow the narrowest feature: lower the speed.
-    let e = refusal("speed_kmh=900&bump_width=0.001", MAX_STEPS);
+    let e = refusal("speed_kmh=900&bump_width=0.001", CLI);
     assert_eq!(e.field, "speed_kmh", "{e}");
     assert!(e.message.contains("lower the speed"), "{e}");
     // A tiny fixed step: raise dt.
-    let e = refusal("dt=1e-7", MAX_STEPS);
+    let e = refusal("dt=1e-7", CLI);
     assert_eq!(e.field, "dt", "{e}");
     assert!(e.message.contains("raise dt"), "{e}");
     // A long fixed duration at an ordinary step: shorten it.
@@ -182,7 +182,7 @@ fn step_limit_messages_point_the_right_way() {
     assert_eq!(e.field, "duration", "{e}");
     assert!(e.message.contains("shorten the duration"), "{e}");
     // A crawl: the car takes ages to cross the road; raise the speed.
-    let e = refusal("speed_kmh=0.001", MAX_STEPS);
+    let e = refusal("speed_kmh=0.001", CLI);
     assert_eq!(e.field, "speed_kmh", "{e}");
     assert!(e.message.contains("raise the speed"), "{e}");
 }

@@ -219,51 +219,62 @@ pub fn weighted(dt_s: f64, a: &[f64]) -> Result<Vec<f64>, InputError> {
 /// τ = 1 s (ISO 2631-1 eq. (2), linear integration, window of round(τ/dt) samples, at least
 /// one). Entry i covers samples up to i; during the first second the signal is taken as zero
 /// before the record, as for a filter at rest. A non-positive or non-finite `dt_s` gives a
-/// window of one sample (|aw|).
+/// window of one sample (|aw|). The window holds at most `aw.len()` samples, whatever `dt_s`.
 pub fn running_rms(dt_s: f64, aw: &[f64]) -> Vec<f64> {
-    let mut window = RunningWindow::new(window_len(dt_s));
+    let mut window = RunningWindow::new(window_len(dt_s), aw.len());
     aw.iter()
         .map(|&x| (window.push(x * x) / window.len() as f64).max(0.0).sqrt())
         .collect()
 }
 
+/// The window (samples) of a step `dt_s`: round(τ/dt) within
+/// [`MAX_COMFORT_WINDOW`](crate::limits::MAX_COMFORT_WINDOW), at least 1; a step it refuses
+/// gives 1 (a bad step is refused by the filter first).
 fn window_len(dt_s: f64) -> usize {
-    if dt_s.is_finite() && dt_s > 0.0 {
-        ((MTVV_TAU_S / dt_s).round() as usize).max(1)
-    } else {
-        1
-    }
+    crate::limits::comfort_window(dt_s, MTVV_TAU_S).unwrap_or(1)
 }
 
 /// Sliding sum of the last `len` values: updated in O(1), re-summed exactly each time the
-/// ring wraps (O(1) amortised) so that rounding errors do not accumulate.
+/// ring wraps (O(1) amortised) so that rounding errors do not accumulate. The ring fills as
+/// values come (the values before the first are zero), so it never holds more samples than
+/// were pushed or reserved.
 #[derive(Debug, Clone)]
 struct RunningWindow {
     ring: Vec<f64>,
+    len: usize,
     next: usize,
     sum: f64,
 }
 
 impl RunningWindow {
-    fn new(len: usize) -> Self {
+    /// A window of `len` values, `expected` of them reserved (at most `len`).
+    fn new(len: usize, expected: usize) -> Self {
+        let len = len.max(1);
         Self {
-            ring: vec![0.0; len.max(1)],
+            ring: Vec::with_capacity(len.min(expected)),
+            len,
             next: 0,
             sum: 0.0,
         }
     }
 
     fn len(&self) -> usize {
-        self.ring.len()
+        self.len
     }
 
     /// Adds `v`, drops the oldest value and returns the sum of the window.
     #[inline]
     fn push(&mut self, v: f64) -> f64 {
-        self.sum += v - self.ring[self.next];
-        self.ring[self.next] = v;
+        if self.ring.len() < self.len {
+            // Filling: the value dropped is one of the zeros before the record.
+            self.sum += v;
+            self.ring.push(v);
+        } else {
+            self.sum += v - self.ring[self.next];
+            self.ring[self.next] = v;
+        }
         self.next += 1;
-        if self.next == self.ring.len() {
+        if self.next == self.len {
             self.next = 0;
             self.sum = self.ring.iter().sum();
         }
@@ -273,7 +284,9 @@ impl RunningWindow {
 
 /// Streaming ISO 2631-1 meter: push one acceleration sample (m/s²) per time step, read the
 /// figures at any time with [`finish`](ComfortMeter::finish). Nothing is stored but the 1 s
-/// window of squared weighted values, allocated once in [`new`](ComfortMeter::new).
+/// window of squared weighted values (round(1/dt) samples, refused above
+/// [`MAX_COMFORT_WINDOW`](crate::limits::MAX_COMFORT_WINDOW)), which fills as samples come:
+/// at most as many as were pushed, or as [`for_run`](ComfortMeter::for_run) reserved.
 #[derive(Debug, Clone)]
 pub struct ComfortMeter {
     filter: WeightingFilter,
@@ -289,13 +302,22 @@ pub struct ComfortMeter {
 
 impl ComfortMeter {
     /// A meter for weighting `w` and sampling interval `dt_s` (s); refuses a bad `dt_s`
-    /// (field "dt").
+    /// (field "dt"): not finite and positive, a degenerate filter, or a window of more than
+    /// [`MAX_COMFORT_WINDOW`](crate::limits::MAX_COMFORT_WINDOW) samples.
     pub fn new(w: Weighting, dt_s: f64) -> Result<Self, InputError> {
+        Self::for_run(w, dt_s, 0)
+    }
+
+    /// As [`ComfortMeter::new`], with room reserved for `samples` samples (a run's rows): the
+    /// window's [`window_samples`](ComfortMeter::window_samples) are allocated at once.
+    pub fn for_run(w: Weighting, dt_s: f64, samples: u64) -> Result<Self, InputError> {
         let filter = WeightingFilter::new(w, dt_s)?;
+        let len = crate::limits::comfort_window(dt_s, MTVV_TAU_S)?;
+        let expected = usize::try_from(samples).unwrap_or(usize::MAX);
         Ok(Self {
             filter,
             dt_s,
-            window: RunningWindow::new(window_len(dt_s)),
+            window: RunningWindow::new(len, expected),
             n: 0,
             sum_sq: 0.0,
             sum_4: 0.0,
@@ -319,6 +341,12 @@ impl ComfortMeter {
         }
         self.peak_weighted = self.peak_weighted.max(aw.abs());
         self.peak_raw = self.peak_raw.max(a.abs());
+    }
+
+    /// Samples of the window a run of `samples` samples at step `dt_s` (s) allocates: the
+    /// smaller of round(1/dt) and `samples` (0 for a step the meter refuses).
+    pub fn window_samples(dt_s: f64, samples: u64) -> u64 {
+        crate::limits::comfort_window(dt_s, MTVV_TAU_S).map_or(0, |n| (n as u64).min(samples))
     }
 
     /// Number of samples pushed.
@@ -362,7 +390,7 @@ mod tests {
 
     #[test]
     fn window_resum_matches_direct_sum() {
-        let mut w = RunningWindow::new(7);
+        let mut w = RunningWindow::new(7, 0);
         let vals: Vec<f64> = (0..100).map(|i| ((i * 37) % 11) as f64 * 0.1).collect();
         for (i, &v) in vals.iter().enumerate() {
             let s = w.push(v);

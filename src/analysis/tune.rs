@@ -1,17 +1,11 @@
-//! The seat-tuning map: a seat comfort metric over a k_seat × c_seat grid, with seat travel.
-//!
-//! [`TuneJob`] computes the map one cell at a time, so the browser can spread it over
-//! frames with a progress bar; [`tune`] computes it all at once (in threads natively).
+//! The seat-tuning map's data: its settings ([`TuneSettings`]), the metric and how scenarios
+//! combine, the computed map ([`TuneMap`]) and its best allowed cell. The runs that fill it are
+//! in `pipeline::tune` (`TuneJob`, `tune`), above this folder.
 
 use serde::Serialize;
 
-use crate::analysis::comfort::{Comfort, ComfortMeter};
-use crate::analysis::weighting::Weighting;
+use crate::analysis::comfort::Comfort;
 use crate::error::InputError;
-use crate::model::vehicle::{Param, Vehicle};
-use crate::pipeline::response::RunSummary;
-use crate::pipeline::scenario::Scenario;
-use crate::pipeline::simulate::{COL_A, COL_X, NCOL, Observer, Plan, run};
 
 /// The seat figure the map shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -54,11 +48,6 @@ impl Metric {
             })
     }
 
-    /// The metric's value for one run.
-    pub fn of(self, r: &RunSummary) -> f64 {
-        self.of_comfort(&r.seat_comfort)
-    }
-
     /// The metric's value from a seat's comfort figures.
     pub fn of_comfort(self, c: &Comfort) -> f64 {
         match self {
@@ -67,38 +56,6 @@ impl Metric {
             Metric::Mtvv => c.mtvv,
             Metric::Peak => c.peak,
         }
-    }
-}
-
-/// What a map cell needs of a run — the seat's comfort and its peak travel — without the
-/// full summary's 41 peaks and lift-off bookkeeping. The figures are those of
-/// [`Summary`](crate::pipeline::response::Summary): the same meter on the same rows.
-#[derive(Debug, Clone, Default)]
-struct SeatObserver {
-    meter: Option<ComfortMeter>,
-    stretch: [f64; 8],
-    travel: f64,
-}
-
-impl Observer for SeatObserver {
-    fn start(&mut self, plan: &Plan) {
-        self.meter = ComfortMeter::new(Weighting::Wk, plan.dt).ok();
-        self.stretch = plan.seat_stretch;
-        self.travel = 0.0;
-    }
-
-    #[inline]
-    fn observe(&mut self, row: &[f64; NCOL]) {
-        if let Some(m) = self.meter.as_mut() {
-            m.push(row[COL_A]);
-        }
-        let travel: f64 = self
-            .stretch
-            .iter()
-            .zip(&row[COL_X..COL_X + 8])
-            .map(|(b, x)| b * x)
-            .sum();
-        self.travel = self.travel.max(travel.abs());
     }
 }
 
@@ -154,10 +111,11 @@ impl TuneSettings {
                 ));
             }
         }
-        if !(2..=256).contains(&self.grid) {
+        let max = crate::limits::MAX_TUNE_GRID;
+        if !(2..=max).contains(&self.grid) {
             return Err(InputError::new(
                 "grid",
-                format!("must be between 2 and 256 (got {})", self.grid),
+                format!("must be between 2 and {max} (got {})", self.grid),
             ));
         }
         crate::error::require_positive("travel_limit", self.travel_limit)?;
@@ -249,7 +207,7 @@ pub struct TuneMap {
     pub k_seat: Vec<f64>,
     /// Damping axis (N·s/m).
     pub c_seat: Vec<f64>,
-    /// Metric values (NaN where a run was refused).
+    /// Metric values (NaN where a run was refused or not yet computed: see `failed_cells`).
     pub values: Vec<Vec<f64>>,
     /// Peak seat travel (m).
     pub travel: Vec<Vec<f64>>,
@@ -257,6 +215,10 @@ pub struct TuneMap {
     pub travel_limit: f64,
     /// Lowest value among cells within the travel limit; `None` if no cell is allowed.
     pub best: Option<Best>,
+    /// Cells whose run was refused (left NaN).
+    pub failed_cells: usize,
+    /// Why the first refused cell was refused (`field: message`), if one was.
+    pub first_failure: Option<String>,
 }
 
 impl TuneMap {
@@ -284,70 +246,12 @@ impl TuneMap {
         best
     }
 
-    fn find_best(&mut self) {
-        self.best = self.best_within(self.travel_limit);
-    }
-}
-
-/// A map being computed cell by cell.
-#[derive(Debug, Clone)]
-pub struct TuneJob {
-    vehicle: Vehicle,
-    scenarios: Vec<Scenario>,
-    settings: TuneSettings,
-    map: TuneMap,
-    next: usize,
-}
-
-/// Computes one cell: the combined metric and worst travel over `scenarios`.
-pub fn cell(
-    vehicle: &Vehicle,
-    scenarios: &[Scenario],
-    settings: &TuneSettings,
-    k: f64,
-    c: f64,
-) -> Result<(f64, f64), InputError> {
-    let mut v = vehicle.clone();
-    v.set(Param::KSeat, k)?;
-    v.set(Param::CSeat, c)?;
-    let mut values = Vec::with_capacity(scenarios.len());
-    let mut travel: f64 = 0.0;
-    for s in scenarios {
-        let mut seat = SeatObserver::default();
-        run(&v, s, &mut seat)?;
-        let comfort = seat
-            .meter
-            .as_ref()
-            .map(ComfortMeter::finish)
-            .ok_or_else(|| InputError::new("dt", "no run was recorded"))?;
-        values.push(settings.metric.of_comfort(&comfort));
-        travel = travel.max(seat.travel);
-    }
-    let value = match settings.combine {
-        Combine::Worst => values.iter().copied().fold(f64::NAN, f64::max),
-        Combine::Mean => values.iter().sum::<f64>() / values.len().max(1) as f64,
-    };
-    Ok((value, travel))
-}
-
-impl TuneJob {
-    /// A job over `scenarios` (one, or the paper's five speeds) with `vehicle`'s other
-    /// parameters.
-    pub fn new(
-        vehicle: &Vehicle,
-        scenarios: Vec<Scenario>,
-        settings: TuneSettings,
-    ) -> Result<Self, InputError> {
+    /// An empty map of `settings` (every cell NaN), its grids' size checked first.
+    pub fn empty(settings: &TuneSettings) -> Result<Self, InputError> {
         settings.validate()?;
-        vehicle.validate()?;
-        if scenarios.is_empty() {
-            return Err(InputError::new("speed_kmh", "no scenario to tune for"));
-        }
-        for s in &scenarios {
-            s.validate()?;
-        }
         let n = settings.grid;
-        let map = TuneMap {
+        crate::limits::checked_len("grid", (2 * n * n) as f64, 8, crate::limits::CLI.max_bytes)?;
+        Ok(Self {
             metric: settings.metric,
             k_seat: settings.axis(settings.k_range),
             c_seat: settings.axis(settings.c_range),
@@ -355,92 +259,19 @@ impl TuneJob {
             travel: vec![vec![f64::NAN; n]; n],
             travel_limit: settings.travel_limit,
             best: None,
-        };
-        Ok(Self {
-            vehicle: vehicle.clone(),
-            scenarios,
-            settings,
-            map,
-            next: 0,
+            failed_cells: 0,
+            first_failure: None,
         })
     }
 
-    /// Number of cells.
-    pub fn cells(&self) -> usize {
-        self.settings.grid * self.settings.grid
+    /// Records the refusal of a cell's run: the count, and the first reason.
+    pub fn record_failure(&mut self, e: &InputError) {
+        self.failed_cells += 1;
+        self.first_failure.get_or_insert_with(|| e.to_string());
     }
 
-    /// Fraction done, 0 to 1.
-    pub fn progress(&self) -> f64 {
-        self.next as f64 / self.cells() as f64
+    /// Sets `best` to [`TuneMap::best_within`] its travel limit.
+    pub fn find_best(&mut self) {
+        self.best = self.best_within(self.travel_limit);
     }
-
-    /// Whether every cell is computed.
-    pub fn is_done(&self) -> bool {
-        self.next >= self.cells()
-    }
-
-    /// Computes the next cell; returns false when the map was already complete. A cell
-    /// whose run is refused stays NaN (shown blank).
-    pub fn step(&mut self) -> bool {
-        if self.is_done() {
-            return false;
-        }
-        let n = self.settings.grid;
-        let (i, j) = (self.next / n, self.next % n);
-        let (k, c) = (self.map.k_seat[i], self.map.c_seat[j]);
-        if let Ok((v, t)) = cell(&self.vehicle, &self.scenarios, &self.settings, k, c) {
-            self.map.values[i][j] = v;
-            self.map.travel[i][j] = t;
-        }
-        self.next += 1;
-        if self.is_done() {
-            self.map.find_best();
-        }
-        true
-    }
-
-    /// The map so far (cells not yet computed are NaN; `best` is set when done).
-    pub fn map(&self) -> &TuneMap {
-        &self.map
-    }
-}
-
-/// Computes a whole map (natively over all cores).
-pub fn tune(
-    vehicle: &Vehicle,
-    scenarios: Vec<Scenario>,
-    settings: TuneSettings,
-) -> Result<TuneMap, InputError> {
-    let mut job = TuneJob::new(vehicle, scenarios, settings)?;
-    // Surface a refusal of the scenario itself (e.g. too many steps) instead of a blank map.
-    cell(
-        &job.vehicle,
-        &job.scenarios,
-        &job.settings,
-        job.map.k_seat[0],
-        job.map.c_seat[0],
-    )?;
-    fill(&mut job);
-    job.map.find_best();
-    Ok(job.map)
-}
-
-/// Computes every cell, a row of the map per task (natively on every core).
-fn fill(job: &mut TuneJob) {
-    let n = job.settings.grid;
-    let (vehicle, scenarios, settings) = (&job.vehicle, &job.scenarios, &job.settings);
-    let (ks, cs) = (&job.map.k_seat, &job.map.c_seat);
-    let rows = crate::pipeline::parallel::map(n, |i| {
-        cs.iter()
-            .map(|&c| cell(vehicle, scenarios, settings, ks[i], c).unwrap_or((f64::NAN, f64::NAN)))
-            .collect::<Vec<_>>()
-    });
-    for (i, row) in rows.into_iter().enumerate() {
-        for (j, (v, t)) in row.into_iter().flatten().enumerate() {
-            job.map.values[i][j] = v;
-            job.map.travel[i][j] = t;
-        }
-    }
-    job.next = n * n;
 }

@@ -4,7 +4,7 @@
 use super::RideLabApp;
 use crate::analysis::record::{RecordOptions, assess_record};
 use crate::model::vehicle::Vehicle;
-use crate::pipeline::study::paper_study;
+use crate::pipeline::study::paper_study_within;
 
 impl RideLabApp {
     /// JSON of the run shown: exactly `serde_json::to_string(&RunSummary)` (one entry of
@@ -38,19 +38,20 @@ impl RideLabApp {
     }
 
     /// JSON of the paper's study (both bump roads at the five speeds) with the current
-    /// vehicle, same schema as `ridelab report --format json`; `dt` `None` = automatic.
+    /// vehicle, same schema as `ridelab report --format json`; `dt` `None` = automatic. Each
+    /// run within the page's budget ([`crate::limits::PAGE`]): a dt so small that a run
+    /// would freeze the tab is refused, naming the page's limit.
     pub fn handle_study(&self, dt: Option<f64>) -> Result<String, String> {
         Self::study_json(dt, &self.settings.vehicle)
     }
 
     /// JSON of the paper's study for `vehicle` (see [`RideLabApp::handle_study`]).
     pub fn study_json(dt: Option<f64>, vehicle: &Vehicle) -> Result<String, String> {
-        if let Some(dt) = dt
-            && !(dt.is_finite() && dt > 0.0)
-        {
-            return Err(format!("dt: must be a number > 0 (got {dt})"));
+        if let Some(dt) = dt {
+            crate::pipeline::scenario::check_dt(dt).map_err(|e| e.to_string())?;
         }
-        let report = paper_study(vehicle, dt).map_err(|e| e.to_string())?;
+        let report =
+            paper_study_within(vehicle, dt, super::runs::PAGE_BUDGET).map_err(|e| e.to_string())?;
         serde_json::to_string(&report).map_err(|e| format!("study: {e}"))
     }
 }

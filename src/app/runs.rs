@@ -6,11 +6,13 @@ use std::sync::Arc;
 
 use crate::InputError;
 use crate::analysis::modes::Modes;
+use crate::limits::{self, Budget};
 use crate::model::assembly::Assembly;
-use crate::pipeline::response::{Response, RunSummary};
+use crate::pipeline::prepared::Prepared;
+use crate::pipeline::response::{Response, RunSummary, Summary};
 use crate::pipeline::scenario::PAPER_SPEEDS_KMH;
 use crate::pipeline::simulate::Plan;
-use crate::pipeline::study::simulate;
+use crate::road::Road;
 use crate::settings::Settings;
 
 /// One finished run and what the interface shows of it.
@@ -35,12 +37,26 @@ pub struct RunData {
 /// A run, or why the engine refused it.
 pub type RunResult = Result<Arc<RunData>, InputError>;
 
-/// Runs the engine once with `settings`.
+/// Runs the engine once with `settings`: prepared once (road, assembly, modes, plan, factored
+/// integrator) within the page's budget, then run, storing every row.
 pub fn compute(id: u64, settings: &Settings, clock: Option<fn() -> f64>) -> RunResult {
     let t0 = clock.map(|c| c());
-    check_size(settings)?;
-    let (plan, response, summary) = simulate(&settings.vehicle, &settings.scenario)?;
-    let modes = Modes::of(&Assembly::new(&settings.vehicle));
+    let prepared = settings.prepare(PAGE_BUDGET)?;
+    finish(id, settings, &prepared, clock, t0)
+}
+
+/// Runs `prepared` (the run of `settings`) storing every row, and what the interface shows.
+fn finish(
+    id: u64,
+    settings: &Settings,
+    prepared: &Prepared,
+    clock: Option<fn() -> f64>,
+    t0: Option<f64>,
+) -> RunResult {
+    let mut obs = (Response::default(), Summary::new());
+    let plan = prepared.run(&mut obs)?;
+    let sc = &settings.scenario;
+    let summary = RunSummary::new(sc.road.name(), sc.speed_kmh, &plan, &obs.1)?;
     let ms = match (clock, t0) {
         (Some(c), Some(t0)) => (c() - t0).max(0.0),
         _ => 0.0,
@@ -49,51 +65,39 @@ pub fn compute(id: u64, settings: &Settings, clock: Option<fn() -> f64>) -> RunR
         id,
         settings: settings.clone(),
         plan,
-        response,
+        response: obs.0,
         summary,
-        modes,
+        modes: prepared.modes.clone(),
         ms,
     }))
 }
 
-/// Most rows the interface stores for one run (each row is 42 numbers: 336 bytes).
-/// The command line has no such limit.
-pub const UI_MAX_STEPS: u64 = 250_000;
+/// The page's budget for one run ([`limits::PAGE`]): 250 000 steps, every row stored (each
+/// row is 42 numbers: 336 bytes), 96 MiB. The command line's is [`limits::CLI`].
+pub const PAGE_BUDGET: Budget = limits::PAGE;
 
-/// Refuses, before running, a run the engine refuses or that would store more than
-/// [`UI_MAX_STEPS`] rows.
-fn check_size(settings: &Settings) -> Result<(), InputError> {
-    settings
-        .check_run(UI_MAX_STEPS)
-        .map(drop)
-        .map_err(page_limit_note)
-}
+/// The page's budget under its former name (the page's callers pass it to
+/// [`Settings::check_run`] and [`Settings::apply_query`]); its steps are
+/// `UI_MAX_STEPS.max_steps`.
+pub const UI_MAX_STEPS: Budget = PAGE_BUDGET;
 
-/// Adds to a refusal for the step count that the limit is the page's (the command line
-/// allows more).
+/// A refusal as the page shows it. The engine's refusals already name whose limit they
+/// exceed ("more than the page's limit of 250000 steps per run (the command line allows
+/// 20000000)"), so this is the identity; kept for the page's callers.
 pub fn page_limit_note(e: InputError) -> InputError {
-    let limit = format!("limit of {UI_MAX_STEPS}");
-    if e.message.contains(&limit) {
-        InputError::new(
-            e.field,
-            format!(
-                "{} (the page keeps at most {UI_MAX_STEPS} steps per run; the command line allows {})",
-                e.message,
-                crate::pipeline::scenario::MAX_STEPS
-            ),
-        )
-    } else {
-        e
-    }
+    e
 }
 
-/// The paper's five speeds on the current road, filled in one run per frame.
+/// The paper's five speeds on the current road, filled in one run per frame. The road, the
+/// assembly and the modes are built once, with the first run, and shared by the five.
 #[derive(Debug, Clone)]
 pub struct Study {
     /// The settings the study belongs to, with the speed set to 0 (the speed is what varies).
     pub key: Settings,
     /// (speed km/h, run once computed).
     pub runs: Vec<(f64, Option<RunResult>)>,
+    /// What the five runs share, once built.
+    shared: Option<(Road, Assembly, Modes)>,
 }
 
 impl Study {
@@ -109,6 +113,7 @@ impl Study {
         Self {
             key: Self::key_of(settings),
             runs: PAPER_SPEEDS_KMH.iter().map(|&v| (v, None)).collect(),
+            shared: None,
         }
     }
 
@@ -119,7 +124,27 @@ impl Study {
             let mut s = key;
             s.scenario.speed_kmh = *v;
             *next_id += 1;
-            *slot = Some(compute(*next_id, &s, clock));
+            let t0 = clock.map(|c| c());
+            let shared = match self.shared.take() {
+                Some(sh) => Ok(sh),
+                None => s.validate().and_then(|()| {
+                    let asm = Assembly::new(&s.vehicle);
+                    let modes = Modes::of(&asm);
+                    Ok((s.scenario.road.build()?, asm, modes))
+                }),
+            };
+            *slot = Some(shared.and_then(|(road, asm, modes)| {
+                let prepared = Prepared::with_parts(
+                    &s.vehicle,
+                    &s.scenario,
+                    road.clone(),
+                    asm.clone(),
+                    modes.clone(),
+                    PAGE_BUDGET,
+                );
+                self.shared = Some((road, asm, modes));
+                finish(*next_id, &s, &prepared?, clock, t0)
+            }));
             true
         } else {
             false

@@ -3,9 +3,10 @@
 use std::fmt::Write as _;
 use std::io::Write;
 
-use crate::analysis::tune::{Combine, Metric, TuneMap, TuneSettings, tune};
+use crate::analysis::tune::{Combine, Metric, TuneMap, TuneSettings};
 use crate::error::InputError;
 use crate::pipeline::scenario::{PAPER_SPEEDS_KMH, Scenario};
+use crate::pipeline::tune::tune;
 
 use super::output::write_out;
 use super::setup::RunArgs;
@@ -113,6 +114,15 @@ fn summary(map: &TuneMap) -> String {
         map.c_seat.len(),
         map.travel_limit
     );
+    if map.failed_cells > 0 {
+        let _ = writeln!(
+            s,
+            "{} of {} cells refused (left blank); the first: {}",
+            map.failed_cells,
+            map.k_seat.len() * map.c_seat.len(),
+            map.first_failure.as_deref().unwrap_or("?")
+        );
+    }
     match map.best {
         Some(b) => {
             let _ = writeln!(

@@ -3,16 +3,19 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{InputError, require_positive};
+use crate::limits;
 use crate::road::RoadSpec;
 
 /// The paper's five speeds (km/h).
 pub const PAPER_SPEEDS_KMH: [f64; 5] = [60.0, 90.0, 120.0, 150.0, 180.0];
 
-/// Most steps a single run may take; more is refused rather than silently truncated.
-pub const MAX_STEPS: u64 = 20_000_000;
+/// Most steps a single run may take on the command line ([`limits::CLI`]); more is refused
+/// rather than silently truncated.
+pub const MAX_STEPS: u64 = limits::CLI.max_steps;
 
-/// Steps per shortest natural period and per shortest road feature for the automatic step.
-pub const STEPS_PER_PERIOD: f64 = 50.0;
+/// Steps per shortest natural period and per shortest road feature for the automatic step
+/// ([`limits::STEPS_PER_PERIOD`]).
+pub const STEPS_PER_PERIOD: f64 = limits::STEPS_PER_PERIOD;
 
 /// Seconds simulated after the rear axle clears the last road feature (default duration).
 pub const SETTLE_TIME_S: f64 = 3.0;
@@ -49,14 +52,21 @@ impl Default for Scenario {
     }
 }
 
-/// Highest speed accepted (km/h).
-pub const MAX_SPEED_KMH: f64 = 1000.0;
+/// Highest speed accepted (km/h) ([`limits::MAX_SPEED_KMH`]).
+pub const MAX_SPEED_KMH: f64 = limits::MAX_SPEED_KMH;
 
-/// Largest time step accepted (s).
-pub const MAX_DT_S: f64 = 1.0;
+/// Largest time step accepted (s) ([`limits::MAX_DT_S`]).
+pub const MAX_DT_S: f64 = limits::MAX_DT_S;
 
-/// Longest simulated time accepted (s): one day.
-pub const MAX_DURATION_S: f64 = 86_400.0;
+/// Longest simulated time accepted (s): one day ([`limits::MAX_DURATION_S`]).
+pub const MAX_DURATION_S: f64 = limits::MAX_DURATION_S;
+
+/// Newmark γ accepted: from ½ (below, Newmark amplifies errors) to 1.
+pub const GAMMA_RANGE: (f64, f64) = (0.5, 1.0);
+
+/// Newmark β accepted: above 0 (0 is the explicit limit, not supported by this implicit
+/// form) to 1.
+pub const BETA_RANGE: (f64, f64) = (0.0, 1.0);
 
 impl Scenario {
     /// Builder: a scenario on `road` at `speed_kmh`.
@@ -124,9 +134,19 @@ pub fn check_speed(kmh: f64) -> Result<f64, InputError> {
     at_most("speed_kmh", kmh, MAX_SPEED_KMH, "km/h")
 }
 
-/// Checks a fixed time step (s): finite, in (0, [`MAX_DT_S`]].
+/// Checks a fixed time step (s): finite, in [[`limits::MIN_DT_S`], [`MAX_DT_S`]].
 pub fn check_dt(dt: f64) -> Result<f64, InputError> {
-    at_most("dt", dt, MAX_DT_S, "s")
+    at_most("dt", dt, MAX_DT_S, "s")?;
+    if dt < limits::MIN_DT_S {
+        return Err(InputError::new(
+            "dt",
+            format!(
+                "must be at least {:e} s (got {dt:e}): no feature of the model needs less, and the comfort filters lose their precision below it",
+                limits::MIN_DT_S
+            ),
+        ));
+    }
+    Ok(dt)
 }
 
 /// Checks a fixed duration (s): finite, in (0, [`MAX_DURATION_S`]].
@@ -134,21 +154,38 @@ pub fn check_duration(d: f64) -> Result<f64, InputError> {
     at_most("duration", d, MAX_DURATION_S, "s")
 }
 
-/// Refuses Newmark parameters that are not finite, γ < ½ (which amplifies errors) or
-/// β ≤ 0 (the explicit limit, not supported by this implicit form). Members with
-/// β < γ/2 are only conditionally stable: the run checks the step against their limit.
-pub fn check_newmark(gamma: f64, beta: f64) -> Result<(), InputError> {
-    if !gamma.is_finite() || gamma < 0.5 {
+/// Checks Newmark γ: a number in [`GAMMA_RANGE`] (from ½ to 1).
+pub fn check_gamma(gamma: f64) -> Result<f64, InputError> {
+    let (lo, hi) = GAMMA_RANGE;
+    if !(gamma.is_finite() && (lo..=hi).contains(&gamma)) {
         return Err(InputError::new(
             "gamma",
-            format!("must be a number ≥ 0.5 (got {gamma}); below it Newmark amplifies errors"),
+            format!(
+                "must be a number from {lo} to {hi} (got {gamma:?}); below 0.5 Newmark amplifies errors"
+            ),
         ));
     }
-    if !beta.is_finite() || beta <= 0.0 {
+    Ok(gamma)
+}
+
+/// Checks Newmark β: a number in [`BETA_RANGE`] (above 0, at most 1).
+pub fn check_beta(beta: f64) -> Result<f64, InputError> {
+    let (lo, hi) = BETA_RANGE;
+    if !(beta.is_finite() && beta > lo && beta <= hi) {
         return Err(InputError::new(
             "beta",
-            format!("must be a number > 0 (got {beta})"),
+            format!(
+                "must be a number above {lo} and at most {hi} (got {beta:?}); 0 is the explicit limit, not supported by this implicit form"
+            ),
         ));
     }
-    Ok(())
+    Ok(beta)
+}
+
+/// Refuses Newmark parameters outside [`GAMMA_RANGE`] and [`BETA_RANGE`] — the one set of
+/// ranges, shared with the settings. Members with β < γ/2 are only conditionally stable: the
+/// run checks the step against their limit.
+pub fn check_newmark(gamma: f64, beta: f64) -> Result<(), InputError> {
+    check_gamma(gamma)?;
+    check_beta(beta).map(drop)
 }

@@ -4,29 +4,41 @@ use serde::Serialize;
 
 use crate::analysis::modes::Modes;
 use crate::error::InputError;
+use crate::limits::{self, Budget};
 use crate::model::assembly::Assembly;
 use crate::model::contact::Contact;
 use crate::model::vehicle::Vehicle;
+use crate::pipeline::prepared::Prepared;
 use crate::pipeline::response::{Response, RunSummary, Summary};
 use crate::pipeline::scenario::{PAPER_SPEEDS_KMH, Scenario};
-use crate::pipeline::simulate::{Plan, run};
+use crate::pipeline::simulate::Plan;
 use crate::road::{RoadKind, RoadSpec};
 
 /// Runs `scenario` keeping only the summary (peaks, comfort, warnings): memory O(1) in
-/// the number of steps.
+/// the number of steps. Within the command line's budget.
 pub fn summarize(vehicle: &Vehicle, scenario: &Scenario) -> Result<RunSummary, InputError> {
+    summarize_within(vehicle, scenario, limits::CLI)
+}
+
+/// As [`summarize`], within `budget`.
+pub fn summarize_within(
+    vehicle: &Vehicle,
+    scenario: &Scenario,
+    budget: Budget,
+) -> Result<RunSummary, InputError> {
     let mut summary = Summary::new();
-    let plan = run(vehicle, scenario, &mut summary)?;
+    let plan = Prepared::new(vehicle, scenario, budget)?.run(&mut summary)?;
     RunSummary::new(scenario.road.name(), scenario.speed_kmh, &plan, &summary)
 }
 
-/// Runs `scenario` storing every row as well as the summary.
+/// Runs `scenario` storing every row as well as the summary, within the command line's
+/// budget (whose bytes allow about 3.2 M stored rows; `ridelab simulate` streams instead).
 pub fn simulate(
     vehicle: &Vehicle,
     scenario: &Scenario,
 ) -> Result<(Plan, Response, RunSummary), InputError> {
     let mut obs = (Response::default(), Summary::new());
-    let plan = run(vehicle, scenario, &mut obs)?;
+    let plan = Prepared::new(vehicle, scenario, limits::CLI)?.run(&mut obs)?;
     let summary = RunSummary::new(scenario.road.name(), scenario.speed_kmh, &plan, &obs.1)?;
     Ok((plan, obs.0, summary))
 }
@@ -62,11 +74,30 @@ pub fn paper_study(vehicle: &Vehicle, dt: Option<f64>) -> Result<Report, InputEr
     run_study(vehicle, &paper_scenarios(dt))
 }
 
-/// Runs a list of scenarios and collects the report.
+/// As [`paper_study`], each run within `budget` (the page's `study(dt)` uses
+/// [`limits::PAGE`], so a small dt is refused instead of freezing the tab).
+pub fn paper_study_within(
+    vehicle: &Vehicle,
+    dt: Option<f64>,
+    budget: Budget,
+) -> Result<Report, InputError> {
+    run_study_within(vehicle, &paper_scenarios(dt), budget)
+}
+
+/// Runs a list of scenarios and collects the report, within the command line's budget.
 pub fn run_study(vehicle: &Vehicle, scenarios: &[Scenario]) -> Result<Report, InputError> {
+    run_study_within(vehicle, scenarios, limits::CLI)
+}
+
+/// As [`run_study`], each run within `budget`.
+pub fn run_study_within(
+    vehicle: &Vehicle,
+    scenarios: &[Scenario],
+    budget: Budget,
+) -> Result<Report, InputError> {
     vehicle.validate()?;
     let modes = Modes::of(&Assembly::new(vehicle));
-    let runs = run_all(vehicle, scenarios)?;
+    let runs = run_all(vehicle, scenarios, budget)?;
     Ok(Report {
         natural_frequencies_hz: modes.frequencies_hz(),
         runs,
@@ -74,9 +105,15 @@ pub fn run_study(vehicle: &Vehicle, scenarios: &[Scenario]) -> Result<Report, In
     })
 }
 
-fn run_all(vehicle: &Vehicle, scenarios: &[Scenario]) -> Result<Vec<RunSummary>, InputError> {
-    crate::pipeline::parallel::map(scenarios.len(), |i| summarize(vehicle, &scenarios[i]))
-        .into_iter()
-        .map(|r| r.unwrap_or_else(|| Err(InputError::new("study", "a run failed unexpectedly"))))
-        .collect()
+fn run_all(
+    vehicle: &Vehicle,
+    scenarios: &[Scenario],
+    budget: Budget,
+) -> Result<Vec<RunSummary>, InputError> {
+    crate::pipeline::parallel::map(scenarios.len(), |i| {
+        summarize_within(vehicle, &scenarios[i], budget)
+    })
+    .into_iter()
+    .map(|r| r.unwrap_or_else(|| Err(InputError::new("study", "a run failed unexpectedly"))))
+    .collect()
 }

@@ -154,6 +154,18 @@ impl Feature {
         }
     }
 
+    /// What [`Feature::shortest`] measures, in words.
+    fn shortest_name(&self) -> &'static str {
+        match self {
+            Feature::Cosine { height, .. } if *height < 0.0 => "the road's narrowest pothole",
+            Feature::Cosine { .. } => "the road's narrowest bump",
+            Feature::Step { .. } => "the road's shortest step ramp",
+            Feature::Sine { .. } => "the road's sine wavelength",
+            Feature::Random(_) => "the ISO road's shortest wavelength",
+            Feature::Table(_) => "the measured profile's smallest sample spacing",
+        }
+    }
+
     /// The feature's characteristic shortest length (m).
     fn shortest(&self) -> f64 {
         match self {
@@ -227,6 +239,7 @@ pub struct Road {
     right: Sampled,
     extent: (f64, f64),
     shortest: f64,
+    shortest_name: &'static str,
 }
 
 impl Road {
@@ -243,12 +256,18 @@ impl Road {
         } else {
             (0.0, 0.0)
         };
-        let shortest = all().map(Feature::shortest).fold(f64::INFINITY, f64::min);
+        let (shortest, shortest_name) = all().map(|f| (f.shortest(), f.shortest_name())).fold(
+            (f64::INFINITY, "the road's shortest feature"),
+            |a, b| {
+                if b.0 < a.0 { b } else { a }
+            },
+        );
         Self {
             left: Sampled::new(left),
             right: Sampled::new(right),
             extent,
             shortest,
+            shortest_name,
         }
     }
 
@@ -277,6 +296,12 @@ impl Road {
     /// the smallest CSV sample spacing.
     pub fn shortest_feature(&self) -> f64 {
         self.shortest
+    }
+
+    /// What [`Road::shortest_feature`] is, in words ("the road's narrowest bump", …), for the
+    /// warnings and refusals of a fixed step too coarse for it.
+    pub fn shortest_feature_name(&self) -> &'static str {
+        self.shortest_name
     }
 }
 

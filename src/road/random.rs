@@ -287,6 +287,54 @@ mod tests {
     use super::*;
 
     #[test]
+    fn xoshiro_matches_the_published_reference_vectors() {
+        // xoshiro256** from the state {1, 2, 3, 4}: the first ten outputs of Blackman and
+        // Vigna's reference implementation (prng.di.unimi.it/xoshiro256starstar.c; the vector
+        // the rand_xoshiro crate tests against).
+        let mut x = Xoshiro256 { s: [1, 2, 3, 4] };
+        let expected: [u64; 10] = [
+            11520,
+            0,
+            1509978240,
+            1215971899390074240,
+            1216172134540287360,
+            607988272756665600,
+            16172922978634559625,
+            8476171486693032832,
+            10595114339597558777,
+            2904607092377533576,
+        ];
+        for want in expected {
+            assert_eq!(x.next_u64(), want);
+        }
+        // SplitMix64 (Vigna's splitmix64.c), the seeding: the published first five outputs
+        // from the seed 1234567, and the first three from 0.
+        let mut sm = 1234567u64;
+        for want in [
+            6457827717110365317u64,
+            3203168211198807973,
+            9817491932198370423,
+            4593380528125082431,
+            16408922859458223821,
+        ] {
+            assert_eq!(splitmix64(&mut sm), want);
+        }
+        let mut sm = 0u64;
+        for want in [
+            0xE220_A839_7B1D_CDAFu64,
+            0x6E78_9E6A_A1B9_65F4,
+            0x06C4_5D18_8009_454F,
+        ] {
+            assert_eq!(splitmix64(&mut sm), want);
+        }
+        // Seeding: the state is SplitMix64's first four outputs from the seed.
+        let mut sm = 1234567u64;
+        let seeded = Xoshiro256::new(1234567);
+        assert_eq!(seeded.s, [0; 4].map(|_| splitmix64(&mut sm)));
+        assert_eq!(seeded.s[..2], [6457827717110365317, 3203168211198807973]);
+    }
+
+    #[test]
     fn xoshiro_reference_and_range() {
         // reference: SplitMix64 from state 0 gives 0xE220A8397B1DCDAF first
         let mut s = 0u64;

@@ -118,11 +118,13 @@ impl Key {
     /// The key called `name`, or an error naming it and listing the known names.
     pub fn parse(name: &str) -> Result<Key, InputError> {
         Key::from_name(name).ok_or_else(|| {
-            let shown = if name.trim().is_empty() {
-                "(empty name)"
-            } else {
-                name.trim()
-            };
+            if name.trim().is_empty() {
+                return InputError::new(
+                    "(empty name)",
+                    "a setting needs a name: an entry looks like name=value (e.g. k_seat=9000)",
+                );
+            }
+            let shown = name.trim();
             let message = match Key::closest(name) {
                 Some(k) => format!("unknown setting; did you mean {k}?"),
                 None => format!(

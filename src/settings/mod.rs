@@ -16,10 +16,13 @@ pub use key::{Key, Kind};
 pub use value::Value;
 
 use crate::error::InputError;
-use crate::model::assembly::Assembly;
+use crate::limits::Budget;
 use crate::model::vehicle::{Vehicle, wheel_mass_info};
-use crate::pipeline::scenario::{Scenario, check_dt, check_duration, check_speed};
-use crate::pipeline::simulate::{Plan, plan_with_limit};
+use crate::pipeline::prepared::Prepared;
+use crate::pipeline::scenario::{
+    Scenario, check_beta, check_dt, check_duration, check_gamma, check_speed,
+};
+use crate::pipeline::simulate::Plan;
 use crate::road::{RoadKind, RoadSpec};
 
 /// Longest end-stop stroke accepted (m).
@@ -153,18 +156,8 @@ impl Settings {
             (Key::SpeedKmh, Value::Number(x)) => sc.speed_kmh = check_speed(x)?,
             (Key::Dt, _) => sc.dt = number.map(check_dt).transpose()?,
             (Key::Duration, _) => sc.duration = number.map(check_duration).transpose()?,
-            (Key::Gamma, Value::Number(x)) => {
-                if !(0.5..=1.0).contains(&x) {
-                    return Err(InputError::new(
-                        name,
-                        format!(
-                            "must be a number from 0.5 to 1 (got {x:?}); below 0.5 Newmark amplifies errors"
-                        ),
-                    ));
-                }
-                sc.gamma = x;
-            }
-            (Key::Beta, Value::Number(x)) => sc.beta = bounded(key, x, false, 1.0, "")?,
+            (Key::Gamma, Value::Number(x)) => sc.gamma = check_gamma(x)?,
+            (Key::Beta, Value::Number(x)) => sc.beta = check_beta(x)?,
             (Key::RoadParam(p), _) => {
                 use crate::road::RoadParam as R;
                 if !sc.road.has(p) {
@@ -200,15 +193,20 @@ impl Settings {
         self.scenario.road.build().map(drop)
     }
 
-    /// Checks that the engine accepts the run these settings lead to, with at most
-    /// `max_steps` steps (the command line allows [`crate::pipeline::scenario::MAX_STEPS`],
-    /// the page fewer), and gives its plan. The error names the setting to change and says
-    /// which way (a high speed: lower it; a tiny dt: raise it; a long duration: shorten it).
-    pub fn check_run(&self, max_steps: u64) -> Result<Plan, InputError> {
+    /// Checks that the engine accepts the run these settings lead to within `budget`
+    /// ([`crate::limits::CLI`] for the command line, [`crate::limits::PAGE`] for the page: its
+    /// steps, and the bytes of the rows it stores and of the comfort window), and gives its
+    /// plan. The error names the setting to change and says which way (a high speed: lower
+    /// it; a tiny dt: raise it; a long duration: shorten it).
+    pub fn check_run(&self, budget: Budget) -> Result<Plan, InputError> {
+        self.prepare(budget).map(|p| p.plan)
+    }
+
+    /// As [`Settings::check_run`], keeping what it built (the road, the assembly, the modes,
+    /// the plan, the factored integrator) for the run itself.
+    pub fn prepare(&self, budget: Budget) -> Result<Prepared, InputError> {
         self.validate()?;
-        let road = self.scenario.road.build()?;
-        let asm = Assembly::new(&self.vehicle);
-        plan_with_limit(&self.vehicle, &self.scenario, &asm, &road, max_steps)
+        Prepared::new(&self.vehicle, &self.scenario, budget)
     }
 
     /// Sets one value: [`Settings::write`], then [`Settings::validate`]. On error nothing
@@ -241,10 +239,10 @@ impl Settings {
     }
 
     /// The lenient form of [`Settings::set_many`] for links and stored settings: every entry
-    /// that is refused — on its own, or because the run it leads to would be refused (at most
-    /// `max_steps` steps) — is left out, and its error returned; the others are applied. The
-    /// result always passes [`Settings::check_run`] if `self` did.
-    pub fn apply(&mut self, entries: &[(Key, Value)], max_steps: u64) -> Vec<InputError> {
+    /// that is refused — on its own, or because the run it leads to would be refused (within
+    /// `budget`) — is left out, and its error returned; the others are applied. The result
+    /// always passes [`Settings::check_run`] if `self` did.
+    pub fn apply(&mut self, entries: &[(Key, Value)], budget: Budget) -> Vec<InputError> {
         let mut errors = Vec::new();
         // Each entry on its own (road first, as set_many applies them).
         let mut probe = self.clone();
@@ -263,7 +261,7 @@ impl Settings {
             let mut next = self.clone();
             let result = next
                 .set_many(&kept)
-                .and_then(|()| next.check_run(max_steps).map(drop));
+                .and_then(|()| next.check_run(budget).map(drop));
             match result {
                 Ok(()) => {
                     *self = next;
@@ -291,11 +289,11 @@ impl Settings {
     }
 
     /// Parses a settings string (`name=value&…`, see [`query::parse`]) and applies what the
-    /// engine accepts ([`Settings::apply`], runs of at most `max_steps` steps); returns every
-    /// refusal, from the parse and from the check, in order.
-    pub fn apply_query(&mut self, text: &str, max_steps: u64) -> Vec<InputError> {
+    /// engine accepts ([`Settings::apply`], runs within `budget`); returns every refusal, from
+    /// the parse and from the check, in order.
+    pub fn apply_query(&mut self, text: &str, budget: Budget) -> Vec<InputError> {
         let (entries, mut errors) = query::parse(text);
-        errors.extend(self.apply(&entries, max_steps));
+        errors.extend(self.apply(&entries, budget));
         errors
     }
 

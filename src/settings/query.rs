@@ -59,6 +59,13 @@ pub fn parse_entry(raw: &str) -> Result<(Key, Value), InputError> {
         return Err(InputError::new(shown, "not a setting: expected name=value"));
     };
     let name = decode(n).map_err(|e| InputError::new(n, e))?;
+    if name.trim().is_empty() {
+        let shown = decode(raw).unwrap_or_else(|_| raw.to_owned());
+        return Err(InputError::new(
+            shown,
+            "the entry has no name: an entry looks like name=value (e.g. road=paper2)",
+        ));
+    }
     let key = Key::parse(&name)?;
     let text = decode(v).map_err(|e| InputError::new(key.name(), e))?;
     Ok((key, key.value(&text)?))
@@ -98,9 +105,11 @@ mod tests {
         let fields: Vec<&str> = errors.iter().map(|e| e.field.as_str()).collect();
         assert_eq!(
             fields,
-            ["(empty name)", "nonsense", "road", "flag", "dt"],
+            ["=paper9", "nonsense", "road", "flag", "dt"],
             "{errors:?}"
         );
+        assert!(errors[0].message.contains("name=value"), "{}", errors[0]);
+        assert!(!errors[0].message.contains("k_seat,"), "{}", errors[0]);
     }
 
     #[test]

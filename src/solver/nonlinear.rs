@@ -357,8 +357,10 @@ impl<const N: usize, const R: usize, E: PiecewiseElement<N, R>> PiecewiseNewmark
 
     /// Advances `s` by one step from `t0` to `t0 + dt`; `w1` are the inputs at the step's end
     /// and `inputs(t)` gives them at any instant inside it. Each located switch is handed to
-    /// `on_switch`, in time order. Refused (the state is then left at the step's start) when
-    /// the pieces do not settle within [`MAX_SWITCHES_PER_STEP`] switches.
+    /// `on_switch`, in time order, once the step has succeeded. Refused when the pieces do not
+    /// settle within [`MAX_SWITCHES_PER_STEP`] switches, when a state met cannot be factored, or
+    /// when a sub-step is singular; any refusal leaves `s`, every element's piece and the
+    /// solver's current state as they were at the step's start, with no switch reported.
     ///
     /// The fast path is inlined into the caller's loop (compiled for its target features);
     /// the path with switches is not.
@@ -401,12 +403,14 @@ impl<const N: usize, const R: usize, E: PiecewiseElement<N, R>> PiecewiseNewmark
         inside
     }
 
-    /// The slow path: locate, sub-step, switch, go on, until the step's end.
+    /// The slow path, transactional: the switches of the step are handed to `on_switch` only
+    /// once the step has succeeded; on any error every element's piece, the current state and
+    /// `s` are left as they were at the step's start, and no switch is reported.
     #[inline(never)]
     fn step_with_switches<W, S>(
         &mut self,
         s: &mut State<N>,
-        mut trial: State<N>,
+        trial: State<N>,
         t0: f64,
         w1: &SVector<f64, R>,
         inputs: &mut W,
@@ -416,8 +420,40 @@ impl<const N: usize, const R: usize, E: PiecewiseElement<N, R>> PiecewiseNewmark
         W: FnMut(f64) -> SVector<f64, R>,
         S: FnMut(&Switch),
     {
-        let t_end = t0 + self.dt;
         let (start_current, start_mask) = (self.current, self.mask());
+        let mut switched = Vec::new();
+        match self.switching(s, trial, t0, w1, inputs, &mut switched) {
+            Ok(()) => {
+                for sw in &switched {
+                    on_switch(sw);
+                }
+                Ok(())
+            }
+            Err(e) => {
+                self.current = start_current;
+                for (i, p) in self.pieces.iter_mut().enumerate() {
+                    *p = ((start_mask >> (2 * i)) & 3) as u8;
+                }
+                Err(e)
+            }
+        }
+    }
+
+    /// Locate, sub-step, switch, go on, until the step's end; the switches are collected in
+    /// `switched`. Writes `s` only on success; on error the caller restores the pieces.
+    fn switching<W>(
+        &mut self,
+        s: &mut State<N>,
+        mut trial: State<N>,
+        t0: f64,
+        w1: &SVector<f64, R>,
+        inputs: &mut W,
+        switched: &mut Vec<Switch>,
+    ) -> Result<(), InputError>
+    where
+        W: FnMut(f64) -> SVector<f64, R>,
+    {
+        let t_end = t0 + self.dt;
         let mut cur = *s;
         let mut t = t0;
         let mut switches = 0usize;
@@ -466,7 +502,7 @@ impl<const N: usize, const R: usize, E: PiecewiseElement<N, R>> PiecewiseNewmark
                     let to = e.next_piece(p, si, sdi, &w_ev);
                     if to != p {
                         self.pieces[i] = to;
-                        on_switch(&Switch {
+                        switched.push(Switch {
                             t: t_ev,
                             element: i,
                             from: p,
@@ -478,11 +514,7 @@ impl<const N: usize, const R: usize, E: PiecewiseElement<N, R>> PiecewiseNewmark
                 }
             }
             if switches > MAX_SWITCHES_PER_STEP {
-                // Leave the pieces as they were at the step's start.
-                self.current = start_current;
-                for (i, p) in self.pieces.iter_mut().enumerate() {
-                    *p = ((start_mask >> (2 * i)) & 3) as u8;
-                }
+                // (the caller puts the pieces back as they were at the step's start)
                 return Err(InputError::new(
                     "dt",
                     format!(

@@ -143,8 +143,11 @@ fn install_panic_hook() {
     }));
 }
 
-/// Deliberately panic. Used by the browser smoke test (`window.wasmBindings.ridelab_test_panic()`)
-/// to check that a panic message reaches the page's error box.
+/// Deliberately panic. Used by the browser tests on the test build (`tests/browser/run.mjs`,
+/// `window.wasmBindings.ridelab_test_panic()`) to check that a panic message reaches the page's
+/// error box. Only in the test build (cargo feature `test-locator`, dist-test/): the published
+/// bundle has no way to panic on demand.
+#[cfg(feature = "test-locator")]
 #[wasm_bindgen]
 pub fn ridelab_test_panic() {
     panic!("ridelab_test_panic: deliberate panic to test the error box");

@@ -85,7 +85,7 @@ try {
     ["#k_seat=1e308", "k_seat"],
     ["#dt=1e-300", "dt"],
     ["#duration=1e300", "duration"],
-    ["#=paper9", "(empty name)"],
+    ["#=paper9", "=paper9"],
     ["#road=paper9&k_seat=9000&nonsense", "road"],
   ]) {
     let page = await visit(hash);

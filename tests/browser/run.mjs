@@ -2,7 +2,7 @@
 //
 // Two builds: the published site dist/ (scripts/build-web.sh) and the test build dist-test/ (scripts/build-web.sh
 // --test: the same bundle plus the widget locator `window.ridelab.widgetRect`, cargo feature test-locator).
-// smoke.mjs checks the published dist/ (start-up, typed handle without the locator, panic box, service worker,
+// smoke.mjs checks the published dist/ (start-up, typed handle without the locator, no test-only panic export, service worker,
 // offline); this file's checks drive the app through the canvas at the locator's positions, so they use dist-test/.
 //
 // Run: `RIDELAB_NO_BUILD=1 node tests/browser/run.mjs` (scripts/test.sh does, after both builds), or
@@ -14,7 +14,7 @@
 // Prints one `ok  `/`FAIL` line per check, figures as `figure: …` lines, and finally `N passed, M failed`;
 // exits non-zero on any failure. Screenshots and figures.json land in tests/browser/artifacts/ (gitignored).
 //
-// It first runs smoke.mjs (served from a sub-path: loading message, error box, panic box, service worker and
+// It first runs smoke.mjs (served from a sub-path: loading message, error box, no panic export, service worker and
 // its versioned cache, offline start, cache replacement by a new build) and layout.mjs (phone, tablet, laptop,
 // projector and presentation mode through `layout()`, touch input, Save picture) as child processes, each on its
 // own free port, and counts their checks, then checks the app through `window.ridelab` and the canvas itself.
@@ -591,6 +591,21 @@ try {
 
   check("no console errors on any page", consoleErrors.length === 0, consoleErrors.join(" | "));
   check("no request to a host other than 127.0.0.1", foreign.length === 0, foreign.join(" "));
+
+  // 2j. a Rust panic shows its message in the page: the test-only export `ridelab_test_panic` is in
+  // this build only (cargo feature test-locator; smoke.mjs checks that dist/ has none). Last: it
+  // writes console errors on purpose.
+  const panicPage = await context.newPage();
+  await openApp(panicPage, base);
+  const hasPanic = await panicPage.evaluate(() => typeof window.wasmBindings?.ridelab_test_panic === "function");
+  await panicPage.evaluate(() => window.wasmBindings.ridelab_test_panic()).catch(() => {});
+  const box = await panicPage.evaluate(() => {
+    const b = document.getElementById("ridelab_error");
+    return { hidden: b.hidden, text: b.textContent };
+  });
+  await panicPage.screenshot({ path: join(artifacts, "panic.png") });
+  check("panic message is shown in the error box (test build's ridelab_test_panic)", hasPanic && !box.hidden && box.text.includes("deliberate panic"), box.text.split("\n")[2] || "");
+  await panicPage.close();
 } catch (err) {
   check("browser tests ran to the end", false, err.stack || String(err));
 } finally {

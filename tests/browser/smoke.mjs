@@ -1,5 +1,6 @@
 // RideLab browser smoke test: serves dist/ from a sub-path, loads it in headless Debian Chromium (playwright-core),
-// checks console/requests/canvas/panic box/offline start, and writes screenshots to tests/browser/artifacts/.
+// checks console/requests/canvas/no test-only panic export/offline start, and writes screenshots to
+// tests/browser/artifacts/ (the panic box itself is checked on the test build by run.mjs).
 //
 // It runs on the published build (no widget locator): it also checks the typed handle `window.ridelab` there, and
 // that no trace of the test-only `widgetRect` is in the handle, the .js glue, the .wasm or the .d.ts.
@@ -193,20 +194,22 @@ try {
     `${sw.names.join(",")}: ${sw.keys.length} entries`,
   );
 
-  // 3. a Rust panic shows its message in the page
+  // 3. the test-only panic export is not in the published bundle (run.mjs checks the panic box on the
+  // test build, dist-test/, where it is)
   const panicPage = await context.newPage();
   const panicErrors = [];
   watch(panicPage, panicErrors);
   await panicPage.addInitScript(firstFrameProbe);
   await panicPage.goto(base);
   await waitForFirstFrame(panicPage);
-  await panicPage.evaluate(() => window.wasmBindings.ridelab_test_panic()).catch(() => {});
-  const box = await panicPage.evaluate(() => {
-    const b = document.getElementById("ridelab_error");
-    return { hidden: b.hidden, text: b.textContent };
-  });
-  await panicPage.screenshot({ path: join(artifacts, "panic.png") });
-  check("panic message is shown in the error box", !box.hidden && box.text.includes("deliberate panic"), box.text.split("\n")[2] || "");
+  const exported = await panicPage.evaluate(() => Object.keys(window.wasmBindings || {}).filter((k) => /panic/i.test(k)));
+  const glue = readFileSync(join(dist, jsName), "utf8");
+  check(
+    "no test-only panic export in the published bundle (wasmBindings, .js glue, .d.ts)",
+    exported.length === 0 && !/ridelab_test_panic/.test(glue) && !/ridelab_test_panic/.test(dts),
+    exported.join(", "),
+  );
+  check("… and no console error on that page", panicErrors.length === 0, panicErrors.join(" | "));
   await panicPage.close();
 
   // 4. offline start: server stopped and the browser offline, reload -> the app still starts

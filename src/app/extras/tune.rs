@@ -5,9 +5,10 @@
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Shape, Stroke, StrokeKind, pos2, vec2};
 
 use super::{ExtrasAction, colour_scale, log_ticks, short_number};
-use crate::analysis::tune::{Best, Combine, Metric, TuneJob, TuneMap, TuneSettings};
+use crate::analysis::tune::{Best, Combine, Metric, TuneMap, TuneSettings};
 use crate::model::vehicle::{Param, Vehicle};
 use crate::pipeline::scenario::{PAPER_SPEEDS_KMH, Scenario};
+use crate::pipeline::tune::TuneJob;
 
 /// Most cells computed in one frame.
 const MAX_CELLS_PER_FRAME: usize = 16;
