@@ -135,12 +135,14 @@ fn compare_with_reference(kind: RoadKind, kmh: f64, contact: Contact, worst: &mu
             e * 100.0,
             pointwise * 100.0
         );
-        assert!(e < 5e-3, "{tag}: peak {name} {got} vs reference {want}");
+        // README: worst 0.18 % (a_seat with all stops); asserted with a small margin
+        assert!(e < 2.5e-3, "{tag}: peak {name} {got} vs reference {want}");
         if e > worst.peak.0 {
             worst.peak = (e, format!("{tag} {name}"));
         }
     }
-    // flights: same count, each start and end within 2 ms, totals within 2 ms
+    // flights: same count, each start and end within 0.2 ms, totals within 0.2 ms (README:
+    // worst 0.14 ms)
     for corner in 0..4 {
         let want = reference.flights(corner);
         let got = summary.airborne_intervals.get(corner).clone();
@@ -149,7 +151,7 @@ fn compare_with_reference(kind: RoadKind, kmh: f64, contact: Contact, worst: &mu
         for ([a, b], (ra, rb)) in got.iter().zip(&want) {
             for (x, y) in [(a, ra), (b, rb)] {
                 let e = (x - y).abs();
-                assert!(e < 2e-3, "{tag} wheel {corner}: {x} vs {y}");
+                assert!(e < 2e-4, "{tag} wheel {corner}: {x} vs {y}");
                 if e > worst.air.0 {
                     worst.air = (e, format!("{tag} wheel {corner} event"));
                 }
@@ -158,7 +160,7 @@ fn compare_with_reference(kind: RoadKind, kmh: f64, contact: Contact, worst: &mu
         let total = *summary.airborne_s.get(corner);
         let e = (total - reference.airborne(corner)).abs();
         assert!(
-            e < 2e-3,
+            e < 2e-4,
             "{tag}: airborne {total} vs {}",
             reference.airborne(corner)
         );

@@ -449,7 +449,8 @@ fn iso8608_welch_psd_is_continuous_and_on_class() {
             band.len()
         );
         assert!(
-            (fit / gd - 1.0).abs() < 0.25,
+            // README: the Welch fit within 2 % for A–H (worst 1.6 %, class H)
+            (fit / gd - 1.0).abs() < 0.02,
             "class {class}: fitted {fit:e}, class {gd:e}"
         );
         assert!(
