@@ -275,6 +275,36 @@ proptest! {
                 }
             }
         }
+        // The command line's own parser (`ridelab simulate --speed … --dt … --duration …`), as a
+        // function: the same refusal as the settings' check, or (for a short run) the CSV.
+        let mut args = vec!["ridelab".to_owned(), "simulate".to_owned(), "--road".to_owned(), road.to_owned()];
+        args.extend(["--speed".to_owned(), format!("{speed:e}")]);
+        if let Some((w, h)) = feature {
+            args.extend(["--set".to_owned(), format!("{w}={width:e}"), "--set".to_owned(), format!("{h}={height:e}")]);
+        }
+        if !auto_dt {
+            args.extend(["--dt".to_owned(), format!("{dt:e}")]);
+        }
+        if !auto_duration {
+            args.extend(["--duration".to_owned(), format!("{duration:e}")]);
+        }
+        let (entries, _) = ridelab::settings::query::parse(&text);
+        let mut s = Settings::default();
+        let checked = s.set_many(&entries).and_then(|()| s.check_run(CLI));
+        match checked {
+            Err(e) => {
+                let got = ridelab::cli::run(&args, &mut std::io::sink());
+                prop_assert!(got.is_err(), "{args:?}: accepted, but the settings refuse: {e}");
+            }
+            Ok(plan) if plan.steps <= 2000 => {
+                let mut out = Vec::new();
+                let got = ridelab::cli::run(&args, &mut out);
+                prop_assert!(got.is_ok(), "{args:?}: {got:?}");
+                let rows = out.iter().filter(|b| **b == b'\n').count() as u64;
+                prop_assert_eq!(rows, plan.steps + 2, "header and steps + 1 rows");
+            }
+            Ok(_) => {}
+        }
         // The page's study and its runs: each planned within the page's budget or refused.
         if !auto_dt {
             for sc in paper_scenarios(Some(dt)) {
