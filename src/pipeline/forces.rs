@@ -2,10 +2,10 @@
 //! stretch rows of the assembled elements, and the filling of one row.
 
 use crate::model::assembly::{Assembly, Vec8};
-use crate::pipeline::simulate::{COL_A, COL_ELEMENT, COL_F, COL_ROAD, COL_V, COL_X, NCOL};
+use crate::pipeline::row::{COL_A, COL_ELEMENT, COL_F, COL_ROAD, COL_V, COL_X, NCOL};
 use crate::solver::newmark::State;
 
-/// Fills one row of [`COLUMNS`](crate::pipeline::simulate::COLUMNS): time, state, road
+/// Fills one row of [`COLUMNS`](crate::pipeline::row::COLUMNS): time, state, road
 /// heights, inertial forces and the nine element forces.
 #[inline(always)]
 pub(crate) fn fill_row(

@@ -1,28 +1,29 @@
 //! The paper's linear model: a premultiplied Newmark loop, the effective stiffness factored
-//! once (in the [`Prepared`] run), each step a few fixed-size products and one row.
+//! once (in the prepared run), each step a few fixed-size products and one row.
 
 use nalgebra::SMatrix;
 
 use crate::error::InputError;
+use crate::model::assembly::Assembly;
 use crate::pipeline::forces::{ElementForces, fill_row};
 use crate::pipeline::plan::Plan;
-use crate::pipeline::prepared::Prepared;
-use crate::pipeline::simulate::{NCOL, Observer, wheel_inputs};
+use crate::pipeline::row::{NCOL, Observer, wheel_inputs};
 use crate::road::Road;
 use crate::solver::newmark::{Newmark, State};
 
-/// Runs the prepared linear run with its factored integrator `nm`, handing each row to
-/// `observer`.
+/// Runs the linear model `asm` over `road` by `plan` (front-to-rear axle distance
+/// `wheelbase`, m) with its factored integrator `nm`, handing each row to `observer`.
 pub(crate) fn run<O: Observer>(
-    p: &Prepared,
+    asm: &Assembly,
+    road: &Road,
+    plan: &Plan,
+    wheelbase: f64,
     nm: &Newmark<8>,
     observer: &mut O,
 ) -> Result<(), InputError> {
-    let (asm, plan, road) = (&p.asm, &p.plan, &p.road);
     // The load is K_g u + C_g u̇; premultiply by the Newmark load gain once.
     let gk: SMatrix<f64, 8, 4> = nm.load_gain() * asm.kg;
     let gc: SMatrix<f64, 8, 4> = nm.load_gain() * asm.cg;
-    let wheelbase = p.vehicle.wheelbase();
     let speed = plan.speed;
     let inertia = [asm.m[(0, 0)], asm.m[(1, 1)], asm.m[(2, 2)], asm.m[(3, 3)]];
     let forces = ElementForces::new(asm);

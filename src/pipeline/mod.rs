@@ -9,6 +9,7 @@ mod piecewise;
 pub mod plan;
 pub mod prepared;
 pub mod response;
+pub mod row;
 pub mod scenario;
 pub mod simulate;
 pub mod study;

@@ -5,12 +5,14 @@
 use nalgebra::SMatrix;
 
 use crate::error::InputError;
+use crate::model::assembly::Assembly;
 use crate::model::assembly::ElementKind;
 use crate::model::piecewise::{Piecewise, element_column, vehicle_elements};
+use crate::model::vehicle::Vehicle;
 use crate::pipeline::forces::{ElementForces, fill_row};
 use crate::pipeline::plan::Plan;
-use crate::pipeline::prepared::Prepared;
-use crate::pipeline::simulate::{COL_ELEMENT, ContactEvent, NCOL, Observer, wheel_inputs};
+use crate::pipeline::row::{COL_ELEMENT, ContactEvent, NCOL, Observer, wheel_inputs};
+use crate::pipeline::scenario::Scenario;
 use crate::road::Road;
 use crate::solver::newmark::State;
 use crate::solver::nonlinear::PiecewiseNewmark;
@@ -25,8 +27,14 @@ fn stacked_inputs(road: &Road, t: f64, wheelbase: f64, speed: f64) -> nalgebra::
 
 /// The run with tyres that can leave the road and end stops: the piecewise-linear Newmark
 /// solver, switches located inside each step and handed to the observer; rows on the grid.
-pub(crate) fn run<O: Observer>(p: &Prepared, observer: &mut O) -> Result<(), InputError> {
-    let (vehicle, scenario, asm, road, plan) = (&p.vehicle, &p.scenario, &p.asm, &p.road, &p.plan);
+pub(crate) fn run<O: Observer>(
+    vehicle: &Vehicle,
+    scenario: &Scenario,
+    asm: &Assembly,
+    road: &Road,
+    plan: &Plan,
+    observer: &mut O,
+) -> Result<(), InputError> {
     let listed = vehicle_elements(vehicle, asm);
     let kinds: Vec<ElementKind> = listed.iter().map(|(k, _)| *k).collect();
     let elements: Vec<Piecewise<8, 8>> = listed.iter().map(|(_, e)| *e).collect();

@@ -9,8 +9,8 @@ use crate::limits::{Budget, Footprint};
 use crate::model::assembly::Assembly;
 use crate::model::vehicle::Vehicle;
 use crate::pipeline::plan::{Plan, plan_within};
+use crate::pipeline::row::Observer;
 use crate::pipeline::scenario::Scenario;
-use crate::pipeline::simulate::Observer;
 use crate::road::Road;
 use crate::solver::newmark::Newmark;
 
@@ -108,8 +108,22 @@ impl Prepared {
     pub fn run<O: Observer>(&self, observer: &mut O) -> Result<Plan, InputError> {
         self.budget.check(&observer.footprint(&self.plan))?;
         match &self.newmark {
-            Some(nm) => crate::pipeline::linear::run(self, nm, observer)?,
-            None => crate::pipeline::piecewise::run(self, observer)?,
+            Some(nm) => crate::pipeline::linear::run(
+                &self.asm,
+                &self.road,
+                &self.plan,
+                self.vehicle.wheelbase(),
+                nm,
+                observer,
+            )?,
+            None => crate::pipeline::piecewise::run(
+                &self.vehicle,
+                &self.scenario,
+                &self.asm,
+                &self.road,
+                &self.plan,
+                observer,
+            )?,
         }
         Ok(self.plan)
     }

@@ -7,7 +7,8 @@
 use std::io::{self, Write};
 
 use crate::limits::Footprint;
-use crate::pipeline::simulate::{COLUMNS, NCOL, Observer, Plan};
+use crate::pipeline::plan::Plan;
+use crate::pipeline::row::{COLUMNS, NCOL, Observer};
 
 pub use crate::pipeline::summary::{
     EndStops, Peak, PeakTimes, Peaks, PerStop, PerWheel, RunSummary, StopStats, Summary,
@@ -108,7 +109,7 @@ impl Response {
 
     /// The values of the column named `name`, if it exists.
     pub fn column_by_name(&self, name: &str) -> Option<Vec<f64>> {
-        crate::pipeline::simulate::column_index(name).map(|c| self.column(c).collect())
+        crate::pipeline::row::column_index(name).map(|c| self.column(c).collect())
     }
 
     /// Writes the CSV: the header of [`COLUMNS`], then one line per row (SI units, rad).

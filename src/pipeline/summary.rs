@@ -13,9 +13,8 @@ use crate::model::assembly::ElementKind;
 use crate::model::contact::TyreContact;
 use crate::model::piecewise::{ElementState, STOP_NAMES, stop_index};
 use crate::model::vehicle::CORNERS;
-use crate::pipeline::simulate::{
-    COL_A, COL_ELEMENT, COL_X, COLUMNS, ContactEvent, NCOL, Observer, Plan,
-};
+use crate::pipeline::plan::Plan;
+use crate::pipeline::row::{COL_A, COL_ELEMENT, COL_X, COLUMNS, ContactEvent, NCOL, Observer};
 
 /// A peak: largest |value| of a column and when it happened.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -33,7 +32,7 @@ pub struct Peaks(pub [Peak; NCOL - 1]);
 impl Peaks {
     /// The peak of a column by name.
     pub fn get(&self, name: &str) -> Option<Peak> {
-        crate::pipeline::simulate::column_index(name)
+        crate::pipeline::row::column_index(name)
             .filter(|&i| i > 0)
             .map(|i| self.0[i - 1])
     }

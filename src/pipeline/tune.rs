@@ -12,9 +12,10 @@ use crate::analysis::weighting::Weighting;
 use crate::error::InputError;
 use crate::limits::{self, Budget, Footprint};
 use crate::model::vehicle::{Param, Vehicle};
+use crate::pipeline::plan::Plan;
 use crate::pipeline::prepared::Prepared;
+use crate::pipeline::row::{COL_A, COL_X, NCOL, Observer};
 use crate::pipeline::scenario::Scenario;
-use crate::pipeline::simulate::{COL_A, COL_X, NCOL, Observer, Plan};
 use crate::road::Road;
 
 /// What a map cell needs of a run — the seat's comfort and its peak travel — without the
