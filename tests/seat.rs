@@ -812,7 +812,7 @@ fn occupant_settings_work_as_settings() {
     // links and parameter files round-trip
     let q = s.to_query();
     let mut back = Settings::default();
-    assert!(back.apply_query(&q, 1_000_000).is_empty(), "{q}");
+    assert!(back.apply_query(&q, ridelab::limits::CLI).is_empty(), "{q}");
     assert_eq!(back, s);
     let json = s.vehicle.to_json();
     assert_eq!(Vehicle::from_json(&json).unwrap(), s.vehicle);

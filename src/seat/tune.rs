@@ -128,6 +128,8 @@ fn empty_map(
             travel: vec![vec![f64::NAN; n]; n],
             travel_limit: column.seat_stroke.unwrap_or(settings.travel_limit),
             best: None,
+            failed_cells: 0,
+            first_failure: None,
         },
     })
 }

@@ -7,9 +7,10 @@ use egui::Rect;
 
 use super::ExtrasAction;
 use super::heatmap::{Heatmap, metric_label, metric_unit};
-use crate::analysis::tune::{Best, Combine, Metric, TuneJob, TuneMap, TuneSettings};
+use crate::analysis::tune::{Best, Combine, Metric, TuneMap, TuneSettings};
 use crate::model::vehicle::Vehicle;
 use crate::pipeline::scenario::{PAPER_SPEEDS_KMH, Scenario};
+use crate::pipeline::tune::TuneJob;
 
 /// Most cells computed in one frame.
 const MAX_CELLS_PER_FRAME: usize = 16;
