@@ -79,8 +79,14 @@ fn prediction(c: &mut Criterion) {
     let settings = TuneSettings::default();
     g.bench_function("map_32x32_aw_2min_100Hz", |b| {
         b.iter(|| {
-            tune_on_floor(black_box(&column), &short, &settings, FloorMetric::Aw)
-                .map(|m| m.map.best)
+            tune_on_floor(
+                black_box(&column),
+                &short,
+                &settings,
+                FloorMetric::Aw,
+                |n, f| ridelab::pipeline::parallel::map(n, f),
+            )
+            .map(|m| m.map.best)
         })
     });
     g.finish();

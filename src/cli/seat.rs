@@ -204,7 +204,9 @@ pub fn run<W: Write>(a: &Args, out: &mut W) -> Result<(), InputError> {
                 "needs a floor (--floor or --input)",
             ));
         };
-        let map = tune_on_floor(&column, floor, &settings, a.metric)?;
+        let map = tune_on_floor(&column, floor, &settings, a.metric, |n, f| {
+            crate::pipeline::parallel::map(n, f)
+        })?;
         let text = if a.json {
             serde_json::to_string(&map).map_err(|e| InputError::new("tune", e.to_string()))?
         } else {

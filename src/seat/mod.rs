@@ -13,8 +13,8 @@
 //! | [`report`] | the report (`ridelab seat --json`, `window.ridelab.seatOnFloor`) |
 //!
 //! Layering: this folder uses `analysis` (the record pipeline, comfort, spectra, the map
-//! types), `model`, `solver`, `road` (its FFT and random numbers) and `pipeline::parallel`;
-//! `cli` and `app` use it.
+//! types), `model`, `solver` and `road` (its FFT and random numbers); `pipeline`, `cli` and
+//! `app` lie above it.
 
 pub mod column;
 pub mod floor;

@@ -4,7 +4,8 @@
 //! (`seat_stroke` when the seat has end stops, else the settings' limit) and its edges.
 //!
 //! Every cell is one time-domain prediction ([`super::predict`]) on the same prepared
-//! floor (read and upsampled once); rows of the map run on every core natively.
+//! floor (read and upsampled once); the caller says how rows run (the command line: on every
+//! core, by `pipeline::parallel`, which lies above this folder).
 
 use serde::Serialize;
 
@@ -132,23 +133,33 @@ fn empty_map(
     })
 }
 
-/// The map of `metric` over `settings`' ranges for `column` (its other settings) on `floor`,
-/// a row per task on every core natively.
-pub fn tune_on_floor(
+/// A row of the map: the cells (value, travel) of one k_seat index; a refused cell is NaN.
+pub type Row = Vec<(f64, f64)>;
+
+/// The map of `metric` over `settings`' ranges for `column` (its other settings) on `floor`.
+/// `rows(n, f)` computes the n rows `f(0) … f(n − 1)` in order (e.g. on every core with
+/// `pipeline::parallel::map`, which lies above this folder; `None` for a row that failed):
+/// [`sequential`] runs them here.
+pub fn tune_on_floor<R>(
     column: &SeatColumn,
     floor: &Floor,
     settings: &TuneSettings,
     metric: FloorMetric,
-) -> Result<FloorTuneMap, InputError> {
+    rows: R,
+) -> Result<FloorTuneMap, InputError>
+where
+    R: FnOnce(usize, &(dyn Fn(usize) -> Row + Sync)) -> Vec<Option<Row>>,
+{
     let mut out = empty_map(column, floor, settings, metric)?;
     let map = &mut out.map;
     let (ks, cs) = (&map.k_seat, &map.c_seat);
-    let rows = crate::pipeline::parallel::map(ks.len(), |i| {
+    let row = |i: usize| -> Row {
         cs.iter()
             .map(|&c| cell(column, floor, metric, ks[i], c).unwrap_or((f64::NAN, f64::NAN)))
-            .collect::<Vec<_>>()
-    });
-    for (i, row) in rows.into_iter().enumerate() {
+            .collect()
+    };
+    let computed = rows(ks.len(), &row);
+    for (i, row) in computed.into_iter().enumerate() {
         for (j, (v, t)) in row.into_iter().flatten().enumerate() {
             map.values[i][j] = v;
             map.travel[i][j] = t;
@@ -156,6 +167,11 @@ pub fn tune_on_floor(
     }
     map.best = map.best_within(map.travel_limit);
     Ok(out)
+}
+
+/// Rows one after the other, on the calling thread (for [`tune_on_floor`]).
+pub fn sequential(n: usize, f: &(dyn Fn(usize) -> Row + Sync)) -> Vec<Option<Row>> {
+    (0..n).map(|i| Some(f(i))).collect()
 }
 
 /// A map on a floor computed cell by cell (for the page: one cell per slice of a frame).
@@ -244,7 +260,7 @@ mod tests {
             grid: 3,
             ..TuneSettings::default()
         };
-        let all = tune_on_floor(&column, &floor, &settings, FloorMetric::Seat).unwrap();
+        let all = tune_on_floor(&column, &floor, &settings, FloorMetric::Seat, sequential).unwrap();
         let mut job = FloorTuneJob::new(column, floor, &settings, FloorMetric::Seat).unwrap();
         while job.step() {}
         assert_eq!(job.map(), &all);
