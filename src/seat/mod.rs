@@ -13,8 +13,8 @@
 //! | [`report`] | the report (`ridelab seat --json`, `window.ridelab.seatOnFloor`) |
 //!
 //! Layering: this folder uses `analysis` (the record pipeline, comfort, spectra, the map
-//! types), `model`, `solver` and `road` (its FFT and random numbers); `pipeline`, `cli` and
-//! `app` lie above it.
+//! types), `model`, `solver` and `road` (its FFT and random numbers); `cli` and `app` use
+//! it (the command line hands the map `pipeline::parallel::map` as its row runner).
 
 pub mod column;
 pub mod floor;

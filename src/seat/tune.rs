@@ -5,7 +5,7 @@
 //!
 //! Every cell is one time-domain prediction ([`super::predict`]) on the same prepared
 //! floor (read and upsampled once); the caller says how rows run (the command line: on every
-//! core, by `pipeline::parallel`, which lies above this folder).
+//! core, by `pipeline::parallel`).
 
 use serde::Serialize;
 
@@ -138,7 +138,7 @@ pub type Row = Vec<(f64, f64)>;
 
 /// The map of `metric` over `settings`' ranges for `column` (its other settings) on `floor`.
 /// `rows(n, f)` computes the n rows `f(0) … f(n − 1)` in order (e.g. on every core with
-/// `pipeline::parallel::map`, which lies above this folder; `None` for a row that failed):
+/// `pipeline::parallel::map`; `None` for a row that failed):
 /// [`sequential`] runs them here.
 pub fn tune_on_floor<R>(
     column: &SeatColumn,
