@@ -11,6 +11,7 @@ use common::physical::{self, Physical};
 use common::{PAPER, paper1, paper2};
 use nalgebra::{SMatrix, SVector};
 use ridelab::model::contact::{Contact, TyreContact};
+use ridelab::model::element::{Law, PiecewiseElement};
 use ridelab::model::piecewise::{AIRBORNE, CONTACT, EndStop, LiftoffTyre, Piecewise};
 use ridelab::model::vehicle::Vehicle;
 use ridelab::pipeline::response::Response;
@@ -19,7 +20,7 @@ use ridelab::pipeline::simulate::{COL_A, COL_ELEMENT, COL_X, COLUMNS};
 use ridelab::pipeline::study::simulate;
 use ridelab::road::{RoadKind, RoadSpec};
 use ridelab::solver::newmark::State;
-use ridelab::solver::nonlinear::{Law, PiecewiseElement, PiecewiseNewmark};
+use ridelab::solver::nonlinear::PiecewiseNewmark;
 
 fn with_contact(c: Contact) -> Vehicle {
     let mut v = Vehicle::paper();

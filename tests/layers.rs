@@ -347,19 +347,7 @@ const LAYERS: &[&[&str]] = &[
 
 /// Uses against the layers that are known and being moved (each with its reason); any other
 /// is a failure.
-const KNOWN: &[(&str, &str, &str)] = &[
-    (
-        "analysis/tune.rs",
-        "pipeline",
-        "issue 18: the tuning map runs simulations; it moves to pipeline/tune.rs",
-    ),
-    (
-        "model/piecewise.rs",
-        "solver",
-        "the lift-off tyre and end stop implement the solver's PiecewiseElement trait, which \
-         lives in solver/nonlinear.rs",
-    ),
-];
+const KNOWN: &[(&str, &str, &str)] = &[];
 
 fn layer(u: &str) -> Option<usize> {
     LAYERS.iter().position(|l| l.contains(&u))

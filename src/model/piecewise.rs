@@ -13,8 +13,8 @@ use nalgebra::SVector;
 
 use crate::model::assembly::{Assembly, ElementKind, Vec8};
 use crate::model::contact::{Contact, TyreContact};
+use crate::model::element::{Law, PiecewiseElement};
 use crate::model::vehicle::{CORNERS, Vehicle};
-use crate::solver::nonlinear::{Law, PiecewiseElement};
 
 /// Piece of a tyre: on the road.
 pub const CONTACT: u8 = 0;

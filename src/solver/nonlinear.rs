@@ -4,7 +4,7 @@
 //!
 //! The system is a linear base `M a + C v + K d = G w(t)` (w: the inputs, e.g. road heights
 //! and rates) plus elements. Element `e` has a stretch `s = b·d`; on its current piece it adds
-//! the tension `Δf = k s + c ṡ + w_law·w + f0` along `b` (a [`Law`]). So on each combination
+//! the tension `Δf = k s + c ṡ + w_law·w + f0` along `b` (a [`Law`](crate::model::element::Law)). So on each combination
 //! of pieces (a *state*, one bitmask) the system is linear with
 //!
 //! ```text
@@ -27,6 +27,7 @@
 use nalgebra::{SMatrix, SVector};
 
 use crate::error::InputError;
+use crate::model::element::PiecewiseElement;
 use crate::solver::newmark::{Newmark, State};
 
 /// Most piece switches one step may take before it is refused as cycling.
@@ -34,56 +35,6 @@ pub const MAX_SWITCHES_PER_STEP: usize = 32;
 
 /// Most elements a system may have (2 bits each in a 64-bit state mask).
 pub const MAX_ELEMENTS: usize = 32;
-
-/// The linear law of one piece, as a tension added to the base system along the element's
-/// stretch row `b`: `Δf = k·s + c·ṡ + w·inputs + f0` with `s = b·d`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Law<const R: usize> {
-    /// Added stiffness (N/m along the stretch).
-    pub k: f64,
-    /// Added damping (N·s/m along the stretch).
-    pub c: f64,
-    /// Coefficients of the inputs (N per unit of each input).
-    pub w: SVector<f64, R>,
-    /// Constant tension (N).
-    pub f0: f64,
-}
-
-impl<const R: usize> Law<R> {
-    /// No force beyond the base system's.
-    pub fn zero() -> Self {
-        Self {
-            k: 0.0,
-            c: 0.0,
-            w: SVector::zeros(),
-            f0: 0.0,
-        }
-    }
-
-    /// The tension `Δf` at stretch `s`, rate `sd`, inputs `w`.
-    pub fn tension(&self, s: f64, sd: f64, w: &SVector<f64, R>) -> f64 {
-        self.k * s + self.c * sd + self.w.dot(w) + self.f0
-    }
-}
-
-/// An element whose force is piecewise linear in its stretch, its rate and the inputs.
-///
-/// Pieces are numbered 0..4. The margin is a continuous function that is positive while the
-/// element stays on its piece and crosses zero where it leaves it.
-pub trait PiecewiseElement<const N: usize, const R: usize> {
-    /// The stretch row: stretch `s = b·d` (m, rad).
-    fn row(&self) -> SVector<f64, N>;
-    /// The piece the element is on at stretch `s`, rate `sd` and inputs `w`.
-    fn piece_at(&self, s: f64, sd: f64, w: &SVector<f64, R>) -> u8;
-    /// Positive while `(s, sd, w)` lies inside `piece`; zero on its boundary.
-    fn margin(&self, piece: u8, s: f64, sd: f64, w: &SVector<f64, R>) -> f64;
-    /// The piece entered when leaving `piece` at `(s, sd, w)` (on its boundary).
-    fn next_piece(&self, piece: u8, s: f64, sd: f64, w: &SVector<f64, R>) -> u8;
-    /// The linear law on `piece`, relative to the base system.
-    fn law(&self, piece: u8) -> Law<R>;
-    /// What the element is, for error messages.
-    fn name(&self) -> &str;
-}
 
 /// One located switch of an element's piece.
 #[derive(Debug, Clone, Copy, PartialEq)]
