@@ -69,6 +69,42 @@ pub enum Combine {
     Mean,
 }
 
+impl Combine {
+    /// The CLI name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Combine::Worst => "worst",
+            Combine::Mean => "mean",
+        }
+    }
+
+    /// Parses `worst` or `mean`; refusals name the field `combine`.
+    pub fn from_name(text: &str) -> Result<Self, InputError> {
+        match text.trim() {
+            "worst" => Ok(Combine::Worst),
+            "mean" => Ok(Combine::Mean),
+            other => Err(InputError::new(
+                "combine",
+                format!("unknown '{other}' (worst, mean)"),
+            )),
+        }
+    }
+}
+
+/// A range `MIN:MAX` of two numbers for `field` (checked as a range by
+/// [`TuneSettings::validate`]), e.g. `2000:40000`.
+pub fn parse_range(field: &str, text: &str) -> Result<(f64, f64), InputError> {
+    let (lo, hi) = text.split_once(':').ok_or_else(|| {
+        InputError::new(field, format!("'{text}' is not MIN:MAX (e.g. 2000:40000)"))
+    })?;
+    let num = |t: &str| {
+        t.trim().parse::<f64>().map_err(|_| {
+            InputError::new(field, format!("'{}' in '{text}' is not a number", t.trim()))
+        })
+    };
+    Ok((num(lo)?, num(hi)?))
+}
+
 /// Settings of a tuning map. Defaults: 2 000–40 000 N/m × 100–4 000 N·s/m, 32 × 32, VDV,
 /// travel limit 0.05 m, worst over the scenarios.
 #[derive(Debug, Clone, PartialEq)]

@@ -2,9 +2,12 @@
 //! [`RideLabApp`], so it is tested natively and behaves exactly like the interface.
 
 use super::RideLabApp;
+use super::tune_request::{TuneRequest, from_options};
 use crate::analysis::record::{RecordOptions, assess_record};
+use crate::analysis::tune::TuneMap;
 use crate::model::vehicle::Vehicle;
 use crate::pipeline::study::paper_study_within;
+use crate::pipeline::tune::TuneJob;
 
 impl RideLabApp {
     /// JSON of the run shown: exactly `serde_json::to_string(&RunSummary)` (one entry of
@@ -53,6 +56,28 @@ impl RideLabApp {
         let report =
             paper_study_within(vehicle, dt, super::runs::PAGE_BUDGET).map_err(|e| e.to_string())?;
         serde_json::to_string(&report).map_err(|e| format!("study: {e}"))
+    }
+}
+
+impl RideLabApp {
+    /// `window.ridelab.tuneMap(options)`: the map asked for, on the current vehicle and
+    /// scenario with `options` (name, value as text; see [`super::tune_request`]), and the
+    /// `workers` asked for (`None`: all). The job is built here, so every refusal (an option,
+    /// the map's size within the page's budget) comes before any row is computed; the error
+    /// names the option or the setting.
+    pub fn handle_tune_job(
+        &self,
+        options: &[(String, String)],
+    ) -> Result<(TuneRequest, TuneJob, Option<usize>), String> {
+        let (request, workers) =
+            from_options(&self.settings, options).map_err(|e| e.to_string())?;
+        let job = request.job().map_err(|e| e.to_string())?;
+        Ok((request, job, workers))
+    }
+
+    /// The map's JSON: exactly `ridelab tune --json`.
+    pub fn tune_map_json(map: &TuneMap) -> Result<String, String> {
+        serde_json::to_string(map).map_err(|e| format!("tune: {e}"))
     }
 }
 

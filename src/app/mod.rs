@@ -36,6 +36,7 @@ mod runs;
 mod tab;
 mod tabs;
 mod theme;
+pub mod tune_request;
 mod view;
 
 use std::collections::HashMap;
@@ -589,6 +590,12 @@ impl RideLabApp {
                 .collect(),
             _ => Vec::new(),
         }
+    }
+
+    /// Hands the seat-tuning map a place to compute its rows off the frame loop (the page's
+    /// web workers); without one, the map is computed a few cells per frame.
+    pub fn set_tune_runner(&mut self, runner: Box<dyn tune_request::RowRunner>) {
+        self.tabs.tune.runner = Some(runner);
     }
 
     /// Injects a millisecond clock (e.g. `performance.now()`), used to time runs.

@@ -17,23 +17,11 @@ fn parse_metric(text: &str) -> Result<Metric, String> {
 
 /// `MIN:MAX`, two numbers (checked as a range by [`TuneSettings::validate`]).
 fn parse_range(text: &str) -> Result<(f64, f64), String> {
-    let (lo, hi) = text
-        .split_once(':')
-        .ok_or_else(|| format!("'{text}' is not MIN:MAX (e.g. 2000:40000)"))?;
-    let num = |t: &str| {
-        t.trim()
-            .parse::<f64>()
-            .map_err(|_| format!("'{}' in '{text}' is not a number", t.trim()))
-    };
-    Ok((num(lo)?, num(hi)?))
+    crate::analysis::tune::parse_range("range", text).map_err(|e| e.message)
 }
 
 fn parse_combine(text: &str) -> Result<Combine, String> {
-    match text.trim() {
-        "worst" => Ok(Combine::Worst),
-        "mean" => Ok(Combine::Mean),
-        other => Err(format!("unknown '{other}' (worst, mean)")),
-    }
+    Combine::from_name(text).map_err(|e| e.message)
 }
 
 /// Options of `tune`.

@@ -2,9 +2,13 @@
 //! every cell sharing the roads built once.
 //!
 //! [`TuneJob`] computes the map one cell at a time, so the browser can spread it over frames
-//! with a progress bar; [`tune`] computes it all at once (in threads natively). A cell whose run
-//! is refused stays NaN, and the map keeps the count and the first reason
+//! with a progress bar, or a row at a time elsewhere ([`TuneJob::row`], e.g. in a web worker)
+//! to be put back with [`TuneJob::put_row`] in any order; [`tune`] computes it all at once (in
+//! threads natively). A cell whose run is refused stays NaN, and the map keeps the count and
+//! the reason of the first refused cell in row-major order, whatever order the rows came in
 //! ([`TuneMap::failed_cells`], [`TuneMap::first_failure`]).
+
+use std::collections::BTreeMap;
 
 use crate::analysis::comfort::{Comfort, ComfortMeter};
 use crate::analysis::tune::{Combine, TuneMap, TuneSettings};
@@ -178,12 +182,24 @@ pub fn cell(
     Shared::new(vehicle, scenarios.to_vec(), settings.clone(), limits::CLI)?.cell(k, c)
 }
 
-/// A map being computed cell by cell.
+/// One row of a map, as [`TuneJob::row`] computes it: per cell, the combined metric and the
+/// worst travel (m), or why the cell's run was refused.
+pub type TuneRow = Vec<Result<(f64, f64), InputError>>;
+
+/// A map being computed cell by cell (or row by row).
 #[derive(Debug, Clone)]
 pub struct TuneJob {
     shared: Shared,
     map: TuneMap,
+    /// Whether each cell (row-major) is computed.
+    filled: Vec<bool>,
+    /// Cells computed.
+    done: usize,
+    /// Where [`TuneJob::step`] looks for the next cell not yet computed.
     next: usize,
+    /// The refused cells by row-major index, so the first one is the map's
+    /// `first_failure` whatever order the rows came in.
+    failures: BTreeMap<usize, String>,
 }
 
 impl TuneJob {
@@ -209,10 +225,14 @@ impl TuneJob {
         let shared = Shared::new(vehicle, scenarios, settings, budget)?;
         let map = TuneMap::empty(&shared.settings)?;
         shared.check_size(&map)?;
+        let cells = map.k_seat.len() * map.c_seat.len();
         Ok(Self {
             shared,
             map,
+            filled: vec![false; cells],
+            done: 0,
             next: 0,
+            failures: BTreeMap::new(),
         })
     }
 
@@ -221,37 +241,105 @@ impl TuneJob {
         self.shared.settings.grid * self.shared.settings.grid
     }
 
+    /// Cells per axis (the map has `grid` rows of `grid` cells).
+    pub fn grid(&self) -> usize {
+        self.shared.settings.grid
+    }
+
+    /// Cells computed so far.
+    pub fn cells_done(&self) -> usize {
+        self.done
+    }
+
     /// Fraction done, 0 to 1.
     pub fn progress(&self) -> f64 {
-        self.next as f64 / self.cells() as f64
+        self.done as f64 / self.cells() as f64
     }
 
     /// Whether every cell is computed.
     pub fn is_done(&self) -> bool {
-        self.next >= self.cells()
+        self.done >= self.cells()
     }
 
-    /// Computes the next cell; returns false when the map was already complete. A cell
-    /// whose run is refused stays NaN (shown blank) and is counted in the map with its reason.
-    pub fn step(&mut self) -> bool {
-        if self.is_done() {
-            return false;
+    /// Whether row `i` (stiffness `k_seat[i]`) is computed in full.
+    pub fn row_done(&self, i: usize) -> bool {
+        let n = self.grid();
+        i < n && self.filled[i * n..(i + 1) * n].iter().all(|&f| f)
+    }
+
+    /// Stores cell `index` (row-major) unless it is already there.
+    fn put(&mut self, index: usize, r: Result<(f64, f64), InputError>) {
+        if self.filled.get(index) != Some(&false) {
+            return;
         }
-        let n = self.shared.settings.grid;
-        let (i, j) = (self.next / n, self.next % n);
-        let (k, c) = (self.map.k_seat[i], self.map.c_seat[j]);
-        match self.shared.cell(k, c) {
+        let n = self.grid();
+        let (i, j) = (index / n, index % n);
+        match r {
             Ok((v, t)) => {
                 self.map.values[i][j] = v;
                 self.map.travel[i][j] = t;
             }
-            Err(e) => self.map.record_failure(&e),
+            Err(e) => {
+                self.failures.insert(index, e.to_string());
+                self.map.failed_cells = self.failures.len();
+                self.map.first_failure = self.failures.values().next().cloned();
+            }
         }
-        self.next += 1;
+        self.filled[index] = true;
+        self.done += 1;
         if self.is_done() {
             self.map.find_best();
         }
+    }
+
+    /// Computes the next cell not yet computed; returns false when the map was already
+    /// complete. A cell whose run is refused stays NaN (shown blank) and is counted in the map
+    /// with its reason.
+    pub fn step(&mut self) -> bool {
+        while self.next < self.cells() && self.filled[self.next] {
+            self.next += 1;
+        }
+        if self.next >= self.cells() {
+            return false;
+        }
+        let n = self.grid();
+        let (i, j) = (self.next / n, self.next % n);
+        let r = self.shared.cell(self.map.k_seat[i], self.map.c_seat[j]);
+        self.put(self.next, r);
         true
+    }
+
+    /// Computes row `i` (stiffness `k_seat[i]`, every damping) without storing it: the same
+    /// figures as [`TuneJob::step`] gives those cells. Empty for a row outside the map.
+    pub fn row(&self, i: usize) -> TuneRow {
+        let Some(&k) = self.map.k_seat.get(i) else {
+            return Vec::new();
+        };
+        self.map
+            .c_seat
+            .iter()
+            .map(|&c| self.shared.cell(k, c))
+            .collect()
+    }
+
+    /// Stores row `i` as [`TuneJob::row`] computed it (here or in another job built from the
+    /// same inputs); cells already computed are kept. Refused, naming `grid`, for a row
+    /// outside the map or of the wrong length.
+    pub fn put_row(&mut self, i: usize, row: TuneRow) -> Result<(), InputError> {
+        let n = self.grid();
+        if i >= n || row.len() != n {
+            return Err(InputError::new(
+                "grid",
+                format!(
+                    "row {i} of {} cells does not fit a {n} × {n} map",
+                    row.len()
+                ),
+            ));
+        }
+        for (j, r) in row.into_iter().enumerate() {
+            self.put(i * n + j, r);
+        }
+        Ok(())
     }
 
     /// The map so far (cells not yet computed are NaN; `best` is set when done).
@@ -259,36 +347,24 @@ impl TuneJob {
         &self.map
     }
 
+    /// The map, taken out of the job.
+    pub fn into_map(self) -> TuneMap {
+        self.map
+    }
+
     /// Computes every cell, a row of the map per task (natively on every core).
     fn fill(&mut self) {
-        let n = self.shared.settings.grid;
-        let shared = &self.shared;
-        let (ks, cs) = (&self.map.k_seat, &self.map.c_seat);
-        let rows = crate::pipeline::parallel::map(n, |i| {
-            cs.iter()
-                .map(|&c| shared.cell(ks[i], c))
-                .collect::<Vec<_>>()
-        });
+        let n = self.grid();
+        let job = &*self;
+        let rows = crate::pipeline::parallel::map(n, |i| job.row(i));
         for (i, row) in rows.into_iter().enumerate() {
-            let Some(row) = row else {
+            let row = row.unwrap_or_else(|| {
                 let e = InputError::new("tune", "a worker computing a row of the map failed");
-                for _ in 0..n {
-                    self.map.record_failure(&e);
-                }
-                continue;
-            };
-            for (j, r) in row.into_iter().enumerate() {
-                match r {
-                    Ok((v, t)) => {
-                        self.map.values[i][j] = v;
-                        self.map.travel[i][j] = t;
-                    }
-                    Err(e) => self.map.record_failure(&e),
-                }
-            }
+                vec![Err(e); n]
+            });
+            // The row has the map's length: `put_row` cannot refuse it.
+            let _ = self.put_row(i, row);
         }
-        self.next = n * n;
-        self.map.find_best();
     }
 }
 
@@ -298,7 +374,17 @@ pub fn tune(
     scenarios: Vec<Scenario>,
     settings: TuneSettings,
 ) -> Result<TuneMap, InputError> {
-    let mut job = TuneJob::within(vehicle, scenarios, settings, limits::CLI)?;
+    tune_within(vehicle, scenarios, settings, limits::CLI)
+}
+
+/// As [`tune`] within `budget` (the page's handle `tuneMap` uses [`limits::PAGE`]).
+pub fn tune_within(
+    vehicle: &Vehicle,
+    scenarios: Vec<Scenario>,
+    settings: TuneSettings,
+    budget: Budget,
+) -> Result<TuneMap, InputError> {
+    let mut job = TuneJob::within(vehicle, scenarios, settings, budget)?;
     job.fill();
     Ok(job.map)
 }

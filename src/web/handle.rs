@@ -11,6 +11,7 @@
 //! | `notices()` | JSON array of the notices shown on the page |
 //! | `lastRunMs()` | wall time (ms, `performance.now()`) of the last run of the current scenario |
 //! | `tuneProgress()` | progress of the seat-tuning map, 0 to 1 |
+//! | `tuneMap(options)` | a Promise of the JSON of `ridelab tune --json` for the page's settings with the same options (`grid`, `metric`, `k_seat_range`, `c_seat_range`, `travel_limit`, `paper_speeds`, `combine`) and `workers` (how many web workers, default all; see `tune_map`); rejected with an `Error` naming the option |
 //! | `layout()` | JSON string of the last frame's arrangement: `{mode, present, touch, tab, screen, regions: {controls, plots, readout}}`, each region `{x, y, width, height}` in CSS px or `null` when hidden ([`crate::app::RideLabApp::layout_json`]) |
 //! | `assessRecord(csvText)` | JSON string of the ISO 2631-1 report of an accelerometer record, exactly `ridelab comfort FILE --json`; throws an `Error` naming the line and column; changes nothing on the page |
 //! | `recordSummary()` | JSON string of the record open in the Record tab (`{name, shown, report}`), or `null` |
@@ -83,6 +84,20 @@ impl RideLab {
     #[wasm_bindgen(js_name = tuneProgress)]
     pub fn tune_progress(&self) -> f64 {
         self.shared.borrow().app.tune_progress()
+    }
+
+    /// A Promise of the seat-tuning map of the page's settings: exactly the JSON that
+    /// `ridelab tune --json` prints with the same options, computed on `workers` web workers
+    /// (default all); rejected with an `Error` naming a bad option. Changes nothing on the page.
+    #[wasm_bindgen(js_name = tuneMap, unchecked_return_type = "Promise<string>")]
+    pub fn tune_map(
+        &self,
+        #[wasm_bindgen(
+            unchecked_optional_param_type = "{grid?: number, metric?: string, k_seat_range?: [number, number] | string, c_seat_range?: [number, number] | string, travel_limit?: number, paper_speeds?: boolean, combine?: string, workers?: number}"
+        )]
+        options: Option<JsValue>,
+    ) -> js_sys::Promise {
+        super::tune_map::tune_map(&self.shared, &options.unwrap_or(JsValue::UNDEFINED))
     }
 
     /// Wall time (ms) of the last run of the current scenario.

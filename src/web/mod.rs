@@ -7,6 +7,8 @@
 //! | `handle` | the typed JS handle `window.ridelab` (a `#[wasm_bindgen]` class, `RideLab` in the generated `.d.ts`) |
 //! | `fonts` | the fonts the page ships: subsets of egui's Ubuntu Light and Hack (`assets/fonts/`) |
 //! | `a11y` | accessibility: the DOM mirror of egui's AccessKit tree (`#ridelab_a11y`), the live region (`#ridelab_status`) |
+//! | `pool` | the worker pool: the module compiled once, posted to `navigator.hardwareConcurrency` web workers (`web/ridelab-worker.js`) computing rows of the seat-tuning map |
+//! | `tune_map` | `window.ridelab.tuneMap(options)`: the map as `ridelab tune --json`, on the pool |
 //! | `locator` | `window.ridelab.widgetRect(text)`, the widget locator of the browser tests: only with the cargo feature `test-locator` |
 //!
 //! Compiled for `wasm32` only (see `lib.rs`). `web/index.html` holds the canvas
@@ -26,6 +28,8 @@ mod handle;
 #[cfg(feature = "test-locator")]
 mod locator;
 mod platform;
+mod pool;
+mod tune_map;
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -56,6 +60,8 @@ struct Shared {
     /// `widgetRect` requests, answered after the next `app.ui`.
     #[cfg(feature = "test-locator")]
     locator: locator::Pending,
+    /// The web workers of the seat-tuning map (the view's and `tuneMap`'s).
+    pool: pool::Pool,
 }
 
 type SharedRc = Rc<RefCell<Shared>>;
@@ -160,6 +166,12 @@ pub fn ridelab_test_panic() {
 /// Entry point, run by Trunk's loader as soon as the wasm module is instantiated.
 #[wasm_bindgen(start)]
 pub fn start() {
+    // The same module runs in the map's web workers (`pool`), which have no window: there is
+    // no page to start there, only `pool::ridelab_worker_row` to answer.
+    if web_sys::window().is_none() {
+        console_error_panic_hook::set_once();
+        return;
+    }
     install_panic_hook();
     wasm_bindgen_futures::spawn_local(async {
         if let Err(message) = run().await {
@@ -197,12 +209,24 @@ async fn run() -> Result<(), String> {
         .ok_or("no window.document")?;
     let canvas = canvas(&document)?;
     let canvas_el: web_sys::HtmlElement = canvas.clone().into();
+    // The pool asks for a frame when a row arrives; it never borrows `Shared` (it may be
+    // called from inside the app's frame).
+    let repaint: Rc<RefCell<Option<egui::Context>>> = Rc::default();
+    let for_pool = Rc::clone(&repaint);
+    let pool = pool::Pool::new(Rc::new(move || {
+        if let Some(ctx) = for_pool.borrow().as_ref() {
+            ctx.request_repaint();
+        }
+    }));
+    let mut app = restore_app();
+    app.set_tune_runner(Box::new(pool::Runner(pool.clone())));
     let shared: SharedRc = Rc::new(RefCell::new(Shared {
-        app: restore_app(),
+        app,
         ctx: None,
         opened: Vec::new(),
         #[cfg(feature = "test-locator")]
         locator: locator::Pending::default(),
+        pool,
     }));
     let for_app = Rc::clone(&shared);
     // `WebRunner::new` installs eframe's own panic hook, which chains to ours above.
@@ -213,6 +237,7 @@ async fn run() -> Result<(), String> {
             Box::new(move |cc| {
                 cc.egui_ctx.set_fonts(fonts::definitions());
                 for_app.borrow_mut().ctx = Some(cc.egui_ctx.clone());
+                *repaint.borrow_mut() = Some(cc.egui_ctx.clone());
                 Ok(Box::new(WebApp { shared: for_app }))
             }),
         )

@@ -1,16 +1,19 @@
 //! The seat-tuning view: its controls (metric, speeds, travel limit, grid, ranges), the map
-//! computed cell by cell across frames with [`TuneJob::step`], its progress and the best
-//! allowed cell in words; the map itself is drawn by [`super::heatmap`], where a click on a
-//! cell sets k and c.
+//! computed row by row by a [`RowRunner`] when the platform gives one (the page's web workers)
+//! or cell by cell across frames with [`TuneJob::step`] (alone, or when the runner fails: then
+//! with a notice), its progress and the best allowed cell in words; the map itself is drawn by
+//! [`super::heatmap`], where a click on a cell sets k and c.
 
 use egui::Rect;
 
 use super::ExtrasAction;
 use super::heatmap::{Heatmap, metric_label, metric_unit};
 use crate::analysis::tune::{Best, Combine, Metric, TuneMap, TuneSettings};
+use crate::app::tune_request::{RowRunner, TuneRequest};
 use crate::model::vehicle::Vehicle;
 use crate::pipeline::scenario::{PAPER_SPEEDS_KMH, Scenario};
 use crate::pipeline::tune::TuneJob;
+use crate::settings::Settings;
 
 /// Most cells computed in one frame.
 const MAX_CELLS_PER_FRAME: usize = 16;
@@ -46,6 +49,12 @@ pub struct TuneView {
     /// A millisecond clock (the page's `performance.now()`); without one, a cell count
     /// per frame adapted to the frame length is used.
     pub clock: Option<fn() -> f64>,
+    /// Where rows are computed off the frame loop (the page's web workers), if anywhere.
+    pub runner: Option<Box<dyn RowRunner>>,
+    /// The job's id and text while its rows are with the runner.
+    remote: Option<(u64, String)>,
+    /// Why the map is computed here and not by the runner, once it failed.
+    notice: Option<String>,
 }
 
 impl Default for TuneView {
@@ -61,6 +70,9 @@ impl Default for TuneView {
             cells_per_frame: 8,
             map_rect: None,
             clock: None,
+            runner: None,
+            remote: None,
+            notice: None,
         }
     }
 }
@@ -92,16 +104,22 @@ impl TuneView {
         job.map().best_within(self.settings.travel_limit)
     }
 
+    /// Why the map is computed on the page's thread although a runner was given, if it is.
+    pub fn notice(&self) -> Option<&str> {
+        self.notice.as_deref()
+    }
+
     /// The error that stopped the map, if any.
     pub fn error(&self) -> Option<&str> {
         self.error.as_deref()
     }
 
     fn key(&self, vehicle: &Vehicle, scenario: &Scenario) -> Key {
-        // The map sweeps k_seat and c_seat itself: the vehicle's own values do not matter.
+        // The map sweeps k_seat and c_seat itself: the vehicle's own values do not matter
+        // (the lowest of the ranges: valid values, for the runner's text).
         let mut v = vehicle.clone();
-        v.k_seat = 1.0;
-        v.c_seat = 0.0;
+        v.k_seat = self.settings.k_range.0;
+        v.c_seat = self.settings.c_range.0;
         let scenarios = if self.all_speeds {
             PAPER_SPEEDS_KMH
                 .iter()
@@ -129,11 +147,23 @@ impl TuneView {
     fn restart(&mut self, key: Key) {
         let mut settings = key.settings.clone();
         settings.travel_limit = self.settings.travel_limit.max(1e-6);
+        if let (Some((id, _)), Some(runner)) = (self.remote.take(), self.runner.as_mut()) {
+            runner.cancel(id);
+        }
+        let request = TuneRequest {
+            settings: Settings {
+                vehicle: key.vehicle.clone(),
+                scenario: key.scenarios[0].clone(),
+            },
+            paper_speeds: self.all_speeds,
+            tune: settings.clone(),
+        };
         match TuneJob::new(&key.vehicle, key.scenarios.clone(), settings) {
             Ok(job) => {
                 self.job = Some(job);
                 self.error = None;
                 self.running = true;
+                self.hand_out(request.to_text());
             }
             Err(e) => {
                 self.job = None;
@@ -145,8 +175,65 @@ impl TuneView {
         self.key = Some(key);
     }
 
+    /// Hands the job's rows not yet computed to the runner, if there is one that works and
+    /// the job has a text (`text`, or the one it was handed out with).
+    fn hand_out(&mut self, text: Option<String>) {
+        let (Some(runner), Some(job)) = (self.runner.as_mut(), self.job.as_ref()) else {
+            return;
+        };
+        let Some(text) = text.or_else(|| self.remote.take().map(|(_, t)| t)) else {
+            return;
+        };
+        if self.notice.is_some() {
+            return;
+        }
+        let rows: Vec<usize> = (0..job.grid()).filter(|&i| !job.row_done(i)).collect();
+        match runner.start(&text, &rows, runner.workers()) {
+            Ok(id) => self.remote = Some((id, text)),
+            Err(reason) => self.fall_back(&reason),
+        }
+    }
+
+    fn fall_back(&mut self, reason: &str) {
+        self.remote = None;
+        self.notice = Some(format!(
+            "The map is computed on the page's thread (slower): the workers did not run ({reason})."
+        ));
+    }
+
+    /// Collects the rows the runner finished; false when the map is computed here.
+    fn collect(&mut self, ui: &egui::Ui) -> bool {
+        let (Some((id, _)), Some(runner), Some(job)) = (
+            self.remote.as_ref(),
+            self.runner.as_mut(),
+            self.job.as_mut(),
+        ) else {
+            return false;
+        };
+        for (i, row) in runner.poll(*id) {
+            // A row that does not fit is left to be computed here.
+            let _ = job.put_row(i, row);
+        }
+        if let Some(reason) = runner.failure() {
+            self.fall_back(&reason);
+            return false;
+        }
+        if job.is_done() {
+            self.running = false;
+            self.remote = None;
+        } else if self.running {
+            // The runner asks for a frame when a row arrives; this is the safety net.
+            ui.ctx()
+                .request_repaint_after(std::time::Duration::from_millis(100));
+        }
+        true
+    }
+
     /// Computes this frame's share of cells, adapting the share to the last frame's length.
     fn advance(&mut self, ui: &egui::Ui) {
+        if self.collect(ui) {
+            return;
+        }
         let Some(job) = self.job.as_mut() else {
             return;
         };
@@ -303,7 +390,11 @@ impl TuneView {
             let text = if done {
                 "map complete".to_owned()
             } else if self.running {
-                format!("computing… {:.0} %", p * 100.0)
+                let on = match (&self.remote, &self.runner) {
+                    (Some(_), Some(r)) => format!(" on {} workers", r.workers()),
+                    _ => String::new(),
+                };
+                format!("computing{on}… {:.0} %", p * 100.0)
             } else {
                 format!("cancelled at {:.0} %", p * 100.0)
             };
@@ -317,12 +408,19 @@ impl TuneView {
             if self.running {
                 if ui.button("Cancel").clicked() {
                     self.running = false;
+                    if let (Some((id, _)), Some(r)) = (&self.remote, self.runner.as_mut()) {
+                        r.cancel(*id);
+                    }
                 }
             } else if !done && self.job.is_some() && ui.button("Resume").clicked() {
                 self.running = true;
+                self.hand_out(None);
                 ui.ctx().request_repaint();
             }
         });
+        if let Some(notice) = &self.notice {
+            ui.colored_label(ui.visuals().warn_fg_color, notice);
+        }
     }
 
     fn best_line(&self, ui: &mut egui::Ui) {

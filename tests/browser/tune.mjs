@@ -1,0 +1,202 @@
+// RideLab browser test: the seat-tuning map on the page's web workers (src/web/pool.rs, web/ridelab-worker.js) in
+// headless Debian Chromium. `window.ridelab.tuneMap(options)` against the native `ridelab tune --json` with the same
+// options; workers: 1 against workers: N (the same JSON text, bit for bit); bad options rejected with an Error naming
+// the option; the page keeps drawing while the workers compute; the tuning view on the workers, cancel and resume;
+// without web workers (window.Worker removed) the same JSON on the page's thread and a notice in the view; the service
+// worker precaches the worker script. Figures (not assertions): the 32 x 32 map (paper1, 60 km/h) on 1 and 2 workers.
+//
+// Run: `node tests/browser/tune.mjs` with an existing dist-test/ (run.mjs runs it as a child process and counts its
+// checks). Env: RIDELAB_DIST (default dist-test), RIDELAB_TUNE_PORT (default: a free port), CHROMIUM (default
+// /usr/bin/chromium). Prints one `ok  `/`FAIL` line per check and `figure: ...` lines.
+import { execFileSync, spawn } from "node:child_process";
+import { createServer } from "node:net";
+import { existsSync, mkdtempSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { dirname, join, resolve } from "node:path";
+import { fileURLToPath } from "node:url";
+import { chromium } from "playwright-core";
+import { CHROMIUM_ARGS, firstFrameProbe } from "./common.mjs";
+
+const here = dirname(fileURLToPath(import.meta.url));
+const root = resolve(here, "../..");
+const dist = resolve(root, process.env.RIDELAB_DIST || "dist-test");
+const port = Number(process.env.RIDELAB_TUNE_PORT) || await new Promise((ok, fail) => {
+  const s = createServer();
+  s.once("error", fail);
+  s.listen(0, "127.0.0.1", () => {
+    const { port } = s.address();
+    s.close(() => ok(port));
+  });
+});
+
+let failed = 0;
+function check(name, ok, detail = "") {
+  if (!ok) failed++;
+  console.log(`${ok ? "ok  " : "FAIL"} ${name}${detail ? ` - ${detail}` : ""}`);
+}
+const figure = (name, value) => console.log(`figure: ${name}: ${typeof value === "string" ? value : JSON.stringify(value)}`);
+
+// The native CLI is the reference.
+const native = join(root, "target/release/ridelab");
+if (!existsSync(native)) execFileSync("cargo", ["build", "--release"], { cwd: root, stdio: "inherit" });
+const cliTune = (...args) => execFileSync(native, ["tune", "--json", ...args], { encoding: "utf8", maxBuffer: 1 << 26 }).trim();
+
+/// Two JSON texts alike: the same keys and strings (null for null), numbers to `tol` relative; the worst named.
+function compareJson(a, b, tol = 1e-9) {
+  let worst = { rel: 0, what: "" };
+  let numbers = 0;
+  let ok = true;
+  const walk = (x, y, path) => {
+    if (typeof x === "number" && typeof y === "number") {
+      numbers++;
+      const rel = x === y ? 0 : Math.abs(x - y) / Math.max(Math.abs(x), Math.abs(y));
+      if (!(rel <= worst.rel)) worst = { rel, what: `${path}: ${x} vs ${y}` };
+      if (!(rel <= tol)) ok = false;
+    } else if (x && y && typeof x === "object" && typeof y === "object") {
+      for (const k of new Set([...Object.keys(x), ...Object.keys(y)])) walk(x[k], y[k], `${path}.${k}`);
+    } else if (x !== y) {
+      ok = false;
+      worst = { rel: Infinity, what: `${path}: ${JSON.stringify(x)} vs ${JSON.stringify(y)}` };
+    }
+  };
+  walk(JSON.parse(a), JSON.parse(b), "");
+  return { ok, numbers, exact: a === b, ...worst };
+}
+const describe = (c) => `${c.numbers} numbers, ${c.exact ? "the same text" : `max rel diff ${c.rel.toExponential(2)}${c.what ? ` (${c.what})` : ""}`}`;
+
+const server = spawn("python3", [join(root, "scripts/serve.py"), "--dir", dist, "--port", String(port)], { stdio: ["ignore", "pipe", "pipe"] });
+server.stderr.on("data", () => {});
+await new Promise((ok, fail) => {
+  server.stdout.once("data", ok);
+  server.once("exit", (code) => fail(new Error(`server exited ${code}`)));
+});
+const base = `http://127.0.0.1:${port}/`;
+const userDataDir = mkdtempSync(join(tmpdir(), "ridelab-tune-"));
+const context = await chromium.launchPersistentContext(userDataDir, {
+  executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
+  headless: true,
+  args: CHROMIUM_ARGS,
+  viewport: { width: 1600, height: 1000 },
+});
+context.setDefaultTimeout(180000);
+await context.addInitScript(firstFrameProbe);
+const pageErrors = [];
+
+async function visit(init) {
+  const page = await context.newPage();
+  if (init) await page.addInitScript(init);
+  page.on("pageerror", (e) => pageErrors.push(e.message));
+  page.on("console", (m) => m.type() === "error" && pageErrors.push(m.text()));
+  await page.goto(base, { waitUntil: "load" });
+  await page.waitForFunction(() => window.ridelab && window.__ridelab && window.__ridelab.firstDraw !== null, null, { timeout: 90000 });
+  await page.waitForTimeout(200);
+  return page;
+}
+async function clickText(page, text) {
+  const r = await page.evaluate((t) => window.ridelab.widgetRect(t), text);
+  const box = r?.rect || r?.label;
+  if (!box) throw new Error(`no widget "${text}" in the layout`);
+  await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+}
+/// tuneMap(options) timed, with the frames the page drew meanwhile (requestAnimationFrame): {json, ms, frames, gap}.
+const timedMap = (page, options) =>
+  page.evaluate(async (options) => {
+    let frames = 0;
+    let gap = 0;
+    let last = performance.now();
+    let going = true;
+    const tick = (t) => {
+      frames++;
+      gap = Math.max(gap, t - last);
+      last = t;
+      if (going) requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+    const t0 = performance.now();
+    const json = await window.ridelab.tuneMap(options);
+    const ms = performance.now() - t0;
+    going = false;
+    return { json, ms, frames, gap };
+  }, options);
+
+try {
+  const page = await visit();
+  const cores = await page.evaluate(() => navigator.hardwareConcurrency);
+  figure("navigator.hardwareConcurrency", cores);
+
+  // 1. tuneMap against the CLI: a small map with every option, then the default 32 x 32 map.
+  const options = { grid: 6, metric: "aw", k_seat_range: [3000, 30000], c_seat_range: "200:3000", travel_limit: 0.03, paper_speeds: true, combine: "mean" };
+  const small = await timedMap(page, options);
+  const cliSmall = cliTune("--grid", "6", "--metric", "aw", "--k-seat-range", "3000:30000", "--c-seat-range", "200:3000", "--travel-limit", "0.03", "--paper-speeds", "--combine", "mean");
+  const cmpSmall = compareJson(small.json, cliSmall);
+  check("tuneMap({grid: 6, metric, ranges, travel_limit, paper_speeds, combine}) equals `ridelab tune --json` with the same flags (numbers to 1e-9)", cmpSmall.ok, describe(cmpSmall));
+  const promise = await page.evaluate(() => window.ridelab.tuneMap({ grid: 2 }) instanceof Promise);
+  check("tuneMap returns a Promise", promise);
+
+  // 2. workers: 1 against workers: N on the 32 x 32 map (paper1, 60 km/h: the page's default settings), timed.
+  await page.evaluate(() => window.ridelab.tuneMap({ grid: 2, workers: cores })); // start every worker first
+  const one = await timedMap(page, { workers: 1 });
+  const all = await timedMap(page, { workers: cores });
+  const two = cores === 2 ? all : await timedMap(page, { workers: 2 });
+  const def = await timedMap(page, undefined);
+  check(`workers: 1 and workers: ${cores} give the same JSON text (32 x 32)`, one.json === all.json && one.json === def.json && two.json === one.json, `${one.json.length} / ${all.json.length} / ${def.json.length} characters`);
+  const cmpMap = compareJson(all.json, cliTune());
+  check("tuneMap() (32 x 32) equals `ridelab tune --json` (numbers to 1e-9)", cmpMap.ok, describe(cmpMap));
+  figure("tuneMap 32 x 32, paper1 60 km/h (ms)", { workers_1: +one.ms.toFixed(0), workers_2: +two.ms.toFixed(0), [`workers_${cores}`]: +all.ms.toFixed(0), speedup_2_over_1: +(one.ms / two.ms).toFixed(2) });
+  figure("frames drawn while the map ran on the workers (count, longest gap ms)", { workers_1: [one.frames, +one.gap.toFixed(0)], [`workers_${cores}`]: [all.frames, +all.gap.toFixed(0)] });
+  check("the page kept drawing while the workers computed (requestAnimationFrame ran throughout)", all.frames >= 5 && all.gap < all.ms / 2, `${all.frames} frames in ${all.ms.toFixed(0)} ms, longest gap ${all.gap.toFixed(0)} ms`);
+
+  // 3. bad options: an Error naming the option, nothing computed.
+  for (const [opts, name] of [[{ grid: 2.5 }, "grid"], [{ grid: 1 }, "grid"], [{ metric: "loud" }, "metric"], [{ k_seat_range: [5000, 100] }, "k_seat_range"], [{ c_seat_range: [1] }, "c_seat_range"], [{ travel_limit: -1 }, "travel_limit"], [{ paper_speeds: "maybe" }, "paper_speeds"], [{ combine: "best" }, "combine"], [{ workers: 0 }, "workers"], [{ workers: 1.5 }, "workers"], [{ speed: 60 }, "speed"]]) {
+    const r = await page.evaluate(async (o) => {
+      try {
+        await window.ridelab.tuneMap(o);
+        return { threw: false };
+      } catch (e) {
+        return { threw: true, isError: e instanceof Error, message: e.message };
+      }
+    }, opts);
+    check(`tuneMap(${JSON.stringify(opts)}) is rejected with an Error naming ${name}`, r.threw && r.isError && r.message.startsWith(`${name}: `), r.message || "resolved");
+  }
+
+  // 4. the tuning view on the workers: progress, cancel, resume, complete.
+  await clickText(page, "Tuning map").catch(() => clickText(page, "Tuning"));
+  await page.waitForFunction(() => window.ridelab.tuneProgress() > 0.05, null, { timeout: 60000, polling: 20 }).catch(() => {});
+  const label = await page.evaluate(() => window.ridelab.widgetRect("computing on"));
+  check("the tuning view computes on the workers (\"computing on N workers\")", label?.text?.includes(`on ${cores} workers`), label?.text);
+  await clickText(page, "Cancel");
+  await page.waitForTimeout(1500); // rows in flight come back
+  const p1 = await page.evaluate(() => window.ridelab.tuneProgress());
+  await page.waitForTimeout(1000);
+  const p2 = await page.evaluate(() => window.ridelab.tuneProgress());
+  check("Cancel stops the map (no progress after the rows in flight)", p1 < 1 && p2 === p1, `${p1} then ${p2}`);
+  await clickText(page, "Resume");
+  await page.waitForFunction(() => window.ridelab.tuneProgress() >= 1, null, { timeout: 120000, polling: 50 }).catch(() => {});
+  check("Resume completes the map", (await page.evaluate(() => window.ridelab.tuneProgress())) >= 1);
+
+  // 5. the service worker precaches the worker script.
+  const sw = await page.evaluate(async () => (await fetch("sw.js")).text());
+  check("sw.js precaches ./ridelab-worker.js", sw.includes('"./ridelab-worker.js"'));
+  await page.close();
+
+  // 6. no web workers: the same map on the page's thread, and a notice in the view.
+  const lone = await visit(() => {
+    delete window.Worker;
+  });
+  const loneMap = await timedMap(lone, { grid: 6, metric: "aw", k_seat_range: [3000, 30000], c_seat_range: "200:3000", travel_limit: 0.03, paper_speeds: true, combine: "mean" });
+  check("without web workers tuneMap gives the same JSON text on the page's thread", loneMap.json === small.json, `${loneMap.json.length} characters`);
+  await clickText(lone, "Tuning map").catch(() => clickText(lone, "Tuning"));
+  await lone.waitForFunction(() => window.ridelab.tuneProgress() >= 1, null, { timeout: 180000, polling: 100 }).catch(() => {});
+  const notice = await lone.evaluate(() => window.ridelab.widgetRect("The map is computed on the page's thread"));
+  check("… and the tuning view completes its map on the page's thread with a notice", (await lone.evaluate(() => window.ridelab.tuneProgress())) >= 1 && notice?.text, notice?.text);
+  await lone.close();
+  // The page's own console warnings say why; errors would be failures.
+  check("no page errors", pageErrors.length === 0, pageErrors.join("; "));
+} catch (err) {
+  check("tune.mjs ran to the end", false, err.stack || String(err));
+} finally {
+  await context.close();
+  server.kill();
+  rmSync(userDataDir, { recursive: true, force: true });
+}
+process.exit(failed ? 1 : 0);

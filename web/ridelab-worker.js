@@ -1,0 +1,27 @@
+// RideLab's map worker (src/web/pool.rs): instantiates the page's own wasm module, posted once compiled, and computes
+// rows of the seat-tuning map. Messages in: {type: "init", module, glue} (a WebAssembly.Module and the address of the
+// wasm-bindgen glue), then {type: "row", job, row, text}. Out: {type: "ready"}, {type: "row", job, row, cells, errors}
+// (cells a Float64Array, transferred), or {type: "failed", reason} after which the page computes on its own thread.
+let glue = null;
+const failed = (err) => postMessage({ type: "failed", reason: String((err && (err.message || err)) || "unknown error") });
+
+self.onmessage = async (e) => {
+  const m = e.data;
+  if (m.type === "init") {
+    try {
+      glue = await import(m.glue);
+      // Same module, own memory; its start function sees no window and starts nothing.
+      glue.initSync({ module: m.module });
+      postMessage({ type: "ready" });
+    } catch (err) {
+      failed(err);
+    }
+  } else if (m.type === "row") {
+    try {
+      const r = glue.ridelab_worker_row(m.text, m.row);
+      postMessage({ type: "row", job: m.job, row: m.row, cells: r.cells, errors: r.errors }, [r.cells.buffer]);
+    } catch (err) {
+      failed(err);
+    }
+  }
+};
