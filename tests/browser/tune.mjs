@@ -190,6 +190,17 @@ try {
   const notice = await lone.evaluate(() => window.ridelab.widgetRect("The map is computed on the page's thread"));
   check("… and the tuning view completes its map on the page's thread with a notice", (await lone.evaluate(() => window.ridelab.tuneProgress())) >= 1 && notice?.text, notice?.text);
   await lone.close();
+  // 7. a browser without WebAssembly SIMD (WebAssembly.validate says no to SIMD): a clear message, not a blank page.
+  const noSimd = await context.newPage();
+  await noSimd.addInitScript(() => {
+    const validate = WebAssembly.validate;
+    WebAssembly.validate = (bytes) => (bytes.length === 31 ? false : validate(bytes));
+  });
+  await noSimd.goto(base, { waitUntil: "load" });
+  await noSimd.waitForTimeout(500);
+  const box = await noSimd.evaluate(() => ({ hidden: document.getElementById("ridelab_error").hidden, text: document.getElementById("ridelab_error").textContent }));
+  check("a browser without wasm SIMD is told so in the error box", !box.hidden && box.text.includes("WebAssembly SIMD") && box.text.includes("Firefox 89+"), box.text.split("\n").pop());
+  await noSimd.close();
   // The page's own console warnings say why; errors would be failures.
   check("no page errors", pageErrors.length === 0, pageErrors.join("; "));
 } catch (err) {
