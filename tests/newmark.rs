@@ -295,3 +295,47 @@ fn bad_dt_is_refused_naming_dt() {
     let e = Newmark::with_parameters(m1(1.0), m1(0.0), m1(1.0), 1e-3, f64::NAN, 0.25).unwrap_err();
     assert_eq!(e.field, "gamma");
 }
+
+/// The 8-DOF paper vehicle released from a body displacement under a harmonic road load: the
+/// step with the CPU's fused multiply-adds (where it has them) and the portable arithmetic
+/// (wasm32's) agree to round-off over 40 000 steps, and both conserve the equations of motion.
+#[test]
+fn fused_and_portable_steps_agree_to_round_off() {
+    use ridelab::model::assembly::Assembly;
+    use ridelab::model::vehicle::Vehicle;
+    let asm = Assembly::new(&Vehicle::paper());
+    let dt = 1e-4;
+    let fused = Newmark::new(asm.m, asm.c, asm.k, dt).unwrap();
+    let portable = fused.clone().portable();
+    let mut s = [State::<8>::rest(), State::<8>::rest()];
+    for st in &mut s {
+        st.d[1] = 0.01;
+        st.a = fused
+            .initial_acceleration(&SVector::zeros(), &st.d, &st.v)
+            .unwrap();
+    }
+    let (mut worst, mut scale) = (0.0_f64, 0.0_f64);
+    for n in 1..=40_000 {
+        let t = n as f64 * dt;
+        let mut f = SVector::<f64, 8>::zeros();
+        f[4] = 500.0 * (2.0 * PI * 3.0 * t).sin();
+        f[7] = 300.0 * (2.0 * PI * 7.0 * t).cos();
+        fused.step(&mut s[0], &f);
+        portable.step(&mut s[1], &f);
+        for i in 0..8 {
+            worst = worst.max((s[0].d[i] - s[1].d[i]).abs());
+            scale = scale.max(s[1].d[i].abs());
+        }
+    }
+    assert!(scale > 1e-3, "the vehicle moved ({scale} m)");
+    assert!(worst <= 1e-12 * scale, "{worst:e} m apart on {scale:e} m");
+    // Equilibrium M a + C v + K d = F holds to round-off in both.
+    let t = 40_000.0 * dt;
+    let mut f = SVector::<f64, 8>::zeros();
+    f[4] = 500.0 * (2.0 * PI * 3.0 * t).sin();
+    f[7] = 300.0 * (2.0 * PI * 7.0 * t).cos();
+    for st in &s {
+        let r = asm.m * st.a + asm.c * st.v + asm.k * st.d - f;
+        assert!(r.amax() < 1e-6, "residual {:e} N", r.amax());
+    }
+}

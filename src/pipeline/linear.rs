@@ -48,8 +48,8 @@ pub(crate) fn run<O: Observer>(
         plan,
     };
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU was just found to support AVX2, the only requirement of
+    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        // SAFETY: the CPU was just found to support AVX2 and FMA, the only requirements of
         // `steps_avx2` beyond those of `steps`.
         unsafe { lp.steps_avx2(&mut s, &mut row, observer) };
         return Ok(());
@@ -85,11 +85,12 @@ impl Loop<'_> {
         }
     }
 
-    /// The same loop compiled for AVX2: wider vectors for the matrix-vector products and
-    /// the row. No fused multiply-add is enabled, so every result is bit-for-bit that of
-    /// [`Loop::steps`].
+    /// The same loop compiled for AVX2 and FMA: wider vectors for the matrix-vector products
+    /// and the row, and the Newmark step's fused kernel inlined (it takes it on such a CPU
+    /// anyway). Rust never fuses a multiply and an add by itself, so every other result is
+    /// bit-for-bit that of [`Loop::steps`].
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     fn steps_avx2<O: Observer>(&self, s: &mut State<8>, row: &mut [f64; NCOL], observer: &mut O) {
         self.steps(s, row, observer);
     }

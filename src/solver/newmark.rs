@@ -3,7 +3,9 @@
 //! Average acceleration (γ = ½, β = ¼) by default: unconditionally stable, no numerical
 //! damping, second-order accurate. The effective stiffness `K_eff = K + a0·M + a1·C` is
 //! factored (inverted) once per run; each step is then a few fixed-size matrix-vector
-//! products, with no allocation.
+//! products, with no allocation. On an x86-64 CPU with AVX2 and FMA (found at run time) the
+//! products use fused multiply-adds in four partial sums: about twice as fast (`benches/
+//! engine.rs`, `newmark/8dof_step_x10000`), the same figures to round-off.
 
 use nalgebra::{SMatrix, SVector};
 
@@ -62,6 +64,15 @@ pub struct Newmark<const N: usize> {
     /// −gain · K and −gain · C: the predictor's share of the new acceleration.
     pk: SMatrix<f64, N, N>,
     pc: SMatrix<f64, N, N>,
+    /// Whether this CPU has AVX2 and FMA ([`Newmark::step_premultiplied`] then uses them).
+    #[cfg(target_arch = "x86_64")]
+    fma: bool,
+}
+
+/// Whether the CPU running this has AVX2 and FMA (detected once, cached by std).
+#[cfg(target_arch = "x86_64")]
+fn has_fma() -> bool {
+    std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
 }
 
 impl<const N: usize> Newmark<N> {
@@ -118,7 +129,20 @@ impl<const N: usize> Newmark<N> {
             gain,
             pk: -(gain * k),
             pc: -(gain * c),
+            #[cfg(target_arch = "x86_64")]
+            fma: has_fma(),
         })
+    }
+
+    /// The same integrator without the CPU's fused multiply-adds: the arithmetic of every
+    /// other target (wasm32, CPUs without FMA), for comparisons.
+    #[must_use]
+    pub fn portable(self) -> Self {
+        Self {
+            #[cfg(target_arch = "x86_64")]
+            fma: false,
+            ..self
+        }
     }
 
     /// Acceleration consistent with the equations of motion: `M a = F − C v − K d`.
@@ -160,28 +184,82 @@ impl<const N: usize> Newmark<N> {
     /// d₁ = d̃ + β dt² a₁,              v₁ = ṽ + γ dt a₁
     /// ```
     ///
-    /// The loops run over the column-major storage so that they vectorise.
+    /// The loops run over the column-major storage so that they vectorise. With AVX2 and FMA
+    /// (see [`Newmark::with_parameters`]) the products are fused multiply-adds over four
+    /// partial sums, which changes the rounding of a₁, never more.
     #[inline(always)]
     pub fn step_premultiplied(&self, s: &mut State<N>, g1: &SVector<f64, N>) {
+        #[cfg(target_arch = "x86_64")]
+        if self.fma {
+            // SAFETY: `fma` is true only when the CPU was found to support AVX2 and FMA
+            // (`has_fma`), the only requirements of `step_fma`.
+            unsafe { self.step_fma(s, g1) };
+            return;
+        }
+        self.kernel::<false>(s, g1);
+    }
+
+    /// [`Newmark::step_premultiplied`] compiled for AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn step_fma(&self, s: &mut State<N>, g1: &SVector<f64, N>) {
+        self.kernel::<true>(s, g1);
+    }
+
+    /// The step. `FUSED`: every multiply-add is fused (`mul_add`), and the products go into
+    /// four partial sums (pk and pc, even and odd columns; the first starting from g₁): four
+    /// short chains of dependent additions instead of one long one, since each step waits on
+    /// the last. Only for code compiled with FMA (elsewhere `mul_add` is a slow library call).
+    #[inline(always)]
+    fn kernel<const FUSED: bool>(&self, s: &mut State<N>, g1: &SVector<f64, N>) {
         let (dt, g, b) = (self.dt, self.gamma, self.beta);
         let (d, v, a) = (&s.d.data.0[0], &s.v.data.0[0], &s.a.data.0[0]);
+        let (pk, pc) = (&self.pk.data.0, &self.pc.data.0);
         let mut dp = [0.0; N];
         let mut vp = [0.0; N];
-        for i in 0..N {
-            dp[i] = d[i] + dt * v[i] + (0.5 - b) * dt * dt * a[i];
-            vp[i] = v[i] + (1.0 - g) * dt * a[i];
-        }
-        let (pk, pc) = (&self.pk.data.0, &self.pc.data.0);
         let mut a1 = g1.data.0[0];
-        for j in 0..N {
-            let (dj, vj) = (dp[j], vp[j]);
+        if FUSED {
+            let (ca, cv) = ((0.5 - b) * dt * dt, (1.0 - g) * dt);
             for i in 0..N {
-                a1[i] += pk[j][i] * dj + pc[j][i] * vj;
+                dp[i] = ca.mul_add(a[i], dt.mul_add(v[i], d[i]));
+                vp[i] = cv.mul_add(a[i], v[i]);
             }
-        }
-        for i in 0..N {
-            dp[i] += b * dt * dt * a1[i];
-            vp[i] += g * dt * a1[i];
+            let mut sums = [a1, [0.0; N], [0.0; N], [0.0; N]];
+            for j in (0..N).step_by(2) {
+                let (dj, vj) = (dp[j], vp[j]);
+                for i in 0..N {
+                    sums[0][i] = pk[j][i].mul_add(dj, sums[0][i]);
+                    sums[1][i] = pc[j][i].mul_add(vj, sums[1][i]);
+                }
+                if j + 1 < N {
+                    let (dj, vj) = (dp[j + 1], vp[j + 1]);
+                    for i in 0..N {
+                        sums[2][i] = pk[j + 1][i].mul_add(dj, sums[2][i]);
+                        sums[3][i] = pc[j + 1][i].mul_add(vj, sums[3][i]);
+                    }
+                }
+            }
+            let (cd, cv) = (b * dt * dt, g * dt);
+            for i in 0..N {
+                a1[i] = (sums[0][i] + sums[2][i]) + (sums[1][i] + sums[3][i]);
+                dp[i] = cd.mul_add(a1[i], dp[i]);
+                vp[i] = cv.mul_add(a1[i], vp[i]);
+            }
+        } else {
+            for i in 0..N {
+                dp[i] = d[i] + dt * v[i] + (0.5 - b) * dt * dt * a[i];
+                vp[i] = v[i] + (1.0 - g) * dt * a[i];
+            }
+            for j in 0..N {
+                let (dj, vj) = (dp[j], vp[j]);
+                for i in 0..N {
+                    a1[i] += pk[j][i] * dj + pc[j][i] * vj;
+                }
+            }
+            for i in 0..N {
+                dp[i] += b * dt * dt * a1[i];
+                vp[i] += g * dt * a1[i];
+            }
         }
         s.d = SVector::from(dp);
         s.v = SVector::from(vp);
