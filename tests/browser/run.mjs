@@ -8,7 +8,7 @@
 // Run: `RIDELAB_NO_BUILD=1 node tests/browser/run.mjs` (scripts/test.sh does, after both builds), or
 // `node tests/browser/run.mjs` (builds both first unless RIDELAB_NO_BUILD=1).
 // Env: RIDELAB_DIST (default dist-test), RIDELAB_SMOKE_DIST (default dist), CHROMIUM (default /usr/bin/chromium),
-// RIDELAB_SKIP_SMOKE=1 (skip smoke.mjs), RIDELAB_SKIP_LAYOUT=1 (skip layout.mjs: phone, tablet, laptop, projector and
+// RIDELAB_SKIP_SMOKE=1 (skip smoke.mjs), RIDELAB_SKIP_TUNE=1 (skip tune.mjs: tuneMap and the worker pool on dist-test/), RIDELAB_SKIP_LAYOUT=1 (skip layout.mjs: phone, tablet, laptop, projector and
 // presentation layouts on dist-test/), RIDELAB_SKIP_LINKS=1 (skip links.mjs: bad links and stored settings on dist/),
 // RIDELAB_MONKEY=1 (also run monkey.mjs: 3 minutes of seeded random input on dist-test/; RIDELAB_MONKEY_SEED replays;
 // opt-in until it has been run on a built site once), RIDELAB_A11Y=1 (also run a11y.mjs: axe-core, the accessibility
@@ -181,6 +181,9 @@ if (process.env.RIDELAB_SKIP_SMOKE !== "1") await child("smoke.mjs", "smoke", "R
 if (process.env.RIDELAB_SKIP_LAYOUT !== "1") await child("layout.mjs", "layout", "RIDELAB_LAYOUT_PORT", dist);
 // links.mjs: bad links and stored settings never break the page (the published site).
 if (process.env.RIDELAB_SKIP_LINKS !== "1") await child("links.mjs", "links", "RIDELAB_LINKS_PORT", smokeDist);
+// tune.mjs: window.ridelab.tuneMap against `ridelab tune --json`, the worker pool (workers 1 vs N, the same JSON), the
+// tuning view on the workers, the one-thread fallback, the no-SIMD message; the map's timings as figures.
+if (process.env.RIDELAB_SKIP_TUNE !== "1") await child("tune.mjs", "tune", "RIDELAB_TUNE_PORT", dist);
 // a11y.mjs: axe-core, Chromium's accessibility tree and the keyboard alone (the DOM mirror, src/web/a11y).
 // Opt-in (RIDELAB_A11Y=1) until it has run once on a built site.
 if (process.env.RIDELAB_A11Y === "1") await child("a11y.mjs", "a11y", "RIDELAB_A11Y_PORT", dist);

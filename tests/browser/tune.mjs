@@ -11,7 +11,7 @@
 import { execFileSync, spawn } from "node:child_process";
 import { createServer } from "node:net";
 import { existsSync, mkdtempSync, rmSync } from "node:fs";
-import { tmpdir } from "node:os";
+import { loadavg, tmpdir } from "node:os";
 import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import { chromium } from "playwright-core";
@@ -81,12 +81,16 @@ const context = await chromium.launchPersistentContext(userDataDir, {
 context.setDefaultTimeout(180000);
 await context.addInitScript(firstFrameProbe);
 const pageErrors = [];
+const warnings = [];
 
 async function visit(init) {
   const page = await context.newPage();
   if (init) await page.addInitScript(init);
   page.on("pageerror", (e) => pageErrors.push(e.message));
-  page.on("console", (m) => m.type() === "error" && pageErrors.push(m.text()));
+  page.on("console", (m) => {
+    if (m.type() === "error") pageErrors.push(m.text());
+    if (m.type() === "warning" && m.text().startsWith("RideLab")) warnings.push(m.text());
+  });
   await page.goto(base, { waitUntil: "load" });
   await page.waitForFunction(() => window.ridelab && window.__ridelab && window.__ridelab.firstDraw !== null, null, { timeout: 90000 });
   await page.waitForTimeout(200);
@@ -98,26 +102,32 @@ async function clickText(page, text) {
   if (!box) throw new Error(`no widget "${text}" in the layout`);
   await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
 }
-/// tuneMap(options) timed, with the frames the page drew meanwhile (requestAnimationFrame): {json, ms, frames, gap}.
+/// tuneMap(options) timed, with what the page's thread did meanwhile: the frames drawn (requestAnimationFrame) and
+/// the longest stall of a 10 ms timer (how long the thread could not answer): {json, ms, frames, stall}.
 const timedMap = (page, options) =>
   page.evaluate(async (options) => {
     let frames = 0;
-    let gap = 0;
-    let last = performance.now();
+    let stall = 0;
     let going = true;
-    const tick = (t) => {
+    const tick = () => {
       frames++;
-      gap = Math.max(gap, t - last);
-      last = t;
       if (going) requestAnimationFrame(tick);
     };
     requestAnimationFrame(tick);
+    let last = performance.now();
+    const timer = setInterval(() => {
+      const now = performance.now();
+      stall = Math.max(stall, now - last - 10);
+      last = now;
+    }, 10);
     const t0 = performance.now();
     const json = await window.ridelab.tuneMap(options);
     const ms = performance.now() - t0;
     going = false;
-    return { json, ms, frames, gap };
+    clearInterval(timer);
+    return { json, ms, frames, stall };
   }, options);
+const best = (runs) => runs.reduce((a, b) => (b.ms < a.ms ? b : a));
 
 try {
   const page = await visit();
@@ -134,17 +144,31 @@ try {
   check("tuneMap returns a Promise", promise);
 
   // 2. workers: 1 against workers: N on the 32 x 32 map (paper1, 60 km/h: the page's default settings), timed.
-  await page.evaluate(() => window.ridelab.tuneMap({ grid: 2, workers: cores })); // start every worker first
-  const one = await timedMap(page, { workers: 1 });
-  const all = await timedMap(page, { workers: cores });
-  const two = cores === 2 ? all : await timedMap(page, { workers: 2 });
+  // Untimed first: the workers start and V8 tiers the module's code up (the code is shared by every instance).
+  const warm = await timedMap(page, { workers: cores });
+  const ones = [];
+  const twos = [];
+  for (let r = 0; r < 3; r++) {
+    ones.push(await timedMap(page, { workers: 1 }));
+    twos.push(await timedMap(page, { workers: 2 }));
+  }
+  const all = cores === 2 ? twos[0] : await timedMap(page, { workers: cores });
   const def = await timedMap(page, undefined);
-  check(`workers: 1 and workers: ${cores} give the same JSON text (32 x 32)`, one.json === all.json && one.json === def.json && two.json === one.json, `${one.json.length} / ${all.json.length} / ${def.json.length} characters`);
+  const one = best(ones);
+  const two = best(twos);
+  check(`workers: 1, 2 and ${cores} (all, the default) give the same JSON text (32 x 32)`, [...ones, ...twos, all, def, warm].every((r) => r.json === one.json), `${one.json.length} characters`);
   const cmpMap = compareJson(all.json, cliTune());
   check("tuneMap() (32 x 32) equals `ridelab tune --json` (numbers to 1e-9)", cmpMap.ok, describe(cmpMap));
-  figure("tuneMap 32 x 32, paper1 60 km/h (ms)", { workers_1: +one.ms.toFixed(0), workers_2: +two.ms.toFixed(0), [`workers_${cores}`]: +all.ms.toFixed(0), speedup_2_over_1: +(one.ms / two.ms).toFixed(2) });
-  figure("frames drawn while the map ran on the workers (count, longest gap ms)", { workers_1: [one.frames, +one.gap.toFixed(0)], [`workers_${cores}`]: [all.frames, +all.gap.toFixed(0)] });
-  check("the page kept drawing while the workers computed (requestAnimationFrame ran throughout)", all.frames >= 5 && all.gap < all.ms / 2, `${all.frames} frames in ${all.ms.toFixed(0)} ms, longest gap ${all.gap.toFixed(0)} ms`);
+  figure("tuneMap 32 x 32, paper1 60 km/h, best of 3 (ms)", { workers_1: +one.ms.toFixed(0), workers_2: +two.ms.toFixed(0), speedup_2_over_1: +(one.ms / two.ms).toFixed(2), runs_1: ones.map((r) => +r.ms.toFixed(0)), runs_2: twos.map((r) => +r.ms.toFixed(0)), first_run_on_2: +warm.ms.toFixed(0) });
+  figure("the page's thread while the map ran (frames drawn, longest 10 ms-timer stall ms)", { workers_1: [one.frames, +one.stall.toFixed(0)], workers_2: [two.frames, +two.stall.toFixed(0)] });
+  check("the page's thread stayed free while the workers computed (a 10 ms timer never stalled for half the run)", twos.every((r) => r.stall < r.ms / 2) && ones.every((r) => r.stall < r.ms / 2), `longest stall ${Math.max(...[...ones, ...twos].map((r) => r.stall)).toFixed(0)} ms`);
+  // The paper's five speeds: five times the work, so less at the mercy of the machine's other load.
+  const five1 = await timedMap(page, { paper_speeds: true, workers: 1 });
+  const five2 = await timedMap(page, { paper_speeds: true, workers: 2 });
+  check("paper_speeds: workers 1 and 2 give the same JSON text", five1.json === five2.json);
+  figure("tuneMap 32 x 32, paper1, the paper's five speeds (ms)", { workers_1: +five1.ms.toFixed(0), workers_2: +five2.ms.toFixed(0), speedup: +(five1.ms / five2.ms).toFixed(2) });
+  figure("load average of the machine (1, 5, 15 min)", loadavg().map((x) => +x.toFixed(2)));
+  check("no warning from the pool on the first page (the maps ran on the workers)", warnings.length === 0, warnings.join(" | "));
 
   // 3. bad options: an Error naming the option, nothing computed.
   for (const [opts, name] of [[{ grid: 2.5 }, "grid"], [{ grid: 1 }, "grid"], [{ metric: "loud" }, "metric"], [{ k_seat_range: [5000, 100] }, "k_seat_range"], [{ c_seat_range: [1] }, "c_seat_range"], [{ travel_limit: -1 }, "travel_limit"], [{ paper_speeds: "maybe" }, "paper_speeds"], [{ combine: "best" }, "combine"], [{ workers: 0 }, "workers"], [{ workers: 1.5 }, "workers"], [{ speed: 60 }, "speed"]]) {
@@ -159,7 +183,8 @@ try {
     check(`tuneMap(${JSON.stringify(opts)}) is rejected with an Error naming ${name}`, r.threw && r.isError && r.message.startsWith(`${name}: `), r.message || "resolved");
   }
 
-  // 4. the tuning view on the workers: progress, cancel, resume, complete.
+  // 4. the tuning view on the workers: progress, cancel, resume, complete (at dt = 1e-4 s: a few seconds).
+  await page.evaluate(() => window.ridelab.set("dt", 1e-4));
   await clickText(page, "Tuning map").catch(() => clickText(page, "Tuning"));
   await page.waitForFunction(() => window.ridelab.tuneProgress() > 0.05, null, { timeout: 60000, polling: 20 }).catch(() => {});
   const label = await page.evaluate(() => window.ridelab.widgetRect("computing on"));
@@ -173,6 +198,8 @@ try {
   await clickText(page, "Resume");
   await page.waitForFunction(() => window.ridelab.tuneProgress() >= 1, null, { timeout: 120000, polling: 50 }).catch(() => {});
   check("Resume completes the map", (await page.evaluate(() => window.ridelab.tuneProgress())) >= 1);
+  await page.evaluate(() => window.ridelab.set("dt", "auto"));
+  check("(dt back to automatic)", (await page.evaluate(() => window.ridelab.settings())) === "");
 
   // 5. the service worker precaches the worker script.
   const sw = await page.evaluate(async () => (await fetch("sw.js")).text());
