@@ -8,8 +8,6 @@
 //! the reason of the first refused cell in row-major order, whatever order the rows came in
 //! ([`TuneMap::failed_cells`], [`TuneMap::first_failure`]).
 
-use std::collections::BTreeMap;
-
 use crate::analysis::comfort::{Comfort, ComfortMeter};
 use crate::analysis::tune::{Combine, TuneMap, TuneSettings};
 use crate::analysis::weighting::Weighting;
@@ -197,9 +195,9 @@ pub struct TuneJob {
     done: usize,
     /// Where [`TuneJob::step`] looks for the next cell not yet computed.
     next: usize,
-    /// The refused cells by row-major index, so the first one is the map's
-    /// `first_failure` whatever order the rows came in.
-    failures: BTreeMap<usize, String>,
+    /// The row-major index of the refused cell whose reason is the map's `first_failure`:
+    /// the first in row-major order, whatever order the rows came in.
+    first_failed: usize,
 }
 
 impl TuneJob {
@@ -232,7 +230,7 @@ impl TuneJob {
             filled: vec![false; cells],
             done: 0,
             next: 0,
-            failures: BTreeMap::new(),
+            first_failed: usize::MAX,
         })
     }
 
@@ -280,9 +278,11 @@ impl TuneJob {
                 self.map.travel[i][j] = t;
             }
             Err(e) => {
-                self.failures.insert(index, e.to_string());
-                self.map.failed_cells = self.failures.len();
-                self.map.first_failure = self.failures.values().next().cloned();
+                self.map.failed_cells += 1;
+                if index < self.first_failed {
+                    self.first_failed = index;
+                    self.map.first_failure = Some(e.to_string());
+                }
             }
         }
         self.filled[index] = true;
