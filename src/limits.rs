@@ -45,6 +45,11 @@ pub const WINDOW_SAMPLE_BYTES: u64 = 8;
 /// Largest tuning grid (cells per axis).
 pub const MAX_TUNE_GRID: usize = 256;
 
+/// Most web workers a tuning map may use in the page (`window.ridelab.tuneMap`'s `workers`;
+/// the pool starts `navigator.hardwareConcurrency` of them, at most this many). Each holds its
+/// own instance of the wasm module (a few MB of memory).
+pub const MAX_WORKERS: usize = 16;
+
 /// What an edge may ask of one run and of one tuning map.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Budget {

@@ -23,8 +23,8 @@ use crate::pipeline::tune::{TuneJob, TuneRow};
 use crate::road::RoadKind;
 use crate::settings::{Settings, query};
 
-/// Most web workers a map may use (`workers`).
-pub const MAX_WORKERS: usize = 16;
+/// Most web workers a map may use (`workers`): [`limits::MAX_WORKERS`].
+pub const MAX_WORKERS: usize = limits::MAX_WORKERS;
 
 /// The option names, in the order of the table above.
 pub const OPTIONS: [&str; 8] = [

@@ -183,10 +183,13 @@ try {
     check(`tuneMap(${JSON.stringify(opts)}) is rejected with an Error naming ${name}`, r.threw && r.isError && r.message.startsWith(`${name}: `), r.message || "resolved");
   }
 
-  // 4. the tuning view on the workers: progress, cancel, resume, complete (at dt = 1e-4 s: a few seconds).
-  await page.evaluate(() => window.ridelab.set("dt", 1e-4));
+  // 4. the tuning view on the workers: progress, cancel, resume, complete (20 s runs at dt = 1e-4 s: seconds of work).
+  await page.evaluate(() => {
+    window.ridelab.set("dt", 1e-4);
+    window.ridelab.set("duration", 20);
+  });
   await clickText(page, "Tuning map").catch(() => clickText(page, "Tuning"));
-  await page.waitForFunction(() => window.ridelab.tuneProgress() > 0.05, null, { timeout: 60000, polling: 20 }).catch(() => {});
+  await page.waitForFunction(() => window.ridelab.tuneProgress() > 0.02, null, { timeout: 60000, polling: 20 }).catch(() => {});
   const label = await page.evaluate(() => window.ridelab.widgetRect("computing on"));
   check("the tuning view computes on the workers (\"computing on N workers\")", label?.text?.includes(`on ${cores} workers`), label?.text);
   await clickText(page, "Cancel");
@@ -198,7 +201,10 @@ try {
   await clickText(page, "Resume");
   await page.waitForFunction(() => window.ridelab.tuneProgress() >= 1, null, { timeout: 120000, polling: 50 }).catch(() => {});
   check("Resume completes the map", (await page.evaluate(() => window.ridelab.tuneProgress())) >= 1);
-  await page.evaluate(() => window.ridelab.set("dt", "auto"));
+  await page.evaluate(() => {
+    window.ridelab.set("dt", "auto");
+    window.ridelab.set("duration", "auto");
+  });
   check("(dt back to automatic)", (await page.evaluate(() => window.ridelab.settings())) === "");
 
   // 5. the service worker precaches the worker script.
