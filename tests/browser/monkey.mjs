@@ -8,6 +8,7 @@
 // counts its checks). Env: RIDELAB_DIST (default dist-test), RIDELAB_MONKEY_PORT (default: a free port),
 // RIDELAB_MONKEY_SEED (default: from the clock), RIDELAB_MONKEY_SECONDS (default 180), CHROMIUM.
 //
+// First a warm-up tour (every tab at both sizes with a "Save picture", each good file once), then random input.
 // Checks: the page never panics (#ridelab_error stays hidden), no console error, window.ridelab.summary() still
 // answers (every 10 s and at the end), and memory is flat after the first minute: the wasm linear memory
 // (WebAssembly.Memory buffer, from Trunk's TrunkApplicationStarted event) and the JS heap (used size after a forced
@@ -254,7 +255,16 @@ async function act(page, cdp) {
   log.push(`${kind} ${what}`);
   if (log.length > 30) log.shift();
   await frames(page, 2);
+  // Which action grew the wasm linear memory (it never shrinks: each growth is a new high-water mark).
+  const bytes = await page.evaluate(() => window.__monkeyMemory?.buffer.byteLength ?? null);
+  if (bytes !== null && lastWasmBytes !== null && bytes > lastWasmBytes) {
+    growths.push({ s: Math.round((Date.now() - startedAt) / 1000), action: `${kind} ${what}`.slice(0, 120), mib: +(bytes / 1048576).toFixed(2) });
+  }
+  lastWasmBytes = bytes;
 }
+const growths = [];
+let lastWasmBytes = null;
+let startedAt = Date.now();
 
 try {
   browser = await chromium.launch({ executablePath: process.env.CHROMIUM || "/usr/bin/chromium", headless: true, args: [...CHROMIUM_ARGS, "--enable-precise-memory-info"] });
@@ -264,7 +274,10 @@ try {
   // Trunk hands the wasm instance's exports to this event: keep its linear memory.
   await context.addInitScript(() => addEventListener("TrunkApplicationStarted", (e) => (window.__monkeyMemory = e.detail?.wasm?.memory)));
   const page = await context.newPage();
-  page.on("console", (m) => m.type() === "error" && consoleErrors.push(m.text()));
+  // Chromium's own intervention notice for a touch event that a scroll made non-cancelable (eframe's touch
+  // handlers call preventDefault on every touch; CDP touch input mid-scroll triggers it) is not a page error.
+  const intervention = /^Ignored attempt to cancel a touch(start|move|end) event with cancelable=false/;
+  page.on("console", (m) => m.type() === "error" && !intervention.test(m.text()) && consoleErrors.push(m.text()));
   page.on("pageerror", (e) => consoleErrors.push("pageerror: " + e.message));
   page.on("dialog", (d) => d.dismiss().catch(() => {}));
   page.on("download", (d) => d.cancel().catch(() => {}));
@@ -278,6 +291,55 @@ try {
 
   const samples = [];
   const t0 = Date.now();
+  startedAt = t0;
+  // The warm-up (inside the first minute): every tab at both sizes, a "Save picture" at each (its screenshot is
+  // the page's largest transient buffer: 4 bytes a device pixel, twice), and each good file once — so that the
+  // wasm memory's high-water mark is reached before the check starts, and growth after it means a leak.
+  const tapAt = async (box) => {
+    const c = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+    if (screen.mobile) {
+      await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: point(c) });
+      await frames(page, 1);
+      await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+    } else {
+      await page.mouse.click(c.x, c.y);
+    }
+    await frames(page, 3);
+  };
+  const find = async (...titles) => {
+    for (const t of titles) {
+      const w = await page.evaluate((t) => window.ridelab.widgetRect(t), t);
+      const box = w?.rect || w?.label;
+      if (box) return box;
+    }
+    return null;
+  };
+  let toured = 0;
+  for (const size of [PHONE, LAPTOP]) {
+    await emulate(cdp, size);
+    await frames(page, 5);
+    for (const titles of TABS) {
+      const tab = await find(...titles);
+      if (!tab) continue;
+      await tapAt(tab);
+      const save = await find("Save picture");
+      if (save) await tapAt(save);
+      await frames(page, 5);
+      toured++;
+    }
+  }
+  for (const f of files.filter((f) => f.kind.startsWith("good"))) {
+    await page.evaluate(([name, text]) => {
+      const canvas = document.getElementById("ridelab_canvas");
+      const dt = new DataTransfer();
+      dt.items.add(new File([text], name, { type: name.endsWith(".json") ? "application/json" : "text/csv" }));
+      for (const type of ["dragenter", "dragover", "drop"]) {
+        canvas.dispatchEvent(new DragEvent(type, { bubbles: true, cancelable: true, dataTransfer: dt, clientX: 200, clientY: 200 }));
+      }
+    }, [f.name, f.text()]);
+    await frames(page, 5);
+  }
+  figure("monkey warm-up", { tabs_visited: toured, seconds: Math.round((Date.now() - t0) / 1000) });
   let nextSample = 0;
   let firstBad = null;
   let actions = 0;
@@ -299,6 +361,7 @@ try {
   const last = await memory(page, cdp);
   samples.push({ s: Math.round((Date.now() - t0) / 1000), wasm_bytes: last.wasm, js_heap_bytes: last.js, actions });
   figure("monkey actions by kind", done);
+  figure("monkey wasm memory growths (s, action, MiB after)", growths);
   figure("monkey memory samples (s, wasm linear memory bytes, JS heap used bytes after GC)", samples.map((x) => [x.s, x.wasm_bytes, x.js_heap_bytes]));
 
   check("no panic: #ridelab_error stays hidden", !end.panicked && !(firstBad && firstBad.panicked), end.text || (firstBad ? JSON.stringify(firstBad) : ""));

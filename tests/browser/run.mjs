@@ -10,8 +10,8 @@
 // Env: RIDELAB_DIST (default dist-test), RIDELAB_SMOKE_DIST (default dist), CHROMIUM (default /usr/bin/chromium),
 // RIDELAB_SKIP_SMOKE=1 (skip smoke.mjs), RIDELAB_SKIP_TUNE=1 (skip tune.mjs: tuneMap and the worker pool on dist-test/), RIDELAB_SKIP_LAYOUT=1 (skip layout.mjs: phone, tablet, laptop, projector and
 // presentation layouts on dist-test/), RIDELAB_SKIP_LINKS=1 (skip links.mjs: bad links and stored settings on dist/),
-// RIDELAB_MONKEY=1 (also run monkey.mjs: 3 minutes of seeded random input on dist-test/; RIDELAB_MONKEY_SEED replays;
-// opt-in until it has been run on a built site once), RIDELAB_A11Y=1 (also run a11y.mjs: axe-core, the accessibility
+// RIDELAB_SKIP_MONKEY=1 (skip monkey.mjs: a warm-up tour and 3 minutes of seeded random input on dist-test/;
+// RIDELAB_MONKEY_SEED, default 1, replays), RIDELAB_A11Y=1 (also run a11y.mjs: axe-core, the accessibility
 // tree and the keyboard on dist-test/; opt-in until it has been run on a built site once).
 //
 // Prints one `ok  `/`FAIL` line per check, figures as `figure: …` lines, and finally `N passed, M failed`;
@@ -187,10 +187,13 @@ if (process.env.RIDELAB_SKIP_TUNE !== "1") await child("tune.mjs", "tune", "RIDE
 // a11y.mjs: axe-core, Chromium's accessibility tree and the keyboard alone (the DOM mirror, src/web/a11y).
 // Opt-in (RIDELAB_A11Y=1) until it has run once on a built site.
 if (process.env.RIDELAB_A11Y === "1") await child("a11y.mjs", "a11y", "RIDELAB_A11Y_PORT", dist);
-// monkey.mjs: three minutes of seeded random input and file drops on the test build (it finds tabs with the
-// locator); no panic, no console error, memory flat after the first minute. Opt-in (RIDELAB_MONKEY=1) until it
-// has run once on a built site.
-if (process.env.RIDELAB_MONKEY === "1") await child("monkey.mjs", "monkey", "RIDELAB_MONKEY_PORT", dist);
+// monkey.mjs: a warm-up tour, then three minutes of seeded random input and file drops on the test build (it
+// finds tabs with the locator); no panic, no console error, memory flat after the first minute. The seed is fixed
+// here (RIDELAB_MONKEY_SEED, default 1) so that a red run replays; RIDELAB_SKIP_MONKEY=1 skips it.
+if (process.env.RIDELAB_SKIP_MONKEY !== "1") {
+  process.env.RIDELAB_MONKEY_SEED ||= "1";
+  await child("monkey.mjs", "monkey", "RIDELAB_MONKEY_PORT", dist);
+}
 
 // --- 2. this file's checks: one server at a random free port on 127.0.0.1 ----------------------------------
 const port = await freePort();
