@@ -249,3 +249,39 @@ fn tune_ranges_from_the_command_line() {
         );
     }
 }
+
+#[test]
+fn a_curves_peak_is_its_largest_finite_sample_and_where_it_is() {
+    use ridelab::analysis::frf::{FrequencyResponse, FrfPeak};
+    let fr = FrequencyResponse {
+        freq_hz: vec![0.5, 1.0, 2.0, 4.0],
+        seat: vec![1.0, 3.0, f64::NAN, 2.0],
+        body: vec![f64::NAN; 4],
+        pitch_rad_per_m: vec![0.1, 0.2, 0.4, 0.8],
+        seat_weighted_accel: Vec::new(),
+    };
+    assert_eq!(
+        fr.peak(&fr.seat),
+        Some(FrfPeak {
+            f_hz: 1.0,
+            value: 3.0
+        })
+    );
+    assert_eq!(
+        fr.peak(&fr.pitch_rad_per_m),
+        Some(FrfPeak {
+            f_hz: 4.0,
+            value: 0.8
+        })
+    );
+    assert_eq!(fr.peak(&fr.body), None, "no finite sample");
+    assert_eq!(fr.peak(&fr.seat_weighted_accel), None, "empty");
+    // On the paper's vehicle the seat's transmissibility peaks near its body-bounce and seat
+    // modes (1 to 3 Hz), above the static 1 (rigid) of the lowest frequency.
+    let fr = frequency_response(&Vehicle::paper(), 60.0, 0.1, 30.0, 400).unwrap();
+    let p = fr.peak(&fr.seat).unwrap();
+    assert!(
+        p.value > fr.seat[0] && p.f_hz > 0.5 && p.f_hz < 10.0,
+        "{p:?}"
+    );
+}

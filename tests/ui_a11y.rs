@@ -345,3 +345,161 @@ fn reduced_motion_stops_what_moves_by_itself() {
     app.set_reduced_motion(true);
     assert!(!app.animates_by_itself());
 }
+
+/// The text of a table cell: the values of the labels in it.
+fn cell_text(n: &egui_kittest::Node<'_>) -> String {
+    n.children_recursive()
+        .filter(|c| c.accesskit_node().role() == Role::Label)
+        .filter_map(|c| c.accesskit_node().value())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// The rows of the table named `name`: each row's cells' texts, header row first.
+fn table_rows(h: &Harness<'_, RideLabApp>, name: &str) -> Vec<Vec<(Role, String)>> {
+    let table = h
+        .root()
+        .children_recursive()
+        .find(|n| n.accesskit_node().role() == Role::Table)
+        .expect("a table node");
+    assert_eq!(table.accesskit_node().label().as_deref(), Some(name));
+    table
+        .children_recursive()
+        .filter(|n| n.accesskit_node().role() == Role::Row)
+        .map(|row| {
+            row.children_recursive()
+                .filter(|c| {
+                    matches!(
+                        c.accesskit_node().role(),
+                        Role::Cell | Role::RowHeader | Role::ColumnHeader
+                    )
+                })
+                .map(|c| (c.accesskit_node().role(), cell_text(&c)))
+                .collect()
+        })
+        .collect()
+}
+
+/// Whether `text` is `want` to 3 significant digits (half a unit of the third digit).
+fn close_to(text: &str, want: f64) -> bool {
+    let Ok(got) = text.parse::<f64>() else {
+        return false;
+    };
+    (got - want).abs() <= 0.005 * want.abs() + 1e-12
+}
+
+#[test]
+fn the_data_table_gives_each_runs_figures_as_the_engine_found_them() {
+    // The paper study on (the default): the five speeds and the run shown.
+    let mut h = harness_at(1280.0, 720.0, RideLabApp::default());
+    for _ in 0..40 {
+        h.step();
+        if h.state().study_progress() == Some((5, 5)) {
+            break;
+        }
+    }
+    h.run();
+    assert_eq!(h.state().study_progress(), Some((5, 5)));
+    assert!(!h.state().table_open());
+    h.get_by_label("Data table").click();
+    h.run();
+    assert!(h.state().table_open(), "its button opens it");
+    let rows = table_rows(&h, "Figures behind the plots");
+    let header = &rows[0];
+    assert_eq!(header.len(), 12, "{header:?}");
+    assert!(header.iter().all(|(r, _)| *r == Role::ColumnHeader));
+    assert!(header[1].1.contains("x_seat") && header[1].1.contains("[mm]"));
+    assert!(header[5].1.contains("x_pitch") && header[5].1.contains("[deg]"));
+    assert_eq!(
+        rows.len(),
+        6,
+        "header and the five speeds (60 is the run shown)"
+    );
+    let studies = h.state().study_summaries();
+    assert_eq!(studies.len(), 5);
+    let deg = 180.0 / std::f64::consts::PI;
+    for (v, s) in &studies {
+        let s = s.as_ref().unwrap();
+        let row = rows
+            .iter()
+            .find(|r| r[0].1.starts_with(&format!("{v} km/h")))
+            .unwrap_or_else(|| panic!("no row for {v} km/h: {rows:?}"));
+        assert_eq!(row[0].0, Role::RowHeader);
+        assert!(row[1..].iter().all(|(r, _)| *r == Role::Cell));
+        for (i, (col, scale)) in [
+            ("x_seat", 1000.0),
+            ("x_body", 1000.0),
+            ("x_pitch", deg),
+            ("x_roll", deg),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let p = s.peaks.get(col).unwrap();
+            let (peak, time) = (&row[1 + 2 * i].1, &row[2 + 2 * i].1);
+            assert!(
+                close_to(peak, scale * p.value),
+                "{v} km/h {col}: {peak} vs {}",
+                scale * p.value
+            );
+            assert!(
+                close_to(time, p.time),
+                "{v} km/h {col} time: {time} vs {}",
+                p.time
+            );
+        }
+        let c = &s.seat_comfort;
+        assert!(
+            close_to(&row[9].1, c.aw_rms),
+            "a_w {} vs {}",
+            row[9].1,
+            c.aw_rms
+        );
+        assert!(
+            close_to(&row[10].1, c.vdv),
+            "VDV {} vs {}",
+            row[10].1,
+            c.vdv
+        );
+        assert_eq!(row[11].1, c.class.label());
+    }
+    let shown = rows.iter().filter(|r| r[0].1.ends_with("(shown)")).count();
+    assert_eq!(shown, 1, "the run shown is marked once");
+    assert!(unnamed(&h).is_empty(), "{:?}", unnamed(&h));
+    // Escape closes it; T opens it again, and the velocity view changes its columns.
+    h.key_press(egui::Key::Escape);
+    h.run();
+    assert!(!h.state().table_open(), "Escape closes it");
+    h.state_mut().set_view(ridelab::app::View::Velocity);
+    h.event(egui::Event::Text("t".into()));
+    h.run();
+    assert!(h.state().table_open(), "T opens it");
+    let rows = table_rows(&h, "Figures behind the plots");
+    assert!(rows[0][1].1.contains("v_seat") && rows[0][1].1.contains("[mm/s]"));
+    let s = h.state().summary().unwrap().clone();
+    let row = rows.iter().find(|r| r[0].1 == "60 km/h (shown)").unwrap();
+    assert!(close_to(
+        &row[1].1,
+        1000.0 * s.peaks.get("v_seat").unwrap().value
+    ));
+}
+
+#[test]
+fn the_one_key_shortcuts_can_be_turned_off() {
+    let mut h = harness_at(1280.0, 720.0, quiet());
+    h.run();
+    h.get_by_label("Keyboard shortcuts").click();
+    h.run();
+    h.get_by_label("One-key shortcuts (? and T)").click();
+    h.run();
+    h.key_press(egui::Key::Escape);
+    h.run();
+    assert!(!h.state().shortcuts_open());
+    h.event(egui::Event::Text("t".into()));
+    h.event(egui::Event::Text("?".into()));
+    h.run();
+    assert!(
+        !h.state().table_open() && !h.state().shortcuts_open(),
+        "off"
+    );
+}

@@ -27,6 +27,31 @@ pub struct FrequencyResponse {
     pub seat_weighted_accel: Vec<f64>,
 }
 
+/// The largest value of one curve of a [`FrequencyResponse`] and where it is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrfPeak {
+    /// Frequency of the largest value (Hz).
+    pub f_hz: f64,
+    /// The largest value (the curve's unit).
+    pub value: f64,
+}
+
+impl FrequencyResponse {
+    /// The largest finite value of `curve` (one of this response's curves, sampled at
+    /// `freq_hz`) and its frequency, at the sampled points; `None` for an empty or all
+    /// non-finite curve.
+    pub fn peak(&self, curve: &[f64]) -> Option<FrfPeak> {
+        self.freq_hz
+            .iter()
+            .zip(curve)
+            .filter(|(_, v)| v.is_finite())
+            .fold(None, |best: Option<FrfPeak>, (&f_hz, &value)| match best {
+                Some(b) if b.value >= value => Some(b),
+                _ => Some(FrfPeak { f_hz, value }),
+            })
+    }
+}
+
 type C8 = SMatrix<Complex<f64>, NDOF, NDOF>;
 
 /// The complex response q (per unit road amplitude) at `f_hz` and `speed` (m/s).

@@ -1,5 +1,6 @@
-//! The keyboard alone: the "Keyboard shortcuts" list (its button, or `?`), Escape closing it
-//! and a phone's controls sheet, and the list itself.
+//! The keyboard alone: the "Keyboard shortcuts" list (its button, or `?`), the data table
+//! (`T`), Escape closing them and a phone's controls sheet, and the list itself, where the
+//! one-key shortcuts can be turned off (WCAG 2.1.4).
 
 use egui::{Context, Key, RichText};
 
@@ -7,7 +8,7 @@ use super::RideLabApp;
 use super::mode::Mode;
 
 /// The shortcuts, as listed: keys, what they do.
-pub const SHORTCUTS: [(&str, &str); 9] = [
+pub const SHORTCUTS: [(&str, &str); 10] = [
     (
         "Tab / Shift+Tab",
         "the next / previous control, in reading order",
@@ -27,9 +28,10 @@ pub const SHORTCUTS: [(&str, &str); 9] = [
     ("Home / End", "a slider to its lowest / highest value"),
     (
         "Escape",
-        "close this list, a menu or the phone's controls sheet",
+        "close this list, the data table, a menu or the phone's controls sheet",
     ),
     ("?", "this list"),
+    ("T", "the data table of the plots' figures"),
     (
         "Left / Right arrow, presenting",
         "the paper's speed below / above",
@@ -37,24 +39,36 @@ pub const SHORTCUTS: [(&str, &str); 9] = [
     ("Enter in a typed field", "apply the value typed"),
 ];
 
-/// `?` opens (or closes) the list, Escape closes it or else the phone's controls sheet; not
-/// while a text field takes the keys.
+/// `?` opens (or closes) the list and `T` the data table (unless the one-key shortcuts are
+/// off); Escape closes the list, else the table, else the phone's controls sheet; not while a
+/// text field takes the keys.
 pub(super) fn handle(app: &mut RideLabApp, ctx: &Context) {
     if ctx.egui_wants_keyboard_input() {
         return;
     }
-    let (question, escape) = ctx.input(|i| {
-        let q = i.key_pressed(Key::Questionmark)
+    let typed = |i: &egui::InputState, key: Key, text: &[&str]| {
+        i.key_pressed(key)
             || i.events
                 .iter()
-                .any(|e| matches!(e, egui::Event::Text(t) if t == "?"));
-        (q, i.key_pressed(Key::Escape))
+                .any(|e| matches!(e, egui::Event::Text(t) if text.contains(&t.as_str())))
+    };
+    let (question, table, escape) = ctx.input(|i| {
+        let plain = !i.modifiers.ctrl && !i.modifiers.alt && !i.modifiers.command;
+        (
+            typed(i, Key::Questionmark, &["?"]),
+            plain && typed(i, Key::T, &["t", "T"]),
+            i.key_pressed(Key::Escape),
+        )
     });
-    if question {
+    if question && !app.single_keys_off {
         app.shortcuts_open = !app.shortcuts_open;
+    } else if table && !app.single_keys_off {
+        app.table_open = !app.table_open;
     } else if escape {
         if app.shortcuts_open {
             app.shortcuts_open = false;
+        } else if app.table_open {
+            app.table_open = false;
         } else if app.layout_mode() == Mode::Phone && app.controls_open() {
             app.set_controls_open(false);
         }
@@ -95,6 +109,10 @@ pub(super) fn window(app: &mut RideLabApp, ctx: &Context) {
                         ui.end_row();
                     }
                 });
+            let mut on = !app.single_keys_off;
+            ui.checkbox(&mut on, "One-key shortcuts (? and T)")
+                .on_hover_text("Turn off if they get in the way of speech input");
+            app.single_keys_off = !on;
             if ui.button("Close").clicked() {
                 close = true;
             }

@@ -34,6 +34,7 @@ mod readout;
 mod record;
 mod runs;
 mod tab;
+mod table;
 mod tabs;
 mod theme;
 mod view;
@@ -140,6 +141,10 @@ pub struct RideLabApp {
     announce: bool,
     /// The "Keyboard shortcuts" list is open (`keys`).
     shortcuts_open: bool,
+    /// The data table of the plots' figures is open (`table`).
+    table_open: bool,
+    /// The one-key shortcuts (`?`, `T`) are off (WCAG 2.1.4: they can be turned off).
+    single_keys_off: bool,
 }
 
 impl Default for RideLabApp {
@@ -169,6 +174,8 @@ impl Default for RideLabApp {
             record: record::RecordView::default(),
             announce: false,
             shortcuts_open: false,
+            table_open: false,
+            single_keys_off: false,
         }
     }
 }
@@ -182,6 +189,7 @@ impl RideLabApp {
         keys::handle(self, ui.ctx());
         layout::show(self, ui);
         keys::window(self, ui.ctx());
+        table::window(self, ui.ctx());
         record::drop_hint(ui.ctx());
     }
 
@@ -203,6 +211,16 @@ impl RideLabApp {
     /// Whether the "Keyboard shortcuts" list is open.
     pub fn shortcuts_open(&self) -> bool {
         self.shortcuts_open
+    }
+
+    /// Whether the data table of the plots' figures is open.
+    pub fn table_open(&self) -> bool {
+        self.table_open
+    }
+
+    /// Opens or closes the data table of the plots' figures.
+    pub fn set_table_open(&mut self, open: bool) {
+        self.table_open = open;
     }
 
     fn notice_area(&mut self, ui: &mut egui::Ui) {

@@ -17,7 +17,7 @@ use crate::model::vehicle::DOF_NAMES;
 use crate::pipeline::simulate::{COL_A, COL_F, COL_ROAD, COL_V, COL_X};
 
 /// One of the four panels: title, DOF index (0 seat … 3 roll), whether angular.
-const PANELS: [(&str, usize, bool); 4] = [
+pub(super) const PANELS: [(&str, usize, bool); 4] = [
     ("Seat vertical", 0, false),
     ("Body vertical", 1, false),
     ("Pitch", 2, true),
@@ -147,6 +147,7 @@ fn header(app: &mut RideLabApp, ui: &mut Ui, compact: bool) {
         {
             app.pin_baseline();
         }
+        super::table::button(app, ui);
     });
 }
 

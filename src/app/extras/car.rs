@@ -107,6 +107,7 @@ impl CarView {
             side,
             rear,
             pal,
+            ..
         } = CarCanvas::allocate(ui, 0.36, 180.0, 380.0);
 
         let e = self.exaggeration;

@@ -56,6 +56,8 @@ fn mark_g(painter: &egui::Painter, g: Pos2, pal: &Palette) {
 
 /// The drawing area of a car: the side view on the left, the rear view on the right.
 pub(crate) struct CarCanvas {
+    /// The drawing's widget id (its text alternative goes there).
+    pub id: egui::Id,
     pub painter: egui::Painter,
     pub rect: Rect,
     pub side: Rect,
@@ -84,6 +86,7 @@ impl CarCanvas {
         )
         .shrink(6.0);
         Self {
+            id: resp.id,
             painter,
             rect,
             side,

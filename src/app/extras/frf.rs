@@ -147,8 +147,16 @@ impl FrfView {
             modes: &marks,
             labelled: label_modes,
         };
-        transmissibility_plot(ui, fr, &marks, h, self.show_wk);
-        weighted_plot(ui, fr, &marks, h, self.show_wk);
+        let (said_t, said_w) = crate::app::describe::frf(fr, marks.modes);
+        let t = transmissibility_plot(ui, fr, &marks, h, self.show_wk);
+        crate::app::describe::expose(ui, t, "Plot of the transmissibility", &said_t);
+        let w = weighted_plot(ui, fr, &marks, h, self.show_wk);
+        crate::app::describe::expose(
+            ui,
+            w,
+            "Plot of the seat's Wk-weighted acceleration per metre of road",
+            &said_w,
+        );
     }
 }
 
@@ -215,14 +223,14 @@ fn wk_line(fr: &FrequencyResponse, scale: f64) -> Vec<f64> {
         .collect()
 }
 
-/// Seat, body and pitch transmissibility.
+/// Seat, body and pitch transmissibility; the plot's id.
 fn transmissibility_plot(
     ui: &mut egui::Ui,
     fr: &FrequencyResponse,
     marks: &Marks<'_>,
     h: f32,
     show_wk: bool,
-) {
+) -> egui::Id {
     let top = fr
         .seat
         .iter()
@@ -266,17 +274,19 @@ fn transmissibility_plot(
                 );
             }
             mode_items(plot, marks, top * 1.12);
-        });
+        })
+        .response
+        .id
 }
 
-/// The seat's Wk-weighted acceleration per metre of road.
+/// The seat's Wk-weighted acceleration per metre of road; the plot's id.
 fn weighted_plot(
     ui: &mut egui::Ui,
     fr: &FrequencyResponse,
     marks: &Marks<'_>,
     h: f32,
     show_wk: bool,
-) {
+) -> egui::Id {
     let peak_w = fr
         .seat_weighted_accel
         .iter()
@@ -318,5 +328,7 @@ fn weighted_plot(
                 );
             }
             mode_items(plot, marks, peak_w * 1.12);
-        });
+        })
+        .response
+        .id
 }

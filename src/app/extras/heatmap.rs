@@ -85,6 +85,14 @@ impl Heatmap<'_> {
         draw_axes(&painter, &g, &ink);
         draw_colour_legend(&painter, &g, map, &scale, &ink, limit);
         draw_markers(&painter, &g, &ink, vehicle, self.best);
+        let said = crate::app::describe::tune_map(
+            map,
+            metric_label(map.metric),
+            metric_unit(map.metric),
+            self.best.as_ref(),
+            (vehicle.k_seat, vehicle.c_seat),
+        );
+        crate::app::describe::expose(ui, response.id, "Seat tuning map", &said);
         (g.rect, interact(response, &painter, &g, map))
     }
 }

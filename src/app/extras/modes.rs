@@ -148,12 +148,15 @@ impl ModesView {
         };
         let pose = CarPose::from_dofs(&q, &[0.0; 4], 1.0, 0.0);
         let CarCanvas {
+            id,
             painter,
             rect,
             side,
             rear,
             pal,
         } = CarCanvas::allocate(ui, 0.34, 160.0, 340.0);
+        let said = crate::app::describe::modes(modes, sel, self.animate);
+        crate::app::describe::expose(ui, id, "Drawing of the mode shape", &said);
         draw_side(&painter, side, vehicle, &pose, &|_| 0.0, &pal);
         draw_rear(&painter, rear, vehicle, &pose, &pal);
         painter.text(

@@ -88,6 +88,8 @@ struct AxisLines {
     raw: Vec<[f64; 2]>,
     weighted: Vec<[f64; 2]>,
     rms: Vec<[f64; 2]>,
+    /// The axis's ISO 2631-1 figures in the report (for the plot's description).
+    comfort: Option<Comfort>,
 }
 
 impl AxisLines {
@@ -113,10 +115,15 @@ struct ModelLines {
 impl Loaded {
     fn new(name: &str, opened: OpenedRecord) -> Self {
         let OpenedRecord { report, series } = opened;
+        let figures: Vec<(String, Comfort)> = readout::axes_of(&report)
+            .into_iter()
+            .map(|(name, _, _, c, _)| (name, *c))
+            .collect();
         let axes = series
             .axes
             .into_iter()
             .map(|a| AxisLines {
+                comfort: figures.iter().find(|f| f.0 == a.axis).map(|f| f.1),
                 raw: a.raw.iter().map(|&[t, v]| [t, v - a.offset]).collect(),
                 axis: a.axis,
                 role: a.role,
@@ -473,6 +480,11 @@ fn axis_plot(
             }
         });
     bands::labels_above_zero(ui, &resp.transform);
+    if let Some(c) = &axis.comfort {
+        let said = super::describe::record_axis(c, model.map(|m| (m.speed_kmh, &m.comfort)));
+        let name = format!("Plot of the record's axis {}", axis.title());
+        super::describe::expose(ui, resp.response.id, &name, &said);
+    }
 }
 
 // ---- dragging a file over the page -----------------------------------------------------------

@@ -63,7 +63,7 @@ type AxisRow<'r> = (String, Role, Weighting, &'r Comfort, f64);
 /// A figure of the axis table: how to show it for one axis.
 type Cell = fn(&AxisRow<'_>) -> String;
 
-fn axes_of(report: &RecordReport) -> Vec<AxisRow<'_>> {
+pub(super) fn axes_of(report: &RecordReport) -> Vec<AxisRow<'_>> {
     match report {
         RecordReport::ThreeAxis(r) => record::Axis::ALL
             .into_iter()

@@ -9,7 +9,7 @@
 //! | `focusin` (Tab, a screen reader moving to it) | `Action::Focus` |
 //! | ←/↓, →/↑ on a slider or number | `Action::Decrement`, `Action::Increment` |
 //! | PageDown / PageUp, Home / End | `Action::SetValue` a tenth of the range down / up, the minimum / maximum |
-//! | Escape, `?` | the key itself (closes sheets and dialogs, opens the shortcuts) |
+//! | Escape, `?`, `T` | the key itself (closes sheets and dialogs, opens the shortcuts, the data table) |
 
 use std::cell::Cell;
 
@@ -180,6 +180,9 @@ fn key_on_node(e: &KeyboardEvent, id: u64, role: Role) {
     let forwarded = match key.as_str() {
         "Escape" => Some((egui::Key::Escape, None)),
         "?" => Some((egui::Key::Questionmark, Some("?"))),
+        "t" | "T" if !e.ctrl_key() && !e.alt_key() && !e.meta_key() => {
+            Some((egui::Key::T, Some("t")))
+        }
         _ => None,
     };
     if let Some((k, text)) = forwarded {
