@@ -1,7 +1,11 @@
 //! WCAG 2.1 contrast of the interface's colours (relative luminance, ratio), and the tests
-//! that hold them to 4.5:1 for text and 3:1 for curves and the focus ring (1.4.3, 1.4.11) on
-//! the light theme's backgrounds. The app has one theme (light, `theme::apply`); the page's
-//! own background before the app starts is dark (`web/index.html`).
+//! that hold them to 4.5:1 for text and 3:1 for curves and the focus ring (1.4.3, 1.4.11):
+//! the app's theme on its backgrounds, and the page's own dark parts (`web/index.html`: the
+//! loading text and the error box before the app draws, the mirror's focus ring over it).
+//!
+//! The app draws one theme, the light one, whatever the system prefers (`theme::apply`, a test
+//! below holds it): a dark system theme gets the same checked colours. The page around the
+//! canvas is dark, and is checked as the dark theme.
 
 use egui::Color32;
 
@@ -89,5 +93,72 @@ mod tests {
             let best = FOCUS_RING.iter().map(|c| ratio(*c, bg)).fold(0.0, f64::max);
             assert!(best >= 3.0, "focus ring on {bg:?}: {best:.2}:1");
         }
+    }
+
+    /// The page shell, as served.
+    const INDEX_HTML: &str = include_str!("../../web/index.html");
+
+    /// The colour `#rrggbb` after `key` in the CSS rule that starts with `selector`.
+    fn css_colour(selector: &str, key: &str) -> Color32 {
+        let rule = INDEX_HTML
+            .split_once(&format!("{selector} {{"))
+            .and_then(|(_, rest)| rest.split_once('}'))
+            .unwrap_or_else(|| panic!("no rule {selector} in web/index.html"))
+            .0;
+        let hex = rule
+            .split_once(key)
+            .and_then(|(_, rest)| rest.split_once('#'))
+            .map(|(_, rest)| &rest[..6])
+            .unwrap_or_else(|| panic!("no {key} #rrggbb in {selector}: {rule}"));
+        let byte = |i: usize| u8::from_str_radix(&hex[i..i + 2], 16).unwrap();
+        Color32::from_rgb(byte(0), byte(2), byte(4))
+    }
+
+    #[test]
+    fn the_pages_dark_theme_has_4_5_to_1_text_and_a_3_to_1_focus_ring() {
+        // Closed form of the parser's input: the page's background as the test reads it.
+        let page = css_colour("html, body", "background:");
+        assert_eq!(page, Color32::from_rgb(0x1b, 0x1f, 0x24));
+        let text = css_colour("html, body", " color:");
+        let r = ratio(text, page);
+        assert!(r >= 4.5, "the loading text on the page: {r:.2}:1");
+        let error_bg = css_colour("#ridelab_error", "background:");
+        let error_text = css_colour("#ridelab_error", " color:");
+        let r = ratio(error_text, error_bg);
+        assert!(r >= 4.5, "the error box's text: {r:.2}:1");
+        let border = css_colour("#ridelab_error", "border: 2px solid");
+        let r = ratio(border, page);
+        assert!(r >= 3.0, "the error box's border on the page: {r:.2}:1");
+        // The focus ring the page draws is the one checked above, on both themes.
+        let ring = css_colour("#ridelab_a11y .ak-c:focus-visible", "outline:");
+        let halo = css_colour("#ridelab_a11y .ak-c:focus-visible", "box-shadow:");
+        assert_eq!([ring, halo], FOCUS_RING, "the ring in web/index.html");
+        let v = egui::Visuals::light();
+        for bg in [page, error_bg, v.panel_fill, v.extreme_bg_color] {
+            let best = FOCUS_RING.iter().map(|c| ratio(*c, bg)).fold(0.0, f64::max);
+            assert!(best >= 3.0, "focus ring on {bg:?}: {best:.2}:1");
+        }
+    }
+
+    #[test]
+    fn a_dark_system_theme_gets_the_checked_light_colours() {
+        let ctx = egui::Context::default();
+        let mut applied = None;
+        let look = theme::Look {
+            touch: false,
+            present: false,
+        };
+        let input = || egui::RawInput {
+            system_theme: Some(egui::Theme::Dark),
+            ..Default::default()
+        };
+        for _ in 0..2 {
+            let mut out = ctx.run_ui(input(), |ui| theme::apply(ui.ctx(), look, &mut applied));
+            out.textures_delta.clear();
+        }
+        assert_eq!(ctx.theme(), egui::Theme::Light);
+        let v = ctx.global_style().visuals.clone();
+        assert!(!v.dark_mode, "the app stays light on a dark system");
+        assert_eq!(v.panel_fill, egui::Visuals::light().panel_fill);
     }
 }
