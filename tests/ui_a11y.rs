@@ -503,3 +503,119 @@ fn the_one_key_shortcuts_can_be_turned_off() {
         "off"
     );
 }
+
+/// The (name, description) of every image node of `h`.
+fn images(h: &Harness<'_, RideLabApp>) -> Vec<(String, String)> {
+    h.root()
+        .children_recursive()
+        .filter(|n| n.accesskit_node().role() == Role::Image)
+        .map(|n| {
+            let ak = n.accesskit_node();
+            (
+                ak.label().unwrap_or_default(),
+                ak.description().unwrap_or_default(),
+            )
+        })
+        .collect()
+}
+
+/// The number right after `after` in `text`.
+fn number_after(text: &str, after: &str) -> f64 {
+    let rest = text
+        .split_once(after)
+        .unwrap_or_else(|| panic!("no {after:?} in {text}"))
+        .1;
+    let end = rest
+        .find(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-' || c == 'e'))
+        .unwrap_or(rest.len());
+    rest[..end]
+        .parse()
+        .unwrap_or_else(|_| panic!("no number after {after:?} in {text}"))
+}
+
+#[test]
+fn the_other_tabs_plots_are_described_in_numbers() {
+    use ridelab::analysis::frf::frequency_response;
+    use ridelab::analysis::modes::Modes;
+    use ridelab::model::assembly::Assembly;
+    use ridelab::model::vehicle::Vehicle;
+    let mut h = harness_at(1280.0, 900.0, quiet());
+    h.run();
+    // Frequency response: the seat's peak, found here by a plain scan of the engine's curve.
+    click_tab(&mut h, Tab::FrequencyResponse, "laptop");
+    let imgs = images(&h);
+    let t = imgs
+        .iter()
+        .find(|(n, _)| n == "Plot of the transmissibility")
+        .unwrap_or_else(|| panic!("{imgs:?}"));
+    let fr = frequency_response(&Vehicle::paper(), 60.0, 0.1, 30.0, 400).unwrap();
+    let (i, top) = fr
+        .seat
+        .iter()
+        .enumerate()
+        .fold((0, 0.0), |b, (i, &v)| if v > b.1 { (i, v) } else { b });
+    assert!(
+        close_to(
+            &format!("{}", number_after(&t.1, "Seat |z_seat/z_road|: peak ")),
+            top
+        ),
+        "{top} in {}",
+        t.1
+    );
+    let f = number_after(
+        &t.1,
+        &format!(
+            "|z_seat/z_road|: peak {} at ",
+            number_after(&t.1, "Seat |z_seat/z_road|: peak ")
+        ),
+    );
+    assert!(
+        (f - fr.freq_hz[i]).abs() <= 0.005 * fr.freq_hz[i],
+        "{} Hz in {}",
+        fr.freq_hz[i],
+        t.1
+    );
+    assert!(t.1.contains("natural frequencies marked at "), "{}", t.1);
+    assert!(
+        imgs.iter()
+            .any(|(n, d)| n.starts_with("Plot of the seat's Wk-weighted")
+                && d.contains(" m/s² per m at ")),
+        "{imgs:?}"
+    );
+    // Modes: the eight, with their frequencies.
+    click_tab(&mut h, Tab::Modes, "laptop");
+    let imgs = images(&h);
+    let m = imgs
+        .iter()
+        .find(|(n, _)| n == "Drawing of the mode shape")
+        .unwrap_or_else(|| panic!("{imgs:?}"));
+    let modes = Modes::of(&Assembly::new(&Vehicle::paper()));
+    assert!(m.1.contains("The 8 modes: "), "{}", m.1);
+    for (k, mode) in modes.modes.iter().enumerate() {
+        let said = number_after(&m.1, &format!("{} {} ", k + 1, mode.label));
+        assert!(
+            close_to(&said.to_string(), mode.frequency_hz),
+            "mode {}: {} Hz in {}",
+            k + 1,
+            mode.frequency_hz,
+            m.1
+        );
+    }
+    // The tuning map: its ranges and how far it is computed, as it fills.
+    click_tab(&mut h, Tab::TuningMap, "laptop");
+    let imgs = images(&h);
+    let map = imgs
+        .iter()
+        .find(|(n, _)| n == "Seat tuning map")
+        .unwrap_or_else(|| panic!("{imgs:?}"));
+    assert!(
+        map.1.contains(" over k_seat ") && map.1.contains(" cells"),
+        "{}",
+        map.1
+    );
+    assert!(
+        map.1.contains("The seat now (the cross): k_seat 8000 N/m"),
+        "{}",
+        map.1
+    );
+}
