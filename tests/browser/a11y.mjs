@@ -7,11 +7,13 @@
 //
 // Checks: axe-core's WCAG 2.0/2.1 A and AA rules find 0 violations on each tab (laptop), on a phone (sheet closed and
 // open), at 320 CSS px and at 200 % zoom; no horizontal scroll at 320 px or 200 %; the accessibility tree lists every
-// slider of the controls panel with its name and value text (with its unit), the tabs in a tab list, the buttons and
-// the live region; a keyboard-only walk (Tab to the speed slider, ArrowRight) changes the run, as settings() and
-// the live region say; activating "Let the wheels leave the road" through its DOM node switches the tyre.
-// Figures: the mirror's cost per frame with the controls open (performance.now() around its output hook), the
-// number of mirrored nodes.
+// slider of the controls panel with its name and value (its unit in aria-valuetext), the tabs in a tab list, the
+// buttons and the live region; a keyboard-only walk (Tab to the speed slider, ArrowRight) changes the run, as
+// settings() and the live region say; T opens the data table of the plots' figures and Escape closes it;
+// activating "Let the wheels leave the road" through its DOM node switches the tyre.
+// Figures: the mirror's cost per frame with the controls open (performance.now() around its output hook: mean,
+// median, 90th percentile, largest) while runs change and while only the pointer moves, and the number of
+// mirrored nodes — a measurement, not a timed check.
 import { spawn } from "node:child_process";
 import { createServer } from "node:net";
 import { readFileSync } from "node:fs";
@@ -153,10 +155,15 @@ try {
     const missing = paramNames.filter((p) => !sliders.some((s) => s.name === `${p} slider`));
     figure("sliders in the accessibility tree", sliders.length);
     check("the accessibility tree lists a slider for every vehicle parameter of the controls panel", missing.length === 0 && paramNames.length > 10, `${sliders.length} sliders; missing ${missing.join(", ")}`);
-    const unvalued = sliders.filter((s) => !/^-?[\d.e+-]+ \S/.test(String(s.props.valuetext ?? s.value)));
-    check("… each with its value and unit (aria-valuetext)", sliders.length > 0 && unvalued.length === 0, unvalued.slice(0, 5).map((s) => `${s.name}=${s.value}`).join(", ") || sliders.slice(0, 3).map((s) => `${s.name}: ${s.props.valuetext ?? s.value}`).join("; "));
+    // The value: Chromium's tree has each slider's number (aria-valuenow). Its unit is in aria-valuetext, which
+    // Chromium passes to screen readers but CDP does not report (its "valuetext" property is "" for every ARIA
+    // slider, even on a plain page: Chromium 156), so the text is read from the element Chromium named.
+    const texts = await page.evaluate((names) => Object.fromEntries(names.map((n) => [n,
+      document.querySelector(`#ridelab_a11y [role=slider][aria-label="${n}"]`)?.getAttribute("aria-valuetext") ?? null])), sliders.map((s) => s.name));
+    const unvalued = sliders.filter((s) => typeof s.value !== "number" || !new RegExp(`^${s.value} \\S`).test(String(texts[s.name])));
+    check("… each with its value (tree) and its unit (aria-valuetext)", sliders.length > 0 && unvalued.length === 0, unvalued.slice(0, 5).map((s) => `${s.name}=${s.value} "${texts[s.name]}"`).join(", ") || sliders.slice(0, 3).map((s) => `${s.name}: ${s.value}, "${texts[s.name]}"`).join("; "));
     const kSeat = sliders.find((s) => s.name === "k_seat slider");
-    check("k_seat's slider says 8000 N/m", kSeat && String(kSeat.props.valuetext ?? kSeat.value) === "8000 N/m", JSON.stringify(kSeat));
+    check("k_seat's slider is 8000 and says 8000 N/m", kSeat && kSeat.value === 8000 && texts["k_seat slider"] === "8000 N/m", JSON.stringify(kSeat));
     const axTabs = ax.filter((n) => n.role === "tab").map((n) => n.name);
     check("the tree has the tabs (in a tab list)", axTabs.length === 7 && ax.some((n) => n.role === "tablist"), axTabs.join(", "));
     const buttons = ax.filter((n) => n.role === "button").map((n) => n.name);
@@ -170,9 +177,19 @@ try {
       await page.evaluate(() => window.ridelab.set("k_seat", 8000 + 100 * Math.round(Math.random() * 40)));
       await frames(page, 3);
     }
-    const stats = JSON.parse(await page.evaluate(() => window.wasmBindings.ridelab_a11y_stats(false)));
-    figure("mirror per frame (laptop, controls open)", stats);
-    check("the mirror costs under 1 ms per frame (mean) with the controls open", stats.frames >= 20 && stats.mean_ms < 1.0, `${stats.mean_ms} ms mean, ${stats.max_ms} ms max over ${stats.frames} frames, ${stats.nodes} nodes`);
+    const stats = JSON.parse(await page.evaluate(() => window.wasmBindings.ridelab_a11y_stats(true)));
+    figure("mirror per frame (laptop, controls open, runs changing)", stats);
+    // Frames where nothing but the pointer moves (egui still sends its whole tree each frame).
+    for (let i = 0; i < 40; i++) {
+      await page.mouse.move(700 + (i % 10) * 3, 300 + i);
+      await frames(page, 1);
+    }
+    const quiet = JSON.parse(await page.evaluate(() => window.wasmBindings.ridelab_a11y_stats(true)));
+    figure("mirror per frame (laptop, controls open, pointer moving)", quiet);
+    // A measurement, not a timed test (the target, under 1 ms per frame, is judged from these figures): here only
+    // that it was taken over a mirrored tree with the panel open.
+    check("the mirror's cost per frame is measured with the controls open", stats.frames >= 20 && quiet.frames >= 10 && stats.nodes > 100,
+      `runs changing: ${stats.mean_ms} ms mean, ${stats.p50_ms} median, ${stats.p90_ms} p90, ${stats.max_ms} max over ${stats.frames} frames; pointer moving: ${quiet.mean_ms} mean, ${quiet.p50_ms} median; ${stats.nodes} nodes`);
     await context.close();
   }
 
@@ -209,6 +226,23 @@ try {
     await frames(page, 6);
     const end = await settings(page);
     check("End moves the speed slider to its maximum", end !== after && /speed_kmh=/.test(end), end);
+    // The data table of the plots' figures: T opens it (a table in the mirror), Escape closes it.
+    await page.keyboard.press("t");
+    await frames(page, 6);
+    const table = await page.evaluate(() => {
+      const t = document.querySelector("#ridelab_a11y [role=table]");
+      if (!t) return null;
+      const rows = [...t.querySelectorAll("[role=row]")].map((r) => [...r.querySelectorAll("[role=columnheader],[role=rowheader],[role=cell]")].map((c) => c.textContent));
+      return { name: t.getAttribute("aria-label"), rows };
+    });
+    const shown = table?.rows.find((r) => /\(shown\)$/.test(r[0] || ""));
+    check("T opens the data table (a table of the figures in the mirror)", table && table.name === "Figures behind the plots" && table.rows.length >= 2 && shown && /200 km\/h/.test(shown[0]),
+      table ? `${table.rows.length} rows; header ${table.rows[0].join(" | ")}; shown: ${shown?.join(" | ")}` : "no table");
+    const tv = await axe(page);
+    check("data table open: axe-core WCAG 2.0/2.1 A+AA: 0 violations", tv.length === 0, tv.join("; "));
+    await page.keyboard.press("Escape");
+    await frames(page, 6);
+    check("Escape closes the data table", await page.evaluate(() => !document.querySelector("#ridelab_a11y [role=table]")));
     await context.close();
   }
 

@@ -2,8 +2,9 @@
 //! attributes, its text (plain data, computed from the node alone; `mirror` applies it).
 //!
 //! Controls are native `<button>`s where HTML allows the role (buttons, tabs, check boxes,
-//! radio buttons, combo boxes, options, menu items: Enter, Space and a screen reader's
-//! activation all fire `click`), `<div role=slider|spinbutton|textbox tabindex=0>` otherwise.
+//! radio buttons, combo boxes, options, menu items, collapsing headers with `aria-expanded`:
+//! Enter, Space and a screen reader's activation all fire `click`),
+//! `<div role=slider|spinbutton|textbox tabindex=0>` otherwise. Scroll bars are left out.
 //! Names come from the node's `label` (as `aria-label`) or its `labelled_by` (as
 //! `aria-labelledby`); labels and headings carry their text as content.
 
@@ -29,18 +30,26 @@ pub fn element_id(id: u64) -> String {
 }
 
 /// The shape of `node`; `parent` is its parent's role (options of a list box, tabs of a tab
-/// list). `None` for nodes that are not mirrored (text runs: the field's value is enough).
+/// list). `None` for nodes that are not mirrored (text runs, scroll bars).
 pub fn shape(node: &Node, parent: Option<Role>) -> Option<Shape> {
     let role = node.role();
     let mut attrs: Vec<(&'static str, String)> = Vec::new();
     let mut text = None;
     let mut control = true;
     let tag = match role {
-        Role::TextRun => return None,
+        // Text runs: the field's value is enough. egui's scroll bars carry no value and take
+        // no action the mirror could send (a screen reader scrolls by moving through the
+        // content).
+        Role::TextRun | Role::ScrollBar => return None,
         Role::Button | Role::DefaultButton | Role::Link | Role::MenuItem => {
             button(node, parent, &mut attrs);
             "button"
         }
+        Role::DisclosureTriangle => {
+            disclosure(node, &mut attrs);
+            "button"
+        }
+
         Role::Tab
         | Role::CheckBox
         | Role::RadioButton
@@ -51,7 +60,7 @@ pub fn shape(node: &Node, parent: Option<Role>) -> Option<Shape> {
             stateful(node, &mut attrs);
             "button"
         }
-        Role::Slider | Role::SpinButton | Role::ScrollBar | Role::Meter => {
+        Role::Slider | Role::SpinButton | Role::Meter => {
             range(node, &mut attrs);
             "div"
         }
@@ -136,6 +145,13 @@ fn name(node: &Node, attrs: &mut Vec<(&'static str, String)>) {
     }
 }
 
+/// A collapsing header: a button that says whether its group is open.
+fn disclosure(node: &Node, attrs: &mut Vec<(&'static str, String)>) {
+    let open = node.is_expanded().unwrap_or(false);
+    attrs.push(("aria-expanded", open.to_string()));
+    attrs.push(("type", "button".to_owned()));
+}
+
 /// `aria-disabled` for a disabled node.
 fn disabled(node: &Node, mut attrs: Vec<(&'static str, String)>) -> Vec<(&'static str, String)> {
     if node.is_disabled() {
@@ -196,7 +212,6 @@ fn range(node: &Node, attrs: &mut Vec<(&'static str, String)>) {
     let r = match role {
         Role::Slider => "slider",
         Role::SpinButton => "spinbutton",
-        Role::ScrollBar => "scrollbar",
         _ => "meter",
     };
     attrs.push(("role", r.to_owned()));

@@ -4,6 +4,7 @@
 //! changed, and nodes gone from the tree are removed. The tree is never rebuilt.
 
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 use egui::accesskit::{Node, NodeId, Role, TreeUpdate};
 use wasm_bindgen::JsCast as _;
@@ -11,13 +12,47 @@ use web_sys::{Document, HtmlElement};
 
 use super::aria::{self, Shape};
 
+/// A hasher that passes the key through: AccessKit node ids from egui are already hashes (egui
+/// `Id`s), so hashing them again (SipHash) would only cost time on every node of every frame.
+#[derive(Default)]
+struct IdHasher(u64);
+
+impl Hasher for IdHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = self.0.rotate_left(8) ^ u64::from(b);
+        }
+    }
+
+    fn write_u64(&mut self, v: u64) {
+        self.0 = v;
+    }
+}
+
+/// A map keyed by node id.
+type IdMap<V> = HashMap<u64, V, BuildHasherDefault<IdHasher>>;
+
+/// Whether the children of a node of `role` are shown according to it (a tab list's buttons
+/// are tabs, a list box's options, a menu's menu items): only these parents are recorded.
+fn shapes_children(role: Role) -> bool {
+    matches!(
+        role,
+        Role::TabList | Role::ListBox | Role::Menu | Role::MenuListPopup
+    )
+}
+
 /// One mirrored node.
 struct Entry {
     /// Its element (`data-ak` = the node id).
     el: HtmlElement,
     /// The node as last applied.
     node: Node,
-    /// Its parent's role when last applied (a button in a list box is an option).
+    /// Its parent's role when last applied, if it shapes its children ([`shapes_children`]: a
+    /// button in a list box is an option).
     parent: Option<Role>,
     /// What was last written to the element.
     shape: Shape,
@@ -71,12 +106,12 @@ pub enum FocusMove {
 pub struct Mirror {
     document: Document,
     container: HtmlElement,
-    entries: HashMap<u64, Entry>,
+    entries: IdMap<Entry>,
     root: Option<u64>,
     focus: u64,
     frame: u64,
-    /// Scratch: the parent role of each node of the update being applied.
-    parents: HashMap<u64, Role>,
+    /// Scratch: the parent role of the nodes of the update whose parent shapes them.
+    parents: IdMap<Role>,
     /// Scratch: nodes whose children must be put in order.
     reorder: Vec<u64>,
 }
@@ -88,11 +123,11 @@ impl Mirror {
         Self {
             document,
             container,
-            entries: HashMap::new(),
+            entries: IdMap::default(),
             root: None,
             focus: u64::MAX,
             frame: 0,
-            parents: HashMap::new(),
+            parents: IdMap::default(),
             reorder: Vec::new(),
         }
     }
@@ -122,8 +157,10 @@ impl Mirror {
         }
         self.parents.clear();
         for (_, node) in &update.nodes {
-            for child in node.children() {
-                self.parents.insert(child.0, node.role());
+            if shapes_children(node.role()) {
+                for child in node.children() {
+                    self.parents.insert(child.0, node.role());
+                }
             }
         }
         let mut applied = Applied::default();

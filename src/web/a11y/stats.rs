@@ -7,9 +7,14 @@ use wasm_bindgen::prelude::*;
 
 use super::mirror::Applied;
 
+/// Frames kept for the percentiles (the last ones since the reset).
+const KEPT: usize = 512;
+
 /// Running figures over the frames since the last reset.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Default)]
 struct Stats {
+    /// The last [`KEPT`] frames' times (ms), oldest overwritten first.
+    recent: Vec<f64>,
     frames: u64,
     total_ms: f64,
     max_ms: f64,
@@ -26,6 +31,12 @@ thread_local! {
 pub fn record(ms: f64, applied: Applied) {
     STATS.with(|s| {
         let mut s = s.borrow_mut();
+        if s.recent.len() < KEPT {
+            s.recent.push(ms);
+        } else {
+            let i = (s.frames % KEPT as u64) as usize;
+            s.recent[i] = ms;
+        }
         s.frames += 1;
         s.total_ms += ms;
         s.max_ms = s.max_ms.max(ms);
@@ -35,23 +46,42 @@ pub fn record(ms: f64, applied: Applied) {
     });
 }
 
-/// The mirror's figures as JSON: `frames`, `mean_ms`, `max_ms`, `last_ms`, `nodes` (in the
-/// last frame's tree), `changed` (elements created or changed in it). `reset` starts over.
+/// The `q` quantile (0 to 1) of `sorted` (nearest rank), 0 for none.
+fn quantile(sorted: &[f64], q: f64) -> f64 {
+    if sorted.is_empty() {
+        return 0.0;
+    }
+    let rank = (q * sorted.len() as f64).ceil() as usize;
+    sorted[rank.clamp(1, sorted.len()) - 1]
+}
+
+/// The mirror's figures as JSON: `frames`, `mean_ms`, `p50_ms`, `p90_ms` (over the last 512
+/// frames), `max_ms`, `last_ms`, `nodes` (in the last frame's tree), `changed` (elements
+/// created or changed in it). `reset` starts over.
 #[wasm_bindgen]
 pub fn ridelab_a11y_stats(reset: bool) -> String {
     STATS.with(|s| {
-        let st = *s.borrow();
-        if reset {
-            *s.borrow_mut() = Stats::default();
-        }
+        let st = if reset {
+            std::mem::take(&mut *s.borrow_mut())
+        } else {
+            s.borrow().clone()
+        };
         let mean = if st.frames == 0 {
             0.0
         } else {
             st.total_ms / st.frames as f64
         };
+        let mut sorted = st.recent.clone();
+        sorted.sort_by(f64::total_cmp);
         format!(
-            "{{\"frames\":{},\"mean_ms\":{mean:.4},\"max_ms\":{:.4},\"last_ms\":{:.4},\"nodes\":{},\"changed\":{}}}",
-            st.frames, st.max_ms, st.last_ms, st.nodes, st.changed
+            "{{\"frames\":{},\"mean_ms\":{mean:.4},\"p50_ms\":{:.4},\"p90_ms\":{:.4},\"max_ms\":{:.4},\"last_ms\":{:.4},\"nodes\":{},\"changed\":{}}}",
+            st.frames,
+            quantile(&sorted, 0.5),
+            quantile(&sorted, 0.9),
+            st.max_ms,
+            st.last_ms,
+            st.nodes,
+            st.changed
         )
     })
 }
