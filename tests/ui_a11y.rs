@@ -471,9 +471,12 @@ fn the_data_table_gives_each_runs_figures_as_the_engine_found_them() {
     h.run();
     assert!(!h.state().table_open(), "Escape closes it");
     h.state_mut().set_view(ridelab::app::View::Velocity);
-    h.event(egui::Event::Text("t".into()));
+    // With a control focused, as a keyboard user always has one.
+    h.get_by_label("speed_kmh slider").focus();
     h.run();
-    assert!(h.state().table_open(), "T opens it");
+    h.key_press(egui::Key::T);
+    h.run();
+    assert!(h.state().table_open(), "T opens it, a slider focused");
     let rows = table_rows(&h, "Figures behind the plots");
     assert!(rows[0][1].1.contains("v_seat") && rows[0][1].1.contains("[mm/s]"));
     let s = h.state().summary().unwrap().clone();

@@ -43,7 +43,9 @@ pub const SHORTCUTS: [(&str, &str); 10] = [
 /// off); Escape closes the list, else the table, else the phone's controls sheet; not while a
 /// text field takes the keys.
 pub(super) fn handle(app: &mut RideLabApp, ctx: &Context) {
-    if ctx.egui_wants_keyboard_input() {
+    // (Not `egui_wants_keyboard_input`: that is any focused widget, and a keyboard user always
+    // has one.)
+    if ctx.text_edit_focused() {
         return;
     }
     let typed = |i: &egui::InputState, key: Key, text: &[&str]| {

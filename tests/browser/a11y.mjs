@@ -150,8 +150,9 @@ try {
     // The accessibility tree Chromium gives screen readers.
     const ax = await axTree(page);
     const sliders = ax.filter((n) => n.role === "slider");
+    // The 8-DOF car's parameters (the seat column's occupant, occupant_*, is not the car's: not in this panel).
     const paramNames = Object.entries(JSON.parse(await page.evaluate(() => window.ridelab.params())))
-      .filter(([, v]) => typeof v === "number").map(([k]) => k);
+      .filter(([k, v]) => typeof v === "number" && !k.startsWith("occupant")).map(([k]) => k);
     const missing = paramNames.filter((p) => !sliders.some((s) => s.name === `${p} slider`));
     figure("sliders in the accessibility tree", sliders.length);
     check("the accessibility tree lists a slider for every vehicle parameter of the controls panel", missing.length === 0 && paramNames.length > 10, `${sliders.length} sliders; missing ${missing.join(", ")}`);
@@ -160,7 +161,11 @@ try {
     // slider, even on a plain page: Chromium 156), so the text is read from the element Chromium named.
     const texts = await page.evaluate((names) => Object.fromEntries(names.map((n) => [n,
       document.querySelector(`#ridelab_a11y [role=slider][aria-label="${n}"]`)?.getAttribute("aria-valuetext") ?? null])), sliders.map((s) => s.name));
-    const unvalued = sliders.filter((s) => typeof s.value !== "number" || !new RegExp(`^${s.value} \\S`).test(String(texts[s.name])));
+    // (Chromium keeps the number as a 32-bit float: 1.4 reads 1.399999976.)
+    const unvalued = sliders.filter((s) => {
+      const m = /^(-?[\d.]+(?:e[+-]?\d+)?) \S/.exec(String(texts[s.name]));
+      return typeof s.value !== "number" || !m || Math.abs(Number(m[1]) - s.value) > 1e-6 * Math.max(1, Math.abs(s.value));
+    });
     check("… each with its value (tree) and its unit (aria-valuetext)", sliders.length > 0 && unvalued.length === 0, unvalued.slice(0, 5).map((s) => `${s.name}=${s.value} "${texts[s.name]}"`).join(", ") || sliders.slice(0, 3).map((s) => `${s.name}: ${s.value}, "${texts[s.name]}"`).join("; "));
     const kSeat = sliders.find((s) => s.name === "k_seat slider");
     check("k_seat's slider is 8000 and says 8000 N/m", kSeat && kSeat.value === 8000 && texts["k_seat slider"] === "8000 N/m", JSON.stringify(kSeat));
