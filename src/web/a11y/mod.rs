@@ -40,6 +40,10 @@ struct State {
     ctx: egui::Context,
     /// eframe's hidden text agent `<input>`, which takes the keyboard in a text field.
     text_agent: Option<HtmlElement>,
+    /// When the mirror last applied a tree (`performance.now()`, ms).
+    applied_at: f64,
+    /// An action from the DOM went into this frame's input: its result is applied at once.
+    acted: bool,
 }
 
 thread_local! {
@@ -82,6 +86,8 @@ pub fn install(ctx: &egui::Context, canvas: &HtmlElement) -> Result<(), String> 
             events: Vec::new(),
             ctx: ctx.clone(),
             text_agent,
+            applied_at: f64::NEG_INFINITY,
+            acted: false,
         });
     });
     ctx.enable_accesskit();

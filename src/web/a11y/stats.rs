@@ -1,5 +1,6 @@
-//! What the mirror costs per frame (`performance.now()` around the output hook), read by the
-//! browser tests through `window.wasmBindings.ridelab_a11y_stats()`.
+//! What the mirror costs per frame (`performance.now()` around the output hook, frames whose
+//! tree was held back included), read by the browser tests through
+//! `window.wasmBindings.ridelab_a11y_stats()`.
 
 use std::cell::RefCell;
 
@@ -16,6 +17,8 @@ struct Stats {
     /// The last [`KEPT`] frames' times (ms), oldest overwritten first.
     recent: Vec<f64>,
     frames: u64,
+    /// Frames whose tree was applied (the others were held back: `plugin::INTERVAL_MS`).
+    applied: u64,
     total_ms: f64,
     max_ms: f64,
     last_ms: f64,
@@ -27,8 +30,8 @@ thread_local! {
     static STATS: RefCell<Stats> = RefCell::new(Stats::default());
 }
 
-/// Records one frame: `ms` spent, what the update did.
-pub fn record(ms: f64, applied: Applied) {
+/// Records one frame: `ms` spent, what the update did (`None`: held back).
+pub fn record(ms: f64, applied: Option<Applied>) {
     STATS.with(|s| {
         let mut s = s.borrow_mut();
         if s.recent.len() < KEPT {
@@ -41,8 +44,11 @@ pub fn record(ms: f64, applied: Applied) {
         s.total_ms += ms;
         s.max_ms = s.max_ms.max(ms);
         s.last_ms = ms;
-        s.nodes = applied.nodes;
-        s.changed = applied.changed;
+        if let Some(a) = applied {
+            s.applied += 1;
+            s.nodes = a.nodes;
+            s.changed = a.changed;
+        }
     });
 }
 
@@ -55,7 +61,7 @@ fn quantile(sorted: &[f64], q: f64) -> f64 {
     sorted[rank.clamp(1, sorted.len()) - 1]
 }
 
-/// The mirror's figures as JSON: `frames`, `mean_ms`, `p50_ms`, `p90_ms` (over the last 512
+/// The mirror's figures as JSON: `frames`, `applied` (frames whose tree was applied), `mean_ms`, `p50_ms`, `p90_ms` (over the last 512
 /// frames), `max_ms`, `last_ms`, `nodes` (in the last frame's tree), `changed` (elements
 /// created or changed in it). `reset` starts over.
 #[wasm_bindgen]
@@ -74,8 +80,9 @@ pub fn ridelab_a11y_stats(reset: bool) -> String {
         let mut sorted = st.recent.clone();
         sorted.sort_by(f64::total_cmp);
         format!(
-            "{{\"frames\":{},\"mean_ms\":{mean:.4},\"p50_ms\":{:.4},\"p90_ms\":{:.4},\"max_ms\":{:.4},\"last_ms\":{:.4},\"nodes\":{},\"changed\":{}}}",
+            "{{\"frames\":{},\"applied\":{},\"mean_ms\":{mean:.4},\"p50_ms\":{:.4},\"p90_ms\":{:.4},\"max_ms\":{:.4},\"last_ms\":{:.4},\"nodes\":{},\"changed\":{}}}",
             st.frames,
+            st.applied,
             quantile(&sorted, 0.5),
             quantile(&sorted, 0.9),
             st.max_ms,
