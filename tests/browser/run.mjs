@@ -11,8 +11,8 @@
 // RIDELAB_SKIP_SMOKE=1 (skip smoke.mjs), RIDELAB_SKIP_LAYOUT=1 (skip layout.mjs: phone, tablet, laptop, projector and
 // presentation layouts on dist-test/), RIDELAB_SKIP_LINKS=1 (skip links.mjs: bad links and stored settings on dist/),
 // RIDELAB_MONKEY=1 (also run monkey.mjs: 3 minutes of seeded random input on dist-test/; RIDELAB_MONKEY_SEED replays;
-// opt-in until it has been run on a built site once), RIDELAB_A11Y=1 (also run a11y.mjs: axe-core, the accessibility
-// tree and the keyboard on dist-test/; opt-in until it has been run on a built site once).
+// opt-in until it has been run on a built site once), RIDELAB_SKIP_A11Y=1 (skip a11y.mjs: axe-core, the accessibility
+// tree and the keyboard on dist-test/, about 1.5 minutes).
 //
 // Prints one `ok  `/`FAIL` line per check, figures as `figure: …` lines, and finally `N passed, M failed`;
 // exits non-zero on any failure. Screenshots and figures.json land in tests/browser/artifacts/ (gitignored).
@@ -182,8 +182,7 @@ if (process.env.RIDELAB_SKIP_LAYOUT !== "1") await child("layout.mjs", "layout",
 // links.mjs: bad links and stored settings never break the page (the published site).
 if (process.env.RIDELAB_SKIP_LINKS !== "1") await child("links.mjs", "links", "RIDELAB_LINKS_PORT", smokeDist);
 // a11y.mjs: axe-core, Chromium's accessibility tree and the keyboard alone (the DOM mirror, src/web/a11y).
-// Opt-in (RIDELAB_A11Y=1) until it has run once on a built site.
-if (process.env.RIDELAB_A11Y === "1") await child("a11y.mjs", "a11y", "RIDELAB_A11Y_PORT", dist);
+if (process.env.RIDELAB_SKIP_A11Y !== "1") await child("a11y.mjs", "a11y", "RIDELAB_A11Y_PORT", dist);
 // monkey.mjs: three minutes of seeded random input and file drops on the test build (it finds tabs with the
 // locator); no panic, no console error, memory flat after the first minute. Opt-in (RIDELAB_MONKEY=1) until it
 // has run once on a built site.
