@@ -68,6 +68,17 @@ impl RideLabApp {
             .map_err(|e| e.to_string())
     }
 
+    /// `window.ridelab.seatOnFloor(floorCsv, seatCsv?)`: the seat of the page's vehicle (its
+    /// seat column and occupant settings) on the floor record `floor`, with `seat` the seat
+    /// identified from the pair: exactly [`crate::seat::seat_on_floor_json`], what
+    /// `ridelab seat --floor FLOOR [--seat SEAT] --json` prints with the same settings. Pure:
+    /// nothing on the page changes. The error is the engine's `field: message`, naming the
+    /// file (`floorCsv`, `seatCsv`), the line and the column.
+    pub fn handle_seat_on_floor(&self, floor: &str, seat: Option<&str>) -> Result<String, String> {
+        crate::seat::seat_on_floor_json(floor, seat, &self.settings.vehicle)
+            .map_err(|e| e.to_string())
+    }
+
     /// `window.ridelab.recordSummary()`: JSON of the record open in the Record tab,
     /// `{"name": file name, "shown": the Record tab is the central tab, "report": the report
     /// (as [`RideLabApp::handle_assess_record`])}`, or `null` when no record is open.

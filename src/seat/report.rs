@@ -97,7 +97,17 @@ fn percent(a: f64, b: f64) -> f64 {
 impl SeatReport {
     /// The report of `column` predicted on `floor` (no seat record).
     pub fn predict(column: &SeatColumn, floor: &Floor) -> Result<Self, InputError> {
-        let p: Prediction = predict(column, floor, |_| {})?;
+        Self::predict_with(column, floor, |_| {})
+    }
+
+    /// [`SeatReport::predict`] with `sink` seeing every analysis-grid sample of the predicted
+    /// time history (the page draws it from the same run that gives the figures).
+    pub fn predict_with(
+        column: &SeatColumn,
+        floor: &Floor,
+        sink: impl FnMut(Sample),
+    ) -> Result<Self, InputError> {
+        let p: Prediction = predict(column, floor, sink)?;
         let mut warnings = floor.warnings.clone();
         if let Some(w) = p.seat.crest_warning() {
             warnings.push(format!("seat: {w}"));
@@ -278,10 +288,11 @@ pub fn history_csv(rows: &[[f64; 4]]) -> String {
     out
 }
 
-/// The JSON of [`seat_on_floor`] on CSV texts without file names, the records' own columns
-/// read: what the page's `window.ridelab.seatOnFloor(floorCsv, seatCsv?)` returns with the
-/// page's vehicle, and what `ridelab seat --floor FLOOR [--seat SEAT] --json` prints. The
-/// error is `field: message`, naming the line and the column of bad input.
+/// The JSON of [`seat_on_floor`] on CSV texts, the records' own columns read: what the
+/// page's `window.ridelab.seatOnFloor(floorCsv, seatCsv?)` returns with the page's vehicle,
+/// and what `ridelab seat --floor FLOOR [--seat SEAT] --json` prints (the file names enter
+/// only the messages). The error is `field: message`, naming the file (`floorCsv` or
+/// `seatCsv`, the handle's arguments), the line and the column of bad input.
 pub fn seat_on_floor_json(
     floor_csv: &str,
     seat_csv: Option<&str>,
@@ -290,9 +301,12 @@ pub fn seat_on_floor_json(
     seat_on_floor(
         RecordText {
             text: floor_csv,
-            name: None,
+            name: Some("floorCsv"),
         },
-        seat_csv.map(|text| RecordText { text, name: None }),
+        seat_csv.map(|text| RecordText {
+            text,
+            name: Some("seatCsv"),
+        }),
         vehicle,
         &RecordOptions::default(),
     )

@@ -13,6 +13,7 @@
 //! | `tuneProgress()` | progress of the seat-tuning map, 0 to 1 |
 //! | `layout()` | JSON string of the last frame's arrangement: `{mode, present, touch, tab, screen, regions: {controls, plots, readout}}`, each region `{x, y, width, height}` in CSS px or `null` when hidden ([`crate::app::RideLabApp::layout_json`]) |
 //! | `assessRecord(csvText)` | JSON string of the ISO 2631-1 report of an accelerometer record, exactly `ridelab comfort FILE --json`; throws an `Error` naming the line and column; changes nothing on the page |
+//! | `seatOnFloor(floorCsv, seatCsv?)` | JSON string of the seat of the page's vehicle on the floor record (and, with `seatCsv`, the seat identified from the pair), exactly `ridelab seat --floor FLOOR [--seat SEAT] --json` with the page's settings; throws an `Error` naming the file (`floorCsv` / `seatCsv`), the line and the column; changes nothing on the page |
 //! | `recordSummary()` | JSON string of the record open in the Record tab (`{name, shown, report}`), or `null` |
 //! | `version` | the crate version (read-only property) |
 //! | `widgetRect(text)` | test build only (feature `test-locator`, see `locator`) |
@@ -70,6 +71,26 @@ impl RideLab {
         #[wasm_bindgen(js_name = csvText)] csv_text: &str,
     ) -> Result<String, JsError> {
         crate::app::RideLabApp::handle_assess_record(csv_text).map_err(|e| JsError::new(&e))
+    }
+
+    /// The seat of the page's vehicle (seat column, end stops, occupant) on the floor record
+    /// `floorCsv` as a JSON string; with `seatCsv` (a seat-pan record of the same ride) also
+    /// the seat identified from the pair and SEAT measured: exactly what
+    /// `ridelab seat --floor FLOOR [--seat SEAT] --json` prints with the same settings. A pure
+    /// function: nothing on the page changes. Throws an `Error` whose message names the file
+    /// (`floorCsv` or `seatCsv`), the line and the column of bad input, or the reason a pair
+    /// is refused.
+    #[wasm_bindgen(js_name = seatOnFloor)]
+    pub fn seat_on_floor(
+        &self,
+        #[wasm_bindgen(js_name = floorCsv)] floor_csv: &str,
+        #[wasm_bindgen(js_name = seatCsv)] seat_csv: Option<String>,
+    ) -> Result<String, JsError> {
+        self.shared
+            .borrow()
+            .app
+            .handle_seat_on_floor(floor_csv, seat_csv.as_deref())
+            .map_err(|e| JsError::new(&e))
     }
 
     /// JSON of the record open in the Record tab: `{"name", "shown" (the tab is in front),

@@ -240,7 +240,7 @@ try {
   figure("time to first frame (ms since navigation start, first WebGL draw)", Math.round(first.firstDraw));
   figure("first visit wall time incl. 300 ms settle (ms)", Date.now() - t0);
   const handle = await page.evaluate(() => {
-    const methods = ["summary", "params", "settings", "set", "study", "notices", "lastRunMs", "tuneProgress", "assessRecord", "recordSummary", "widgetRect"];
+    const methods = ["summary", "params", "settings", "set", "study", "notices", "lastRunMs", "tuneProgress", "assessRecord", "seatOnFloor", "recordSummary", "widgetRect"];
     return {
       typed: window.ridelab instanceof window.wasmBindings.RideLab,
       missing: methods.filter((m) => typeof window.ridelab[m] !== "function"),
@@ -248,7 +248,7 @@ try {
     };
   });
   check(
-    "window.ridelab (test build) is a RideLab with summary, params, settings, set, study, notices, lastRunMs, tuneProgress, assessRecord, recordSummary, widgetRect and version",
+    "window.ridelab (test build) is a RideLab with summary, params, settings, set, study, notices, lastRunMs, tuneProgress, assessRecord, seatOnFloor, recordSummary, widgetRect and version",
     handle.typed && handle.missing.length === 0 && typeof handle.version === "string" && handle.version.length > 0,
     `typed ${handle.typed}, missing [${handle.missing}], v${handle.version}`,
   );
@@ -532,6 +532,44 @@ try {
     }
   });
   check("assessRecord(bad) throws an Error naming the line and the column", badRecord.threw && badRecord.isError && /line 3/.test(badRecord.message) && /column 3/.test(badRecord.message), badRecord.message || "did not throw");
+
+  // 2k. seatOnFloor() against the native `ridelab seat --floor … [--seat …] --json`, with the page's settings:
+  // a standard input written by the CLI is the floor; the seat record is the CLI's predicted seat on it
+  // (k_seat 12000), so the pair identifies that seat.
+  const seatFloorPath = join(artifacts, "seat-floor.csv");
+  execFileSync(native, ["seat", "--input", "EM1", "--duration", "60", "--seed", "3", "--rate", "100", "--out", seatFloorPath]);
+  const seatHistPath = join(artifacts, "seat-history.csv");
+  execFileSync(native, ["seat", "--floor", seatFloorPath, "--set", "k_seat=12000", "--out", seatHistPath]);
+  const seatPanPath = join(artifacts, "seat-pan.csv");
+  const seatPanText = "t,a\n" + readFileSync(seatHistPath, "utf8").trim().split("\n").slice(1).map((l) => { const c = l.split(","); return `${c[0]},${c[2]}`; }).join("\n") + "\n";
+  writeFileSync(seatPanPath, seatPanText);
+  const seatFloorText = readFileSync(seatFloorPath, "utf8");
+  const nativeSeat = (...args) => J(execFileSync(native, ["seat", "--floor", seatFloorPath, ...args, "--json"], { encoding: "utf8", maxBuffer: 1 << 26 }));
+  const seatBefore = await stateOf();
+  const pageSeat = J(await page.evaluate((t) => window.ridelab.seatOnFloor(t), seatFloorText));
+  const cmpSeat = compareJson(pageSeat, nativeSeat());
+  check("seatOnFloor(floorCsv) equals native `ridelab seat --floor FILE --json` (every number to 1e-9 relative, the rest exactly)", cmpSeat.ok, `${cmpSeat.numbers} numbers, max rel diff ${cmpSeat.rel.toExponential(2)}${cmpSeat.what ? ` (${cmpSeat.what})` : ""}; SEAT ${pageSeat.seat_percent} %`);
+  const pagePair = J(await page.evaluate(([f, s]) => window.ridelab.seatOnFloor(f, s), [seatFloorText, seatPanText]));
+  const cmpPair = compareJson(pagePair, nativeSeat("--seat", seatPanPath));
+  check("seatOnFloor(floorCsv, seatCsv) equals native `ridelab seat --floor F --seat S --json` (identified, measured)", cmpPair.ok && pagePair.identified && pagePair.measured, `${cmpPair.numbers} numbers, max rel diff ${cmpPair.rel.toExponential(2)}${cmpPair.what ? ` (${cmpPair.what})` : ""}; f_n ${pagePair.identified?.f_n_hz} Hz, k_seat ${pagePair.identified?.k_seat} N/m`);
+  check("… and leaves the page as it was", JSON.stringify(await stateOf()) === JSON.stringify(seatBefore));
+  await page.evaluate(() => window.ridelab.set("k_seat", 12000));
+  const pageStiff = J(await page.evaluate((t) => window.ridelab.seatOnFloor(t), seatFloorText));
+  await page.evaluate(() => window.ridelab.set("k_seat", 8000));
+  const cmpStiff = compareJson(pageStiff, nativeSeat("--set", "k_seat=12000"));
+  check("seatOnFloor uses the page's settings: after set(\"k_seat\", 12000) it equals `ridelab seat --set k_seat=12000 --json`", cmpStiff.ok && pageStiff.column.k_seat === 12000, `max rel diff ${cmpStiff.rel.toExponential(2)}${cmpStiff.what ? ` (${cmpStiff.what})` : ""}`);
+  const seatThrows = (f, s) => page.evaluate(([f, s]) => {
+    try {
+      window.ridelab.seatOnFloor(f, s);
+      return { threw: false };
+    } catch (e) {
+      return { threw: true, isError: e instanceof Error, message: e.message };
+    }
+  }, [f, s]);
+  const badFloor = await seatThrows("t,a\n0,1\n0.01,x\n", undefined);
+  check("seatOnFloor(bad floor) throws an Error naming floorCsv, the line and the column", badFloor.threw && badFloor.isError && /floorCsv/.test(badFloor.message) && /line 3/.test(badFloor.message) && /column 2/.test(badFloor.message), badFloor.message || "did not throw");
+  const badSeat = await seatThrows(seatFloorText, "t,a\n0,1\n0.01,x\n");
+  check("seatOnFloor(floor, bad seat) throws an Error naming seatCsv, the line and the column", badSeat.threw && badSeat.isError && /seatCsv/.test(badSeat.message) && /line 3/.test(badSeat.message) && /column 2/.test(badSeat.message), badSeat.message || "did not throw");
 
   const phyphoxText = sineRecord('"Time (s)","Acceleration x (m/s^2)","Acceleration y (m/s^2)","Acceleration z (m/s^2)","Absolute acceleration (m/s^2)"',
     (t, a) => [t, ...a, Math.hypot(...a)].map((v) => v.toExponential(9).replace("e+", "E").replace("e", "E")).join(","));
