@@ -94,6 +94,9 @@ pub enum PlatformRequest {
     /// Open a file picker for an accelerometer record (`.csv`, `.txt`) and hand the chosen
     /// file to [`RideLabApp::record_opened`] ("Open record…").
     OpenRecord,
+    /// Open a file picker for a seat-pan record (`.csv`, `.txt`) and hand the chosen file to
+    /// [`RideLabApp::seat_record_opened`] ("Open seat record…" in "Seat on this floor").
+    OpenSeatRecord,
     /// Say this sentence to screen readers (the page's polite live region): each new run's
     /// result and the notices (`announce`).
     Announce(String),

@@ -9,6 +9,7 @@ use std::path::PathBuf;
 use crate::analysis::record::{Axis, RecordOptions};
 use crate::analysis::tune::TuneSettings;
 use crate::error::InputError;
+use crate::seat::inputs;
 use crate::seat::report::{history, history_csv};
 use crate::seat::tune::{FloorMetric, FloorTuneMap, tune_on_floor};
 use crate::seat::{Floor, InputClass, RecordText, SeatColumn, SeatReport, seat_on_floor};
@@ -54,13 +55,13 @@ pub struct Args {
     #[arg(long, value_name = "CLASS", value_parser = parse_input)]
     pub input: Option<InputClass>,
     /// Length of the standard input (s).
-    #[arg(long, value_name = "S", default_value_t = 120.0, requires = "input")]
+    #[arg(long, value_name = "S", default_value_t = inputs::DEFAULT_DURATION_S, requires = "input")]
     pub duration: f64,
     /// Seed of the standard input.
-    #[arg(long, value_name = "N", default_value_t = 1, requires = "input")]
+    #[arg(long, value_name = "N", default_value_t = inputs::DEFAULT_SEED, requires = "input")]
     pub seed: u64,
     /// Sample rate of the standard input (Hz).
-    #[arg(long, value_name = "HZ", default_value_t = 200.0, requires = "input")]
+    #[arg(long, value_name = "HZ", default_value_t = inputs::DEFAULT_RATE_HZ, requires = "input")]
     pub rate: f64,
     /// With --input: write the standard input (CSV t,a) here; with --floor: the predicted
     /// time history (CSV t,a_floor,a_seat,travel).
@@ -240,6 +241,15 @@ fn summary(m: &FloorTuneMap) -> String {
         map.c_seat.len(),
         map.travel_limit
     );
+    if map.failed_cells > 0 {
+        let _ = writeln!(
+            s,
+            "{} of {} cells refused (left blank); the first: {}",
+            map.failed_cells,
+            map.k_seat.len() * map.c_seat.len(),
+            map.first_failure.as_deref().unwrap_or("?")
+        );
+    }
     match map.best {
         Some(b) => {
             let _ = writeln!(

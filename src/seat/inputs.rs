@@ -22,6 +22,16 @@ use crate::road::random::Xoshiro256;
 /// Most samples of a generated record (2²², e.g. 70 min at 1 kHz).
 pub const MAX_INPUT_SAMPLES: usize = 1 << 22;
 
+/// Length of a standard input unless told (s): `ridelab seat --input` and the page's
+/// "Standard input". Default 120.
+pub const DEFAULT_DURATION_S: f64 = 120.0;
+
+/// Seed of a standard input unless told. Default 1.
+pub const DEFAULT_SEED: u64 = 1;
+
+/// Sample rate of a standard input unless told (Hz). Default 200.
+pub const DEFAULT_RATE_HZ: f64 = 200.0;
+
 /// One class of MODEL.md's table.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ClassSpec {

@@ -5,7 +5,9 @@
 //!
 //! Every cell is one time-domain prediction ([`super::predict`]) on the same prepared
 //! floor (read and upsampled once); the caller says how rows run (the command line: on every
-//! core, by `pipeline::parallel`).
+//! core, by `pipeline::parallel`). A cell whose prediction is refused stays NaN, and the map
+//! keeps the count and the first reason ([`TuneMap::failed_cells`],
+//! [`TuneMap::first_failure`]), as the paper-road map does.
 
 use serde::Serialize;
 
@@ -135,13 +137,18 @@ fn empty_map(
     })
 }
 
-/// A row of the map: the cells (value, travel) of one k_seat index; a refused cell is NaN.
-pub type Row = Vec<(f64, f64)>;
+/// A row of the map: the cells (value, travel) of one k_seat index, or why a cell's
+/// prediction was refused.
+pub type Row = Vec<Result<(f64, f64), InputError>>;
+
+/// Why the cells of a row that came back empty (a worker that failed) are NaN.
+const ROW_FAILED: &str = "a worker computing a row of the map failed";
 
 /// The map of `metric` over `settings`' ranges for `column` (its other settings) on `floor`.
 /// `rows(n, f)` computes the n rows `f(0) … f(n − 1)` in order (e.g. on every core with
 /// `pipeline::parallel::map`; `None` for a row that failed):
-/// [`sequential`] runs them here.
+/// [`sequential`] runs them here. Refused cells and failed rows stay NaN and are counted in
+/// the map's `failed_cells` with the first reason in `first_failure`.
 pub fn tune_on_floor<R>(
     column: &SeatColumn,
     floor: &Floor,
@@ -157,14 +164,26 @@ where
     let (ks, cs) = (&map.k_seat, &map.c_seat);
     let row = |i: usize| -> Row {
         cs.iter()
-            .map(|&c| cell(column, floor, metric, ks[i], c).unwrap_or((f64::NAN, f64::NAN)))
+            .map(|&c| cell(column, floor, metric, ks[i], c))
             .collect()
     };
     let computed = rows(ks.len(), &row);
     for (i, row) in computed.into_iter().enumerate() {
-        for (j, (v, t)) in row.into_iter().flatten().enumerate() {
-            map.values[i][j] = v;
-            map.travel[i][j] = t;
+        let Some(row) = row else {
+            let e = InputError::new("tune", ROW_FAILED);
+            for _ in 0..map.c_seat.len() {
+                map.record_failure(&e);
+            }
+            continue;
+        };
+        for (j, r) in row.into_iter().enumerate() {
+            match r {
+                Ok((v, t)) => {
+                    map.values[i][j] = v;
+                    map.travel[i][j] = t;
+                }
+                Err(e) => map.record_failure(&e),
+            }
         }
     }
     map.best = map.best_within(map.travel_limit);
@@ -219,7 +238,8 @@ impl FloorTuneJob {
         self.next >= self.cells()
     }
 
-    /// Computes the next cell (a refused cell stays NaN); false when already complete.
+    /// Computes the next cell (a refused cell stays NaN and is counted in the map's
+    /// `failed_cells`); false when already complete.
     pub fn step(&mut self) -> bool {
         if self.is_done() {
             return false;
@@ -227,9 +247,12 @@ impl FloorTuneJob {
         let n = self.out.map.c_seat.len();
         let (i, j) = (self.next / n, self.next % n);
         let (k, c) = (self.out.map.k_seat[i], self.out.map.c_seat[j]);
-        if let Ok((v, t)) = cell(&self.column, &self.floor, self.metric, k, c) {
-            self.out.map.values[i][j] = v;
-            self.out.map.travel[i][j] = t;
+        match cell(&self.column, &self.floor, self.metric, k, c) {
+            Ok((v, t)) => {
+                self.out.map.values[i][j] = v;
+                self.out.map.travel[i][j] = t;
+            }
+            Err(e) => self.out.map.record_failure(&e),
         }
         self.next += 1;
         if self.is_done() {
@@ -267,6 +290,8 @@ mod tests {
         while job.step() {}
         assert_eq!(job.map(), &all);
         assert!(all.map.values.iter().flatten().all(|v| v.is_finite()));
+        assert_eq!(all.map.failed_cells, 0);
+        assert_eq!(all.map.first_failure, None);
         // SEAT is a_w over the floor's a_w: the best cell is the lowest a_w within the limit
         let best = all.map.best.unwrap();
         for (i, row) in all.map.values.iter().enumerate() {
@@ -276,5 +301,37 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn failed_rows_are_counted_with_their_reason_not_left_silently_nan() {
+        let x = InputClass::from_name("input", "EM1")
+            .unwrap()
+            .generate(12.0, 200.0, 2)
+            .unwrap();
+        let floor = Floor::from_samples(&x, 1.0 / 200.0, "em1").unwrap();
+        let column = SeatColumn::of(&Vehicle::paper());
+        let settings = TuneSettings {
+            grid: 3,
+            ..TuneSettings::default()
+        };
+        // A runner whose worker for row 1 fails (returns no row).
+        let map = tune_on_floor(&column, &floor, &settings, FloorMetric::Aw, |n, f| {
+            (0..n).map(|i| (i != 1).then(|| f(i))).collect()
+        })
+        .unwrap();
+        assert_eq!(map.map.failed_cells, 3);
+        assert!(
+            map.map
+                .first_failure
+                .as_deref()
+                .is_some_and(|m| m.contains(ROW_FAILED)),
+            "{:?}",
+            map.map.first_failure
+        );
+        assert!(map.map.values[1].iter().all(|v| v.is_nan()));
+        assert!(map.map.values[0].iter().all(|v| v.is_finite()));
+        let json = serde_json::to_value(&map).unwrap();
+        assert_eq!(json["map"]["failed_cells"], 3);
     }
 }

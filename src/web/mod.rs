@@ -68,6 +68,9 @@ enum OpenAs {
     Content,
     /// "Open record…": read as a record ([`RideLabApp::record_opened`]).
     Record,
+    /// "Open seat record…": the seat record of the floor shown
+    /// ([`RideLabApp::seat_record_opened`]).
+    SeatRecord,
 }
 
 impl Shared {
@@ -94,6 +97,7 @@ impl eframe::App for WebApp {
                 match how {
                     OpenAs::Content => sh.app.file_opened(&name, &text),
                     OpenAs::Record => sh.app.record_opened(&name, &text),
+                    OpenAs::SeatRecord => sh.app.seat_record_opened(&name, &text),
                 }
             }
             sh.app.ui(ui);

@@ -98,6 +98,7 @@ fn perform_one(shared: &SharedRc, req: PlatformRequest) -> Result<(), String> {
         } => download(&filename, &mime, &contents),
         PlatformRequest::OpenFile => open_file(shared, OPEN_ACCEPT, OpenAs::Content),
         PlatformRequest::OpenRecord => open_file(shared, RECORD_ACCEPT, OpenAs::Record),
+        PlatformRequest::OpenSeatRecord => open_file(shared, RECORD_ACCEPT, OpenAs::SeatRecord),
         PlatformRequest::SavePicture { filename } => save_picture(shared, filename),
         PlatformRequest::Announce(text) => {
             super::a11y::announce(&text);

@@ -57,6 +57,9 @@ pub struct Heatmap<'m> {
     pub log_colours: bool,
     /// The best cell within the limit, once the map is complete.
     pub best: Option<Best>,
+    /// The name and unit of what the cells hold when it is not the map's own metric (the
+    /// map on a floor shows SEAT in %); `None`: the metric's.
+    pub label: Option<(&'static str, &'static str)>,
 }
 
 impl Heatmap<'_> {
@@ -83,9 +86,12 @@ impl Heatmap<'_> {
         draw_contour(&painter, &g, map, limit);
         painter.rect_stroke(g.rect, 0.0, Stroke::new(1.0, ink.text), StrokeKind::Outside);
         draw_axes(&painter, &g, &ink);
-        draw_colour_legend(&painter, &g, map, &scale, &ink, limit);
+        let label = self
+            .label
+            .unwrap_or((metric_label(map.metric), metric_unit(map.metric)));
+        draw_colour_legend(&painter, &g, &scale, &ink, limit, label);
         draw_markers(&painter, &g, &ink, vehicle, self.best);
-        (g.rect, interact(response, &painter, &g, map))
+        (g.rect, interact(response, &painter, &g, map, label))
     }
 }
 
@@ -288,10 +294,10 @@ fn draw_axes(painter: &egui::Painter, g: &MapGeometry, ink: &Ink) {
 fn draw_colour_legend(
     painter: &egui::Painter,
     g: &MapGeometry,
-    map: &TuneMap,
     scale: &ColourRange,
     ink: &Ink,
     limit: f64,
+    (name, unit): (&str, &str),
 ) {
     let tick = Stroke::new(1.0, ink.text);
     let bar = Rect::from_min_max(
@@ -328,7 +334,7 @@ fn draw_colour_legend(
     painter.text(
         pos2(bar.left(), bar.top() - 6.0),
         Align2::LEFT_BOTTOM,
-        format!("{} ({})", metric_label(map.metric), metric_unit(map.metric)),
+        format!("{name} ({unit})"),
         ink.font.clone(),
         ink.text,
     );
@@ -387,6 +393,7 @@ fn interact(
     painter: &egui::Painter,
     g: &MapGeometry,
     map: &TuneMap,
+    (name, unit): (&str, &str),
 ) -> Vec<ExtrasAction> {
     let mut actions = Vec::new();
     let mut response = response;
@@ -405,8 +412,6 @@ fn interact(
             map.values[i][j],
             map.travel[i][j],
         );
-        let unit = metric_unit(map.metric);
-        let name = metric_label(map.metric);
         response = response.on_hover_ui_at_pointer(|ui| {
             ui.label(format!("k_seat = {k:.0} N/m"));
             ui.label(format!("c_seat = {c:.0} N·s/m"));

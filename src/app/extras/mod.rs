@@ -17,7 +17,7 @@ pub mod tune;
 pub use car::CarView;
 pub use car_pose::{CarPose, ContactMarks, car_pose, interpolate_row};
 pub use frf::FrfView;
-pub use heatmap::{cell_at, cell_rect};
+pub use heatmap::{Heatmap, cell_at, cell_rect};
 pub use modes::ModesView;
 pub use tune::TuneView;
 

@@ -367,6 +367,7 @@ impl TuneView {
             travel_limit: self.settings.travel_limit,
             log_colours: self.log_colours,
             best,
+            label: None,
         };
         let (rect, actions) = shown.ui(ui, vehicle);
         self.map_rect = Some(rect);

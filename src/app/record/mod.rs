@@ -8,12 +8,17 @@
 //! The engine does every computation (figures, weighting, running r.m.s., and the record's
 //! lines decimated for drawing: [`record::open_record`]); this module lays out, and decimates
 //! only the model's run for its overlay ([`super::decimate::min_max`]). The readout panel's
-//! part is in [`readout`].
+//! part is in [`readout`]. "Seat on this floor" — the page's seat on the record's vertical
+//! axis or on a standard input, the seat record's identification, the map on the floor — is
+//! in [`seat_floor`], [`seat_pair`] and [`seat_map`].
 
 use egui::{RichText, Ui, Vec2b};
 use egui_plot::{Line, LineStyle, Plot, Span};
 
 mod readout;
+mod seat_floor;
+mod seat_map;
+mod seat_pair;
 
 pub(super) use readout::show as readout;
 
@@ -68,6 +73,8 @@ pub struct RecordView {
     shift_s: f64,
     /// The model's lines, for the run of this id.
     model: Option<(u64, Result<ModelLines, String>)>,
+    /// "Seat on this floor".
+    seat: seat_floor::SeatFloorView,
 }
 
 /// A record read and assessed.
@@ -161,6 +168,7 @@ impl RideLabApp {
         match record::open_record(text, Some(name), &RecordOptions::default()) {
             Ok(opened) => {
                 let loaded = Loaded::new(name, opened);
+                self.record.seat.record_opened(name, text);
                 self.notice(format!(
                     "Record loaded from {name} (shown in the Record tab)."
                 ));
@@ -252,6 +260,10 @@ fn info_line(l: &Loaded) -> String {
 /// Draws the tab.
 pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
     toolbar(app, ui);
+    if app.record.seat.shown {
+        seat_floor::show(app, ui);
+        return;
+    }
     if app.record.loaded.is_none() {
         empty_state(app, ui);
         return;
@@ -318,12 +330,17 @@ fn toolbar(app: &mut RideLabApp, ui: &mut Ui) {
         {
             app.outbox.push(super::PlatformRequest::OpenRecord);
         }
+        ui.toggle_value(&mut app.record.seat.shown, "Seat on this floor")
+            .on_hover_text(
+                "The page's seat driven by this record's vertical axis, or by a standard \
+                 seat-test input (EM1 … AG3) without a file",
+            );
         if let Some(l) = &app.record.loaded {
             ui.label(RichText::new(&l.name).strong());
             ui.label(RichText::new(info_line(l)).small());
         }
     });
-    if app.record.loaded.is_none() {
+    if app.record.loaded.is_none() || app.record.seat.shown {
         return;
     }
     let speed = format_sig(app.settings.scenario.speed_kmh, 4);

@@ -1,4 +1,5 @@
-//! The readout panel while the Record tab shows a record: the record itself (format, samples,
+//! The readout panel while the Record tab shows a record ("Seat on this floor" has its own,
+//! [`super::seat_floor::readout`]): the record itself (format, samples,
 //! rates, duration, gravity), the vibration and health total values, the model's seat beside
 //! the record's vertical axis ("Compare with the model"), per axis a_w with its class, VDV,
 //! MTVV, crest factor, peak and mean, and the warnings.
@@ -15,6 +16,10 @@ use crate::app::{RideLabApp, theme};
 /// The record's figures in the readout panel (while the Record tab is shown); `false` if no
 /// record is open (the panel then shows the run's readout).
 pub(in crate::app) fn show(app: &mut RideLabApp, ui: &mut Ui) -> bool {
+    if app.record.seat.shown {
+        super::seat_floor::readout(app, ui);
+        return true;
+    }
     if app.record.loaded.is_none() {
         return false;
     }

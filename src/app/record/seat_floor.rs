@@ -1,0 +1,518 @@
+//! The Record tab's "Seat on this floor" (MODEL.md, "The seat on a measured floor"): the
+//! page's seat — the same seat settings and sliders (m_seat, k_seat, c_seat, seat_stroke,
+//! k_seat_stop, the occupant) — driven by the vertical axis of the record opened, or by a
+//! standard seat-test input (EM1 … AG3, [`crate::seat::inputs`]) made here without a file.
+//!
+//! The engine predicts ([`SeatReport::predict_with`]: the figures and the time history from
+//! one run), again whenever the seat's settings or the floor change; this module keeps the
+//! floor, decimates the history for drawing ([`crate::app::decimate::min_max`]) and lays out
+//! the plot of the predicted seat acceleration over the floor's and, in the readout panel,
+//! SEAT, a_w, VDV, the largest travel and the end-stop hits. The seat record's
+//! identification is [`super::seat_pair`]'s, the map on the floor [`super::seat_map`]'s.
+
+use egui::{RichText, Ui};
+use egui_plot::{Line, Plot};
+
+use super::seat_map::FloorMapView;
+use super::seat_pair::Pair;
+use crate::analysis::record::RecordOptions;
+use crate::app::format::format_sig;
+use crate::app::legend::{LegendEntry, legend};
+use crate::app::{PlatformRequest, RideLabApp, decimate, describe, theme};
+use crate::seat::inputs::{self, CLASSES, InputClass};
+use crate::seat::predict::Sample;
+use crate::seat::{Floor, SeatColumn, SeatReport};
+
+/// Where the seat's floor comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FloorSource {
+    /// The vertical axis of the record open in the tab.
+    Record,
+    /// A standard seat-test input made here ([`InputChoice`]).
+    #[default]
+    Standard,
+}
+
+/// A standard input: class, length, seed and rate, with `ridelab seat --input`'s defaults.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct InputChoice {
+    /// Index into [`CLASSES`]. Default 0 (EM1).
+    pub class: usize,
+    /// Length (s). Default [`inputs::DEFAULT_DURATION_S`] (120).
+    pub duration_s: f64,
+    /// Seed of the random phases. Default [`inputs::DEFAULT_SEED`] (1).
+    pub seed: u64,
+    /// Sample rate (Hz). Default [`inputs::DEFAULT_RATE_HZ`] (200).
+    pub rate_hz: f64,
+}
+
+impl Default for InputChoice {
+    fn default() -> Self {
+        Self {
+            class: 0,
+            duration_s: inputs::DEFAULT_DURATION_S,
+            seed: inputs::DEFAULT_SEED,
+            rate_hz: inputs::DEFAULT_RATE_HZ,
+        }
+    }
+}
+
+impl InputChoice {
+    /// The class's name (`EM1`, …).
+    pub fn name(&self) -> &'static str {
+        CLASSES[self.class.min(CLASSES.len() - 1)].name
+    }
+
+    /// The floor record of this choice, made by the engine ([`InputClass::generate`]).
+    fn floor(&self) -> Result<Floor, String> {
+        let class = InputClass::of(CLASSES[self.class.min(CLASSES.len() - 1)]);
+        let x = class
+            .generate(self.duration_s, self.rate_hz, self.seed)
+            .map_err(|e| e.to_string())?;
+        let mut floor = Floor::from_samples(&x, 1.0 / self.rate_hz, "standard input")
+            .map_err(|e| e.to_string())?;
+        floor.channel = class.spec.name.to_owned();
+        Ok(floor)
+    }
+}
+
+/// A floor made ready by the engine, with the id its results are cached under.
+pub(super) struct Built {
+    /// Changes with every new floor.
+    pub(super) id: u64,
+    /// The floor, or why it could not be made.
+    pub(super) floor: Result<Floor, String>,
+    /// What the floor is ("the record ride.csv, axis z", "EM1, 120 s at 200 Hz, seed 1").
+    pub(super) label: String,
+}
+
+/// The floor record opened in the tab: its text (the seat record is identified against it).
+pub(super) struct RecordFloor {
+    pub(super) name: String,
+    pub(super) text: String,
+    pub(super) built: Built,
+}
+
+/// The predicted seat on the floor: the report and its lines, decimated.
+pub(super) struct Lines {
+    pub(super) report: SeatReport,
+    floor: Vec<[f64; 2]>,
+    seat: Vec<[f64; 2]>,
+}
+
+/// State of "Seat on this floor".
+#[derive(Default)]
+pub struct SeatFloorView {
+    /// The section is shown in the tab (instead of the record's axes).
+    pub(super) shown: bool,
+    source: FloorSource,
+    /// The standard input's choice.
+    pub(super) input: InputChoice,
+    pub(super) record_floor: Option<RecordFloor>,
+    standard: Option<(InputChoice, Built)>,
+    next_id: u64,
+    lines: Option<((SeatColumn, u64), Result<Lines, String>)>,
+    /// The seat record and its identification.
+    pub(super) pair: Option<Pair>,
+    /// The tuning map on the floor.
+    pub(super) map: FloorMapView,
+}
+
+impl SeatFloorView {
+    fn new_id(&mut self) -> u64 {
+        self.next_id += 1;
+        self.next_id
+    }
+
+    /// A record was opened in the tab: its vertical axis becomes the seat's floor.
+    pub(super) fn record_opened(&mut self, name: &str, text: &str) {
+        let floor = Floor::from_text(text, Some(name), &RecordOptions::default())
+            .map_err(|e| e.to_string());
+        let label = match &floor {
+            Ok(f) => format!("the record {name}, axis {}", f.channel),
+            Err(_) => format!("the record {name}"),
+        };
+        let id = self.new_id();
+        self.record_floor = Some(RecordFloor {
+            name: name.to_owned(),
+            text: text.to_owned(),
+            built: Built { id, floor, label },
+        });
+        // A seat record belongs to the ride of the floor it was opened with.
+        self.pair = None;
+        self.source = FloorSource::Record;
+    }
+
+    /// The floor in use, made if it is a standard input not made yet.
+    pub(super) fn floor(&mut self) -> Option<&Built> {
+        self.make_standard();
+        self.current()
+    }
+
+    /// Makes the standard input when it is the source and its choice changed.
+    fn make_standard(&mut self) {
+        let choice = self.input;
+        if self.source != FloorSource::Standard
+            || self.standard.as_ref().is_some_and(|(c, _)| *c == choice)
+        {
+            return;
+        }
+        let id = self.new_id();
+        let built = Built {
+            id,
+            floor: choice.floor(),
+            label: format!(
+                "{}, {} s at {} Hz, seed {}",
+                choice.name(),
+                format_sig(choice.duration_s, 6),
+                format_sig(choice.rate_hz, 6),
+                choice.seed
+            ),
+        };
+        self.standard = Some((choice, built));
+    }
+
+    /// The floor in use as last made.
+    fn current(&self) -> Option<&Built> {
+        match self.source {
+            FloorSource::Record => self.record_floor.as_ref().map(|r| &r.built),
+            FloorSource::Standard => self.standard.as_ref().map(|(_, b)| b),
+        }
+    }
+
+    /// The predicted seat, once [`RideLabApp::refresh_seat_floor`] has run.
+    pub(super) fn lines(&self) -> Option<&Result<Lines, String>> {
+        self.lines.as_ref().map(|(_, l)| l)
+    }
+}
+
+/// The prediction of `column` on `floor` with its lines on the record's grid, decimated.
+fn predict_lines(column: &SeatColumn, floor: &Floor) -> Result<Lines, String> {
+    let n = floor.grid_len();
+    let (mut t, mut af, mut aseat) = (
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+    );
+    let report = SeatReport::predict_with(column, floor, |s: Sample| {
+        if s.index.is_multiple_of(floor.factor) {
+            t.push(s.index as f64 * floor.dt);
+            af.push(s.a_floor);
+            aseat.push(s.a_seat);
+        }
+    })
+    .map_err(|e| e.to_string())?;
+    Ok(Lines {
+        report,
+        floor: decimate::min_max(&t, &af, decimate::MAX_POINTS),
+        seat: decimate::min_max(&t, &aseat, decimate::MAX_POINTS),
+    })
+}
+
+impl RideLabApp {
+    /// Brings "Seat on this floor" up to date: the floor (a standard input is made when its
+    /// choice changes) and the prediction with the current seat settings (again only when
+    /// they or the floor change).
+    pub(super) fn refresh_seat_floor(&mut self) {
+        let column = SeatColumn::of(&self.settings.vehicle);
+        let view = &mut self.record.seat;
+        view.make_standard();
+        let Some(built) = view.current() else {
+            view.lines = None;
+            return;
+        };
+        let key = (column, built.id);
+        if view.lines.as_ref().is_some_and(|(k, _)| *k == key) {
+            return;
+        }
+        let lines = match &built.floor {
+            Ok(f) => predict_lines(&column, f),
+            Err(e) => Err(e.clone()),
+        };
+        view.lines = Some((key, lines));
+    }
+
+    /// Whether "Seat on this floor" is shown in the Record tab.
+    pub fn seat_floor_shown(&self) -> bool {
+        self.record.seat.shown
+    }
+
+    /// Shows "Seat on this floor" in the Record tab (and brings the tab to the front), or the
+    /// record's axes again.
+    pub fn show_seat_floor(&mut self, on: bool) {
+        self.record.seat.shown = on;
+        if on {
+            self.tab = crate::app::Tab::Record;
+        }
+    }
+
+    /// The report of the seat on the floor shown (brought up to date with the settings), or
+    /// why there is none.
+    pub fn seat_floor_report(&mut self) -> Option<Result<&SeatReport, &str>> {
+        self.refresh_seat_floor();
+        self.record
+            .seat
+            .lines()
+            .map(|l| l.as_ref().map(|l| &l.report).map_err(String::as_str))
+    }
+}
+
+/// The section in the tab's central area.
+pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
+    app.refresh_seat_floor();
+    egui::ScrollArea::vertical()
+        .id_salt("ridelab_seat_floor_scroll")
+        .auto_shrink([false, false])
+        .show(ui, |ui| {
+            let h = ui.heading("Seat on this floor");
+            describe::heading(&h, 2);
+            ui.add(
+                egui::Label::new(
+                    RichText::new(
+                        "The page's seat (the Seat sliders, seat_stroke, the occupant) driven by \
+                         a floor's vertical acceleration: the record opened, or a standard \
+                         seat-test input. The figures are in the readout panel; they follow \
+                         every slider.",
+                    )
+                    .small(),
+                )
+                .wrap(),
+            );
+            source_rows(app, ui);
+            column_line(app, ui);
+            ui.horizontal_wrapped(|ui| {
+                let has_record = app.record.seat.source == FloorSource::Record
+                    && app.record.seat.record_floor.is_some();
+                let open = ui
+                    .add_enabled(has_record, egui::Button::new("Open seat record…"))
+                    .on_hover_text(
+                        "A seat-pan record of the same ride (a second phone on the seat): the \
+                         seat's f_n, ζ, k_seat and c_seat identified from the pair",
+                    )
+                    .on_disabled_hover_text("Open the floor record first (\"Open record…\")");
+                if open.clicked() {
+                    app.outbox.push(PlatformRequest::OpenSeatRecord);
+                }
+                ui.toggle_value(&mut app.record.seat.map.on, "Tuning map on this floor")
+                    .on_hover_text("The seat figure over k_seat × c_seat on this floor");
+            });
+            ui.add_space(4.0);
+            match app.record.seat.lines() {
+                Some(Ok(l)) => history_plot(ui, l),
+                Some(Err(e)) => {
+                    ui.colored_label(theme::ERROR, format!("No prediction on this floor: {e}"));
+                }
+                None => {
+                    ui.label("Open a record, or choose a standard input.");
+                }
+            }
+            super::seat_pair::show(app, ui);
+            super::seat_map::show(app, ui);
+        });
+}
+
+/// The floor's source, and the standard input's class, length, seed and rate.
+fn source_rows(app: &mut RideLabApp, ui: &mut Ui) {
+    let view = &mut app.record.seat;
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Floor:");
+        let record = view.record_floor.as_ref().map(|r| r.name.clone());
+        ui.add_enabled_ui(record.is_some(), |ui| {
+            ui.radio_value(
+                &mut view.source,
+                FloorSource::Record,
+                match &record {
+                    Some(n) => format!("the record's vertical axis ({n})"),
+                    None => "the record's vertical axis (none open)".to_owned(),
+                },
+            );
+        });
+        ui.radio_value(&mut view.source, FloorSource::Standard, "Standard input");
+    });
+    if view.source != FloorSource::Standard {
+        return;
+    }
+    let choice = &mut view.input;
+    ui.horizontal_wrapped(|ui| {
+        let name = ui.label("class:").id;
+        egui::ComboBox::from_id_salt("ridelab_seat_input_class")
+            .selected_text(choice.name())
+            .show_ui(ui, |ui| {
+                for (i, c) in CLASSES.iter().enumerate() {
+                    let text = match c.alias {
+                        Some(a) => format!("{} = {a}", c.name),
+                        None => c.name.to_owned(),
+                    };
+                    ui.selectable_value(&mut choice.class, i, text);
+                }
+            })
+            .response
+            .labelled_by(name)
+            .on_hover_text(
+                "ISO 7096 earth-moving machinery (EM), EN 13490 industrial trucks (IT), ISO \
+                 5007 tractors (AG): the class's PSD, as tabulated by HVLab",
+            );
+        let name = ui.label("duration:").id;
+        ui.add(
+            egui::DragValue::new(&mut choice.duration_s)
+                .range(0.0..=1.0e5)
+                .speed(1.0)
+                .suffix(" s"),
+        )
+        .labelled_by(name);
+        let name = ui.label("seed:").id;
+        ui.add(egui::DragValue::new(&mut choice.seed).speed(1.0))
+            .labelled_by(name);
+        let name = ui.label("rate:").id;
+        ui.add(
+            egui::DragValue::new(&mut choice.rate_hz)
+                .range(1.0..=1.0e5)
+                .speed(1.0)
+                .suffix(" Hz"),
+        )
+        .labelled_by(name);
+    });
+}
+
+/// The seat column in use, in words.
+fn column_line(app: &RideLabApp, ui: &mut Ui) {
+    let c = SeatColumn::of(&app.settings.vehicle);
+    let mut text = format!(
+        "Seat: m_seat {} kg, k_seat {} N/m, c_seat {} N·s/m (f_n {} Hz, ζ {}), occupant {}",
+        format_sig(c.m_seat, 4),
+        format_sig(c.k_seat, 5),
+        format_sig(c.c_seat, 5),
+        format_sig(c.natural_frequency_hz(), 3),
+        format_sig(c.damping_ratio(), 3),
+        c.occupant.model.name()
+    );
+    if let Some(s) = c.seat_stroke {
+        text.push_str(&format!(", end stops at ±{} mm", format_sig(s * 1000.0, 4)));
+    }
+    text.push_str(" — change them with the Seat sliders in the controls.");
+    ui.add(egui::Label::new(RichText::new(text).small()).wrap());
+}
+
+const FLOOR_C: egui::Color32 = egui::Color32::from_rgb(160, 160, 160);
+const SEAT_C: egui::Color32 = theme::LIVE;
+
+/// The predicted seat acceleration over the floor's.
+fn history_plot(ui: &mut Ui, l: &Lines) {
+    let entry = |label: &str, color| LegendEntry {
+        label: label.to_owned(),
+        color,
+        dashed: false,
+        strong: false,
+    };
+    legend(
+        ui,
+        &[
+            entry("floor a_f (measured or standard)", FLOOR_C),
+            entry("predicted seat pan a_s", SEAT_C),
+        ],
+    );
+    let h = (ui.available_height() * 0.5).clamp(180.0, 360.0);
+    let resp = Plot::new("ridelab_seat_floor_history")
+        .height(h)
+        .x_axis_label("t [s]")
+        .y_axis_label("m/s²")
+        .allow_scroll(false)
+        .y_axis_min_width(48.0)
+        .show(ui, |p| {
+            p.line(
+                Line::new("floor a_f", l.floor.clone())
+                    .color(FLOOR_C)
+                    .width(1.0),
+            );
+            p.line(
+                Line::new("predicted seat a_s", l.seat.clone())
+                    .color(SEAT_C)
+                    .width(1.4),
+            );
+        });
+    let r = &l.report;
+    describe::expose(
+        ui,
+        resp.response.id,
+        "Plot of the predicted seat acceleration over the floor's",
+        &format!(
+            "floor a_w {} m/s², peak {} m/s²; seat a_w {} m/s², peak {} m/s²; SEAT {} %",
+            format_sig(r.floor.aw_rms, 4),
+            format_sig(r.floor.peak, 4),
+            format_sig(r.seat.aw_rms, 4),
+            format_sig(r.seat.peak, 4),
+            format_sig(r.seat_percent, 4)
+        ),
+    );
+}
+
+/// The figures in the readout panel while "Seat on this floor" is shown.
+pub(super) fn readout(app: &mut RideLabApp, ui: &mut Ui) {
+    app.refresh_seat_floor();
+    egui::ScrollArea::vertical()
+        .auto_shrink([false, false])
+        .show(ui, |ui| {
+            ui.add_space(4.0);
+            let h = ui.heading("Seat on the floor");
+            describe::heading(&h, 2);
+            let label = app
+                .record
+                .seat
+                .floor()
+                .map(|b| b.label.clone())
+                .unwrap_or_else(|| "no floor".to_owned());
+            ui.add(egui::Label::new(RichText::new(format!("Floor: {label}")).small()).wrap());
+            match app.record.seat.lines() {
+                Some(Ok(l)) => figures(ui, &l.report),
+                Some(Err(e)) => {
+                    ui.colored_label(theme::ERROR, e);
+                }
+                None => {
+                    ui.label("Open a record, or choose a standard input.");
+                }
+            }
+            super::seat_pair::readout(app, ui);
+        });
+}
+
+/// SEAT, the seat's and the floor's a_w and VDV, the travel, the end-stop hits, warnings.
+fn figures(ui: &mut Ui, r: &SeatReport) {
+    let big = RichText::new(format!(
+        "Predicted SEAT: {} % (VDV form {} %)",
+        format_sig(r.seat_percent, 4),
+        format_sig(r.vdv_seat_percent, 4)
+    ))
+    .size(18.0)
+    .strong()
+    .color(theme::class_color(r.seat.class));
+    ui.add(egui::Label::new(big).wrap());
+    let rows = [
+        format!(
+            "Seat a_w: {} m/s² — {}",
+            format_sig(r.seat.aw_rms, 4),
+            r.seat.class.label()
+        ),
+        format!("Seat VDV: {} m/s^1.75", format_sig(r.seat.vdv, 4)),
+        format!("Seat MTVV: {} m/s²", format_sig(r.seat.mtvv, 4)),
+        format!("Floor a_w: {} m/s²", format_sig(r.floor.aw_rms, 4)),
+        format!("Floor VDV: {} m/s^1.75", format_sig(r.floor.vdv, 4)),
+        format!(
+            "Largest seat travel: {} mm",
+            format_sig(r.travel_max_m * 1000.0, 4)
+        ),
+        format!("End-stop hits: {}", r.end_stop_hits),
+    ];
+    for row in rows {
+        ui.add(egui::Label::new(RichText::new(row).monospace()).wrap());
+    }
+    ui.label(
+        RichText::new(
+            "SEAT = 100·a_w,seat / a_w,floor (ISO 10326-1): below 100 % the seat isolates, \
+             above it amplifies.",
+        )
+        .small(),
+    );
+    for w in &r.warnings {
+        ui.add(egui::Label::new(RichText::new(w.as_str()).color(theme::WARN)).wrap());
+    }
+}

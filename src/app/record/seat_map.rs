@@ -1,0 +1,309 @@
+//! "Tuning map on this floor" in "Seat on this floor": the seat figure (a_w, VDV or SEAT)
+//! over k_seat × c_seat on the floor in use, computed by the engine cell by cell across
+//! frames ([`FloorTuneJob`]) and drawn by the tuning tab's heat map
+//! ([`crate::app::extras::Heatmap`]); a click on a cell sets k_seat and c_seat through the
+//! one path of every setting. The travel limit is `seat_stroke` when the seat has end stops,
+//! else the limit set here; refused cells are counted with the engine's first reason.
+
+use egui::Ui;
+
+use crate::analysis::tune::TuneSettings;
+use crate::app::extras::{ExtrasAction, Heatmap};
+use crate::app::{RideLabApp, describe};
+use crate::seat::SeatColumn;
+use crate::seat::tune::{FloorMetric, FloorTuneJob};
+use crate::settings::{Key, Value};
+
+/// Milliseconds of computing per frame with a clock (the page keeps drawing).
+const COMPUTE_BUDGET_MS: f64 = 40.0;
+/// Cells per frame without a clock (native tests).
+const CELLS_PER_FRAME: usize = 8;
+
+/// What a map was computed from; a change restarts it.
+#[derive(Debug, Clone, PartialEq)]
+struct MapKey {
+    /// The seat column, its k_seat and c_seat neutralised (the map sweeps them).
+    column: SeatColumn,
+    floor_id: u64,
+    settings: TuneSettings,
+    metric: FloorMetric,
+}
+
+/// State of the map on the floor.
+pub(in crate::app) struct FloorMapView {
+    /// The map is shown (and computed).
+    pub(in crate::app) on: bool,
+    metric: FloorMetric,
+    /// Ranges, grid, and the travel limit (m) when the seat has no end stops.
+    settings: TuneSettings,
+    job: Option<FloorTuneJob>,
+    key: Option<MapKey>,
+    error: Option<String>,
+}
+
+impl Default for FloorMapView {
+    fn default() -> Self {
+        Self {
+            on: false,
+            metric: FloorMetric::Seat,
+            settings: TuneSettings::default(),
+            job: None,
+            key: None,
+            error: None,
+        }
+    }
+}
+
+fn metric_text(m: FloorMetric) -> (&'static str, &'static str) {
+    match m {
+        FloorMetric::Aw => ("seat a_w", "m/s²"),
+        FloorMetric::Vdv => ("seat VDV", "m/s^1.75"),
+        FloorMetric::Seat => ("SEAT", "%"),
+    }
+}
+
+impl RideLabApp {
+    /// Fraction of the map on the floor computed (0 to 1; 0 when it is off).
+    pub fn seat_floor_map_progress(&self) -> f64 {
+        let m = &self.record.seat.map;
+        match (&m.job, m.on) {
+            (Some(j), true) => j.progress(),
+            _ => 0.0,
+        }
+    }
+
+    /// Starts the map again when its inputs changed, and computes this frame's share.
+    fn advance_floor_map(&mut self, ui: &Ui) {
+        let mut column = SeatColumn::of(&self.settings.vehicle);
+        column.k_seat = 1.0;
+        column.c_seat = 0.0;
+        let clock = self.clock;
+        let Some(floor_id) = self.record.seat.floor().map(|b| b.id) else {
+            return;
+        };
+        // The limit only selects among computed cells: it does not restart the map.
+        let mut settings = self.record.seat.map.settings.clone();
+        settings.travel_limit = 1.0;
+        let key = MapKey {
+            column,
+            floor_id,
+            settings,
+            metric: self.record.seat.map.metric,
+        };
+        if self.record.seat.map.key.as_ref() != Some(&key) {
+            let floor = self
+                .record
+                .seat
+                .floor()
+                .map_or_else(|| Err("no floor".to_owned()), |b| b.floor.clone());
+            let job = floor.and_then(|f| {
+                FloorTuneJob::new(column, f, &key.settings, key.metric).map_err(|e| e.to_string())
+            });
+            let view = &mut self.record.seat.map;
+            (view.job, view.error) = match job {
+                Ok(j) => (Some(j), None),
+                Err(e) => (None, Some(e)),
+            };
+            view.key = Some(key);
+        }
+        let view = &mut self.record.seat.map;
+        let Some(job) = view.job.as_mut() else {
+            return;
+        };
+        if job.is_done() {
+            return;
+        }
+        match clock {
+            Some(now) => {
+                let start = now();
+                while now() - start < COMPUTE_BUDGET_MS && job.step() {}
+            }
+            None => {
+                for _ in 0..CELLS_PER_FRAME {
+                    if !job.step() {
+                        break;
+                    }
+                }
+            }
+        }
+        ui.ctx().request_repaint();
+    }
+}
+
+/// The map's controls, progress, heat map and best cell, when it is on.
+pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
+    if !app.record.seat.map.on {
+        return;
+    }
+    ui.add_space(6.0);
+    let h = ui.heading("Tuning map on this floor");
+    describe::heading(&h, 3);
+    controls(app, ui);
+    app.advance_floor_map(ui);
+    let vehicle = app.settings.vehicle.clone();
+    let stroke = vehicle.contact.seat_stroke;
+    let view = &app.record.seat.map;
+    if let Some(e) = &view.error {
+        ui.colored_label(ui.visuals().error_fg_color, e);
+        return;
+    }
+    let Some(job) = &view.job else {
+        return;
+    };
+    let done = job.is_done();
+    let p = job.progress() as f32;
+    let text = if done {
+        "map complete".to_owned()
+    } else {
+        format!("computing… {:.0} %", p * 100.0)
+    };
+    ui.add(
+        egui::ProgressBar::new(p)
+            .text(text)
+            .desired_width(ui.available_width().min(260.0)),
+    );
+    let out = job.map();
+    let map = &out.map;
+    let limit = stroke.unwrap_or(view.settings.travel_limit);
+    let best = done.then(|| map.best_within(limit)).flatten();
+    let (name, unit) = metric_text(out.shown);
+    let (_, actions) = Heatmap {
+        map,
+        travel_limit: limit,
+        log_colours: true,
+        best,
+        label: Some((name, unit)),
+    }
+    .ui(ui, &vehicle);
+    if map.failed_cells > 0 {
+        ui.colored_label(
+            ui.visuals().warn_fg_color,
+            format!(
+                "{} of {} cells refused (left blank); the first: {}",
+                map.failed_cells,
+                map.k_seat.len() * map.c_seat.len(),
+                map.first_failure.as_deref().unwrap_or("?")
+            ),
+        );
+    }
+    let limit_mm = limit * 1000.0;
+    let by = if stroke.is_some() {
+        "seat_stroke"
+    } else {
+        "the travel limit"
+    };
+    if !done {
+        ui.label("The best cell is marked when the map is complete.");
+    } else if let Some(b) = best {
+        ui.label(format!(
+            "Best (star) within {limit_mm:.0} mm of travel ({by}): k_seat = {:.0} N/m, c_seat = \
+             {:.0} N·s/m: {name} = {:.4} {unit}, travel {:.1} mm. Click a cell to use it.",
+            b.k_seat,
+            b.c_seat,
+            b.value,
+            b.travel * 1000.0
+        ));
+        if b.on_edge {
+            ui.colored_label(
+                ui.visuals().warn_fg_color,
+                format!(
+                    "The best cell lies on the edge of the grid: {}; widen that range.",
+                    b.edges.describe()
+                ),
+            );
+        }
+    } else {
+        ui.label(format!(
+            "No cell keeps the seat travel within {limit_mm:.0} mm ({by})."
+        ));
+    }
+    for a in actions {
+        match a {
+            ExtrasAction::SetVehicle { param, value } => {
+                if let Err(e) = app.set(Key::Param(param), Value::Number(value)) {
+                    app.notice(format!("Tuning map on this floor: {e}"));
+                }
+            }
+        }
+    }
+}
+
+/// Metric, grid, travel limit and ranges.
+fn controls(app: &mut RideLabApp, ui: &mut Ui) {
+    let has_stroke = app.settings.vehicle.contact.seat_stroke.is_some();
+    let view = &mut app.record.seat.map;
+    let s = &mut view.settings;
+    ui.horizontal_wrapped(|ui| {
+        let name = ui.label("figure:").id;
+        egui::ComboBox::from_id_salt("ridelab_seat_map_metric")
+            .selected_text(metric_text(view.metric).0)
+            .show_ui(ui, |ui| {
+                for m in FloorMetric::ALL {
+                    ui.selectable_value(&mut view.metric, m, metric_text(m).0);
+                }
+            })
+            .response
+            .labelled_by(name);
+        let name = ui.label("grid:").id;
+        egui::ComboBox::from_id_salt("ridelab_seat_map_grid")
+            .selected_text(format!("{0} × {0}", s.grid))
+            .show_ui(ui, |ui| {
+                for g in [8usize, 16, 24, 32] {
+                    ui.selectable_value(&mut s.grid, g, format!("{g} × {g}"));
+                }
+            })
+            .response
+            .labelled_by(name);
+        if !has_stroke {
+            let mut mm = s.travel_limit * 1000.0;
+            let name = ui.label("travel limit:").id;
+            if ui
+                .add(
+                    egui::DragValue::new(&mut mm)
+                        .range(1.0..=500.0)
+                        .speed(0.5)
+                        .suffix(" mm"),
+                )
+                .labelled_by(name)
+                .changed()
+            {
+                s.travel_limit = mm / 1000.0;
+            }
+        }
+    });
+    ui.horizontal_wrapped(|ui| {
+        let (mut k0, mut k1) = s.k_range;
+        let (mut c0, mut c1) = s.c_range;
+        ui.label("k:");
+        ui.add(
+            egui::DragValue::new(&mut k0)
+                .range(100.0..=k1 * 0.99)
+                .speed(50.0),
+        )
+        .accessible_name("map k_seat from (N/m)");
+        ui.label("–");
+        ui.add(
+            egui::DragValue::new(&mut k1)
+                .range(k0 * 1.01..=1e7)
+                .speed(50.0),
+        )
+        .accessible_name("map k_seat to (N/m)");
+        ui.label("N/m   c:");
+        ui.add(
+            egui::DragValue::new(&mut c0)
+                .range(1.0..=c1 * 0.99)
+                .speed(10.0),
+        )
+        .accessible_name("map c_seat from (N·s/m)");
+        ui.label("–");
+        ui.add(
+            egui::DragValue::new(&mut c1)
+                .range(c0 * 1.01..=1e6)
+                .speed(10.0),
+        )
+        .accessible_name("map c_seat to (N·s/m)");
+        ui.label("N·s/m");
+        s.k_range = (k0, k1);
+        s.c_range = (c0, c1);
+    });
+}
