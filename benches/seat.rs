@@ -1,6 +1,8 @@
 //! Criterion benchmarks of the seat on a floor (issue 15): the prediction on a 10-minute
 //! floor at 100 Hz (read and upsampled once, then the seat alone; and from the CSV text),
-//! a 32 × 32 a_w map on a 2-minute floor, the identification of a 10-minute pair.
+//! a 32 × 32 a_w map on a 2-minute floor (time domain on every core; the page's frequency
+//! domain on one), one slider move of the page on a 2-minute floor, the identification of a
+//! 10-minute pair.
 
 use std::hint::black_box;
 
@@ -9,8 +11,8 @@ use ridelab::analysis::record::RecordOptions;
 use ridelab::analysis::tune::TuneSettings;
 use ridelab::model::vehicle::Vehicle;
 use ridelab::seat::predict::predict;
-use ridelab::seat::tune::{FloorMetric, tune_on_floor};
-use ridelab::seat::{Floor, InputClass, RecordText, SeatColumn, seat_on_floor};
+use ridelab::seat::tune::{Domain, FloorMetric, FloorTuneJob, tune_on_floor};
+use ridelab::seat::{Floor, InputClass, RecordText, SeatColumn, SeatReport, seat_on_floor};
 
 fn floor_csv(seconds: f64, rate: f64, seed: u64) -> String {
     let c = InputClass::from_name("input", "EM1").expect("EM1");
@@ -87,6 +89,36 @@ fn prediction(c: &mut Criterion) {
                 |n, f| ridelab::pipeline::parallel::map(n, f),
             )
             .map(|m| m.map.best)
+        })
+    });
+    // The page: one thread, cells one after the other ("Tuning map on this floor"), the
+    // linear seat's a_w in the frequency domain; and one slider move (the prediction with
+    // the history kept on the record's grid, as `app::record::seat_floor` does).
+    let page = Floor::from_text(&floor_csv(120.0, 200.0, 1), None, &RecordOptions::default())
+        .expect("floor");
+    g.bench_function("page_map_32x32_aw_2min_200Hz_frequency_one_core", |b| {
+        b.iter(|| {
+            let mut job = FloorTuneJob::in_domain(
+                column,
+                page.clone(),
+                &settings,
+                FloorMetric::Aw,
+                Domain::Frequency,
+            )
+            .expect("job");
+            while job.step() {}
+            job.map().map.best
+        })
+    });
+    g.bench_function("page_slider_move_2min_200Hz", |b| {
+        b.iter(|| {
+            let mut kept = Vec::with_capacity(page.grid_len());
+            let r = SeatReport::predict_with(black_box(&column), &page, |s| {
+                if s.index.is_multiple_of(page.factor) {
+                    kept.push(s.a_seat);
+                }
+            });
+            (r.map(|r| r.seat_percent), kept.len())
         })
     });
     g.finish();

@@ -22,7 +22,7 @@ use ridelab::analysis::tune::TuneSettings;
 use ridelab::app::{RideLabApp, Tab};
 use ridelab::model::vehicle::Vehicle;
 use ridelab::seat::report::history;
-use ridelab::seat::tune::{FloorMetric, sequential, tune_on_floor};
+use ridelab::seat::tune::{Domain, FloorMetric, FloorTuneJob, sequential, tune_on_floor};
 use ridelab::seat::{Floor, InputClass, RecordText, SeatColumn, SeatReport, seat_on_floor};
 
 fn harness() -> Harness<'static, RideLabApp> {
@@ -321,15 +321,28 @@ fn the_map_on_the_floor_fills_and_its_best_cell_is_the_engines() {
         grid: 8,
         ..TuneSettings::default()
     };
-    let map = tune_on_floor(
-        &SeatColumn::of(&Vehicle::paper()),
-        &floor,
-        &settings,
-        FloorMetric::Seat,
-        sequential,
-    )
-    .unwrap();
-    let best = map.map.best_within(settings.travel_limit).unwrap();
+    // The page computes a linear seat's SEAT in the frequency domain; the engine's job the same.
+    let column = SeatColumn::of(&Vehicle::paper());
+    let domain = Domain::fastest(&column, FloorMetric::Seat);
+    assert_eq!(domain, Domain::Frequency);
+    let mut job =
+        FloorTuneJob::in_domain(column, floor.clone(), &settings, FloorMetric::Seat, domain)
+            .unwrap();
+    while job.step() {}
+    let best = job.map().map.best_within(settings.travel_limit).unwrap();
+    // … and its cells are the time domain's to 0.5 %.
+    let time = tune_on_floor(&column, &floor, &settings, FloorMetric::Seat, sequential).unwrap();
+    for (a, b) in job
+        .map()
+        .map
+        .values
+        .iter()
+        .flatten()
+        .zip(time.map.values.iter().flatten())
+    {
+        assert!(rel(*a, *b) < 0.005, "{a} vs {b}");
+    }
+    h.get_by_label_contains("map complete (frequency domain)");
     let line = label_text(&h, "Best (star) within");
     let k = shown_number(&h, "k_seat =");
     let c = shown_number(&h, "c_seat =");

@@ -142,11 +142,16 @@ impl Weighting {
 /// complex evaluation of the rational stage functions. |W(0)| = 0; negative frequencies give
 /// the same value as positive ones.
 pub fn magnitude(w: Weighting, f_hz: f64) -> f64 {
-    let s = Complex::new(0.0, TWO_PI * f_hz.abs());
+    analog_response(w, f_hz.abs()).norm()
+}
+
+/// Analog weighting W(j2πf) (complex, dimensionless) at signed frequency `f_hz` (Hz), by
+/// exact evaluation of the rational stage functions: W(−f) is the conjugate of W(f).
+pub fn analog_response(w: Weighting, f_hz: f64) -> Complex<f64> {
+    let s = Complex::new(0.0, TWO_PI * f_hz);
     w.stages()
         .iter()
         .fold(Complex::new(1.0, 0.0), |acc, st| acc * st.eval(s))
-        .norm()
 }
 
 /// A digital biquad `(b0 + b1 z⁻¹ + b2 z⁻²) / (1 + a1 z⁻¹ + a2 z⁻²)` in transposed direct

@@ -9,6 +9,7 @@
 //! | [`predict`] | Newmark on the floor (end stops located), the seat's figures and travel |
 //! | [`inputs`] | the EM / IT / AG standard inputs: their PSD and seeded records |
 //! | [`identify`] | H1, coherence and the fitted f_n, ζ (k_seat, c_seat) from a pair |
+//! | [`spectral`] | a linear seat's a_w and travel in the frequency domain (the map's fast path) |
 //! | [`tune`] | the k_seat × c_seat map on a floor |
 //! | [`report`] | the report (`ridelab seat --json`, `window.ridelab.seatOnFloor`) |
 //!
@@ -22,6 +23,7 @@ pub mod identify;
 pub mod inputs;
 pub mod predict;
 pub mod report;
+pub mod spectral;
 pub mod tune;
 
 pub use column::SeatColumn;

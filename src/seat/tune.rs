@@ -14,6 +14,7 @@ use serde::Serialize;
 use super::column::SeatColumn;
 use super::floor::Floor;
 use super::predict::predict;
+use super::spectral::FloorSpectrum;
 use crate::analysis::tune::{Metric, TuneMap, TuneSettings};
 use crate::error::InputError;
 
@@ -64,11 +65,36 @@ impl FloorMetric {
     }
 }
 
+/// How a map's cells are computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Domain {
+    /// One time-domain prediction per cell ([`super::predict`]): every figure, end stops.
+    Time,
+    /// By Parseval on the floor's transform ([`super::spectral`]): a_w and SEAT of a linear
+    /// seat only (no `seat_stroke`), the travel by one inverse FFT per cell.
+    Frequency,
+}
+
+impl Domain {
+    /// The frequency domain when it gives `metric` for `column` (a linear seat, a_w or SEAT),
+    /// else the time domain.
+    pub fn fastest(column: &SeatColumn, metric: FloorMetric) -> Self {
+        if column.seat_stroke.is_none() && metric != FloorMetric::Vdv {
+            Domain::Frequency
+        } else {
+            Domain::Time
+        }
+    }
+}
+
 /// A map on a floor.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FloorTuneMap {
     /// What `map.values` hold (`seat`: SEAT in %, the map's `metric` then says `aw`).
     pub shown: FloorMetric,
+    /// How the cells were computed.
+    pub domain: Domain,
     /// The floor's a_w (m/s²).
     pub floor_aw_rms: f64,
     /// The floor's VDV (m/s^1.75).
@@ -121,6 +147,7 @@ fn empty_map(
     cell(column, floor, metric, k_seat[0], c_seat[0])?;
     Ok(FloorTuneMap {
         shown: metric,
+        domain: Domain::Time,
         floor_aw_rms: floor.comfort.aw_rms,
         floor_vdv: floor.comfort.vdv,
         map: TuneMap {
@@ -201,6 +228,8 @@ pub struct FloorTuneJob {
     column: SeatColumn,
     floor: Floor,
     metric: FloorMetric,
+    /// The floor's transform in the frequency domain.
+    spectrum: Option<FloorSpectrum>,
     out: FloorTuneMap,
     next: usize,
 }
@@ -213,14 +242,60 @@ impl FloorTuneJob {
         settings: &TuneSettings,
         metric: FloorMetric,
     ) -> Result<Self, InputError> {
-        let out = empty_map(&column, &floor, settings, metric)?;
+        Self::in_domain(column, floor, settings, metric, Domain::Time)
+    }
+
+    /// A job whose cells are computed in `domain`; the frequency domain is refused for a seat
+    /// with end stops or the VDV metric ([`Domain::fastest`] picks it when it applies).
+    pub fn in_domain(
+        column: SeatColumn,
+        floor: Floor,
+        settings: &TuneSettings,
+        metric: FloorMetric,
+        domain: Domain,
+    ) -> Result<Self, InputError> {
+        let mut out = empty_map(&column, &floor, settings, metric)?;
+        let spectrum = match domain {
+            Domain::Time => None,
+            Domain::Frequency if Domain::fastest(&column, metric) == Domain::Frequency => {
+                Some(FloorSpectrum::new(&floor)?)
+            }
+            Domain::Frequency => {
+                return Err(InputError::new(
+                    "domain",
+                    "the frequency domain gives a_w and SEAT of a seat without end stops \
+                     (seat_stroke) only; use the time domain",
+                ));
+            }
+        };
+        out.domain = domain;
         Ok(Self {
             column,
             floor,
             metric,
+            spectrum,
             out,
             next: 0,
         })
+    }
+
+    /// One cell in the job's domain.
+    fn cell(&self, k: f64, c: f64) -> Result<(f64, f64), InputError> {
+        let Some(sp) = &self.spectrum else {
+            return cell(&self.column, &self.floor, self.metric, k, c);
+        };
+        let col = SeatColumn {
+            k_seat: k,
+            c_seat: c,
+            ..self.column
+        };
+        col.validate()?;
+        let (aw, travel) = sp.aw_and_travel(&col);
+        let v = match self.metric {
+            FloorMetric::Seat => 100.0 * aw / self.floor.comfort.aw_rms,
+            _ => aw,
+        };
+        Ok((v, travel))
     }
 
     /// Number of cells.
@@ -247,7 +322,7 @@ impl FloorTuneJob {
         let n = self.out.map.c_seat.len();
         let (i, j) = (self.next / n, self.next % n);
         let (k, c) = (self.out.map.k_seat[i], self.out.map.c_seat[j]);
-        match cell(&self.column, &self.floor, self.metric, k, c) {
+        match self.cell(k, c) {
             Ok((v, t)) => {
                 self.out.map.values[i][j] = v;
                 self.out.map.travel[i][j] = t;
@@ -333,5 +408,72 @@ mod tests {
         assert!(map.map.values[0].iter().all(|v| v.is_finite()));
         let json = serde_json::to_value(&map).unwrap();
         assert_eq!(json["map"]["failed_cells"], 3);
+    }
+
+    /// The frequency-domain cells against the time-domain ones (rigid and one_dof occupant,
+    /// a_w and SEAT, EM1 60 s at 200 Hz, 4 × 4 over the default ranges, f_n 0.8 … 3.6 Hz,
+    /// ζ 0.02 … 3.5): the figure within 0.5 % (measured 0.12 %: the analog against the digital
+    /// Wk), the travel within 1 % (0.55 %: the record's instants against every sub-step).
+    #[test]
+    fn the_frequency_domain_map_of_a_linear_seat_is_the_time_domains() {
+        use crate::model::occupant::OccupantModel;
+        let x = InputClass::from_name("input", "EM1")
+            .unwrap()
+            .generate(60.0, 200.0, 5)
+            .unwrap();
+        let floor = Floor::from_samples(&x, 1.0 / 200.0, "em1").unwrap();
+        let settings = TuneSettings {
+            grid: 4,
+            ..TuneSettings::default()
+        };
+        for occupant in [OccupantModel::Rigid, OccupantModel::OneDof] {
+            let mut column = SeatColumn::of(&Vehicle::paper());
+            column.occupant.model = occupant;
+            for metric in [FloorMetric::Aw, FloorMetric::Seat] {
+                let time = tune_on_floor(&column, &floor, &settings, metric, sequential).unwrap();
+                let mut job = FloorTuneJob::in_domain(
+                    column,
+                    floor.clone(),
+                    &settings,
+                    metric,
+                    Domain::Frequency,
+                )
+                .unwrap();
+                while job.step() {}
+                let freq = job.map();
+                assert_eq!(freq.domain, Domain::Frequency);
+                let (mut worst_v, mut worst_t) = (0.0f64, 0.0f64);
+                for i in 0..4 {
+                    for j in 0..4 {
+                        let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+                        worst_v = worst_v.max(rel(freq.map.values[i][j], time.map.values[i][j]));
+                        worst_t = worst_t.max(rel(freq.map.travel[i][j], time.map.travel[i][j]));
+                    }
+                }
+                eprintln!(
+                    "{occupant:?} {metric:?}: worst value {worst_v:.2e}, travel {worst_t:.2e}"
+                );
+                assert!(worst_v < 0.005, "{occupant:?} {metric:?}: value {worst_v}");
+                assert!(worst_t < 0.01, "{occupant:?} {metric:?}: travel {worst_t}");
+            }
+        }
+        // Not for VDV, nor with end stops.
+        let mut stops = SeatColumn::of(&Vehicle::paper());
+        stops.seat_stroke = Some(0.02);
+        for (column, metric) in [
+            (SeatColumn::of(&Vehicle::paper()), FloorMetric::Vdv),
+            (stops, FloorMetric::Aw),
+        ] {
+            let e = FloorTuneJob::in_domain(
+                column,
+                floor.clone(),
+                &settings,
+                metric,
+                Domain::Frequency,
+            )
+            .unwrap_err();
+            assert_eq!(e.field, "domain");
+            assert_eq!(Domain::fastest(&column, metric), Domain::Time);
+        }
     }
 }

@@ -3,7 +3,9 @@
 //! frames ([`FloorTuneJob`]) and drawn by the tuning tab's heat map
 //! ([`crate::app::extras::Heatmap`]); a click on a cell sets k_seat and c_seat through the
 //! one path of every setting. The travel limit is `seat_stroke` when the seat has end stops,
-//! else the limit set here; refused cells are counted with the engine's first reason.
+//! else the limit set here; refused cells are counted with the engine's first reason. A
+//! linear seat's a_w and SEAT are computed in the frequency domain ([`Domain::fastest`],
+//! [`crate::seat::spectral`]); VDV and a seat with end stops in the time domain.
 
 use egui::Ui;
 
@@ -11,7 +13,7 @@ use crate::analysis::tune::TuneSettings;
 use crate::app::extras::{ExtrasAction, Heatmap};
 use crate::app::{RideLabApp, describe};
 use crate::seat::SeatColumn;
-use crate::seat::tune::{FloorMetric, FloorTuneJob};
+use crate::seat::tune::{Domain, FloorMetric, FloorTuneJob};
 use crate::settings::{Key, Value};
 
 /// Milliseconds of computing per frame with a clock (the page keeps drawing).
@@ -97,7 +99,10 @@ impl RideLabApp {
                 .floor()
                 .map_or_else(|| Err("no floor".to_owned()), |b| b.floor.clone());
             let job = floor.and_then(|f| {
-                FloorTuneJob::new(column, f, &key.settings, key.metric).map_err(|e| e.to_string())
+                // A linear seat's a_w and SEAT in the frequency domain (one inverse FFT a cell).
+                let domain = Domain::fastest(&column, key.metric);
+                FloorTuneJob::in_domain(column, f, &key.settings, key.metric, domain)
+                    .map_err(|e| e.to_string())
             });
             let view = &mut self.record.seat.map;
             (view.job, view.error) = match job {
@@ -152,10 +157,14 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
     };
     let done = job.is_done();
     let p = job.progress() as f32;
+    let domain = match job.map().domain {
+        Domain::Frequency => "frequency domain",
+        Domain::Time => "time domain",
+    };
     let text = if done {
-        "map complete".to_owned()
+        format!("map complete ({domain})")
     } else {
-        format!("computing… {:.0} %", p * 100.0)
+        format!("computing… {:.0} % ({domain})", p * 100.0)
     };
     ui.add(
         egui::ProgressBar::new(p)
