@@ -270,6 +270,48 @@ fn a_record_and_its_seat_record_identify_the_seat_and_use_these_values_sets_it()
     assert_figures(&h, &r, "floor.csv, the identified seat");
 }
 
+/// Every control in the section (floor record, seat record identified, map on) has a name.
+#[test]
+fn every_control_of_the_section_has_a_name() {
+    use egui::accesskit::Role;
+    let (floor_text, seat_text) = pair(12_000.0);
+    let mut h = harness();
+    h.run();
+    h.state_mut().file_opened("floor.csv", &floor_text);
+    h.state_mut().show_seat_floor(true);
+    h.state_mut().seat_record_opened("seat.csv", &seat_text);
+    h.run();
+    h.get_by_label("Tuning map on this floor").click();
+    h.run_steps(3);
+    h.get_by_label("Standard input").click();
+    h.run_steps(3);
+    let unnamed: Vec<String> = h
+        .root()
+        .children_recursive()
+        .filter_map(|n| {
+            let ak = n.accesskit_node();
+            let control = matches!(
+                ak.role(),
+                Role::Button
+                    | Role::CheckBox
+                    | Role::RadioButton
+                    | Role::ComboBox
+                    | Role::Slider
+                    | Role::SpinButton
+                    | Role::TextInput
+                    | Role::Tab
+            );
+            let named = ak.label().is_some_and(|l| !l.trim().is_empty());
+            (control && !named).then(|| format!("{:?} {:?}", ak.role(), ak.value()))
+        })
+        .collect();
+    assert!(unnamed.is_empty(), "{unnamed:?}");
+    // The spin buttons of the standard input are named by their labels.
+    for name in ["duration:", "seed:", "rate:", "class:", "figure:", "grid:"] {
+        h.get_by_label(name);
+    }
+}
+
 #[test]
 fn a_pair_without_relation_is_refused_with_the_engines_reason() {
     let (floor_text, _) = pair(12_000.0);

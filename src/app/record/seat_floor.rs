@@ -245,16 +245,6 @@ impl RideLabApp {
             self.tab = crate::app::Tab::Record;
         }
     }
-
-    /// The report of the seat on the floor shown (brought up to date with the settings), or
-    /// why there is none.
-    pub fn seat_floor_report(&mut self) -> Option<Result<&SeatReport, &str>> {
-        self.refresh_seat_floor();
-        self.record
-            .seat
-            .lines()
-            .map(|l| l.as_ref().map(|l| &l.report).map_err(String::as_str))
-    }
 }
 
 /// The section in the tab's central area.
