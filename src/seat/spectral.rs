@@ -2,8 +2,9 @@
 //! and the a_w / SEAT figures (issue 15: "for a linear seat the frequency domain gives a_w").
 //!
 //! The floor's samples on the record's own grid (every `factor`-th analysis sample, mean
-//! removed), zero-padded to M ≥ 2n points (a power of two), give X_k at f_k = k/(M·h) once per
-//! floor, and Wk(f_k)·X_k with the analog Wk ([`analog_response`]). Per cell, with T(f) the
+//! removed), zero-padded by the ring-out time asked for (the map: 20 time constants 2·m/c of
+//! its least damped seat, plus [`WK_RING_S`] for the weighting) to M points (a power of two),
+//! give X_k at f_k = k/(M·h) once per floor, and Wk(f_k)·X_k with the analog Wk ([`analog_response`]). Per cell, with T(f) the
 //! seat pan's transmissibility a_s/a_f and R(f) the travel's r/a_f of the column
 //! ([`transfer`]), one inverse FFT of the packed spectrum R·X + j·Wk·T·X (both halves from
 //! k ≤ M/2, the two signals being real) gives the travel r(t) as its real part and the
@@ -28,6 +29,10 @@ use crate::road::fft::{Complex, Fft};
 
 /// Most points of the floor's transform (2²³: 70 min at 1 kHz, padded).
 pub const MAX_POINTS: usize = 1 << 23;
+
+/// Ring-out of the Wk filter allowed for in the padding (s): its slowest pole, the 0.4 Hz
+/// high-pass (Q 0.71), decays with a time constant of 0.56 s.
+pub const WK_RING_S: f64 = 5.0;
 
 /// A floor made ready for the frequency domain.
 #[derive(Debug, Clone)]
@@ -86,12 +91,23 @@ fn div(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
 }
 
 impl FloorSpectrum {
-    /// The transform of `floor`'s record-grid samples; refused when it would exceed
-    /// [`MAX_POINTS`].
-    pub fn new(floor: &Floor) -> Result<Self, InputError> {
+    /// The transform of `floor`'s record-grid samples padded with at least `ring_s` seconds
+    /// of zeros (the longest ring-out of the seats it will serve, so that none wraps round
+    /// onto the record); refused when it would exceed [`MAX_POINTS`].
+    pub fn new(floor: &Floor, ring_s: f64) -> Result<Self, InputError> {
         let samples: Vec<f64> = floor.a.iter().step_by(floor.factor).copied().collect();
         let n = samples.len();
-        let m = n.saturating_mul(2).next_power_of_two();
+        let pad = (ring_s.max(0.0) / floor.h).ceil();
+        if !(pad.is_finite() && pad < MAX_POINTS as f64) {
+            return Err(InputError::new(
+                "floor",
+                format!(
+                    "a ring-out of {ring_s} s needs more than {MAX_POINTS} points: use the \
+                     time-domain map"
+                ),
+            ));
+        }
+        let m = n.saturating_add(pad as usize).next_power_of_two();
         if m > MAX_POINTS {
             return Err(InputError::new(
                 "floor",

@@ -14,7 +14,7 @@ use serde::Serialize;
 use super::column::SeatColumn;
 use super::floor::Floor;
 use super::predict::predict;
-use super::spectral::FloorSpectrum;
+use super::spectral::{FloorSpectrum, WK_RING_S};
 use crate::analysis::tune::{Metric, TuneMap, TuneSettings};
 use crate::error::InputError;
 
@@ -258,7 +258,17 @@ impl FloorTuneJob {
         let spectrum = match domain {
             Domain::Time => None,
             Domain::Frequency if Domain::fastest(&column, metric) == Domain::Frequency => {
-                Some(FloorSpectrum::new(&floor)?)
+                // The pan mode decays with the time constant 2·m_seat/c_seat (the occupant's,
+                // 2·m1/c1, is shorter at the defaults and is bounded by it unless c1 is tiny).
+                let c_min = settings.c_range.0.min(settings.c_range.1);
+                let mut tau = 2.0 * column.m_seat / c_min;
+                if column.occupant.model == crate::model::occupant::OccupantModel::OneDof {
+                    let o = &column.occupant;
+                    if o.c1() > 0.0 {
+                        tau = tau.max(2.0 * o.m1() / o.c1());
+                    }
+                }
+                Some(FloorSpectrum::new(&floor, 20.0 * tau + WK_RING_S)?)
             }
             Domain::Frequency => {
                 return Err(InputError::new(

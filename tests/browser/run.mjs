@@ -621,6 +621,50 @@ try {
   await page.waitForFunction(() => JSON.parse(window.ridelab.recordSummary())?.name === "ride.csv", null, { timeout: 10000 }).catch(() => {});
   const picked = J(await page.evaluate(() => window.ridelab.recordSummary()));
   check("\"Open record…\": the picked record replaces the one shown, with the CLI's figures", picked?.name === "ride.csv" && compareJson(picked.report, cliRecord).ok, picked?.name);
+
+  // 2l. "Seat on this floor": a standard input (EM1, 2 minutes at 200 Hz, the defaults) drives the page's seat; the
+  // readout follows a k_seat change; the 32 x 32 SEAT map on that floor (frequency domain) completes.
+  const floor2minPath = join(artifacts, "seat-floor-2min.csv");
+  execFileSync(native, ["seat", "--input", "EM1", "--duration", "120", "--seed", "1", "--rate", "200", "--out", floor2minPath]);
+  const floor2minText = readFileSync(floor2minPath, "utf8");
+  const seat2minMs = await page.evaluate((t) => {
+    window.ridelab.seatOnFloor(t);
+    const t0 = performance.now();
+    for (let i = 0; i < 5; i++) window.ridelab.seatOnFloor(t);
+    return (performance.now() - t0) / 5;
+  }, floor2minText);
+  figure("seatOnFloor on a 2-minute floor at 200 Hz: read, upsample, predict, report (ms, mean of 5; a slider move redoes only the prediction)", Math.round(seat2minMs * 10) / 10);
+  await clickButton(page, "Seat on this floor");
+  await page.waitForTimeout(300);
+  await clickButton(page, "Standard input");
+  await page.waitForTimeout(600);
+  const seatBeforeMove = await page.evaluate(() => window.ridelab.widgetRect("Predicted SEAT:"));
+  await page.evaluate(() => window.ridelab.set("k_seat", 16000));
+  await page.waitForTimeout(400);
+  const seatAfterMove = await page.evaluate(() => window.ridelab.widgetRect("Predicted SEAT:"));
+  const nativeEm1 = (k) => J(execFileSync(native, ["seat", "--floor", floor2minPath, "--set", `k_seat=${k}`, "--json"], { encoding: "utf8" })).seat_percent;
+  const shownSeat = (r) => Number((r?.text || "").match(/Predicted SEAT: ([0-9.]+)/)?.[1]);
+  const [em1At8000, em1At16000] = [nativeEm1(8000), nativeEm1(16000)];
+  check(
+    "\"Seat on this floor\" on EM1 (standard input, no file): the readout's SEAT is the CLI's, and follows set(\"k_seat\", 16000)",
+    Math.abs(shownSeat(seatBeforeMove) - em1At8000) < 0.05 && Math.abs(shownSeat(seatAfterMove) - em1At16000) < 0.05,
+    `${seatBeforeMove?.text} → ${seatAfterMove?.text}; CLI ${em1At8000.toFixed(2)} → ${em1At16000.toFixed(2)} %`,
+  );
+  await page.evaluate(() => window.ridelab.set("k_seat", 8000));
+  await page.screenshot({ path: join(artifacts, "tab-record-seat-floor.png") });
+  await clickButton(page, "Tuning map on this floor");
+  const mapT0 = Date.now();
+  let mapDone = null;
+  while (!mapDone && Date.now() - mapT0 < 90000) {
+    await page.waitForTimeout(100);
+    mapDone = await page.evaluate(() => window.ridelab.widgetRect("map complete (frequency domain)"));
+  }
+  const mapMs = Date.now() - mapT0;
+  await page.screenshot({ path: join(artifacts, "tab-record-seat-map.png") });
+  check("the 32 x 32 SEAT map on the 2-minute floor completes in the page (artifacts/tab-record-seat-map.png)", mapDone?.label, `${mapMs} ms`);
+  figure("seat map 32 x 32 SEAT on a 2-minute floor in the page, frequency domain, click to complete (ms)", mapMs);
+  await clickButton(page, "Tuning map on this floor");
+  await clickButton(page, "Seat on this floor");
   await clickTab(page, "Time histories", "Time");
 
   // 2i. offline after the first visit: the service worker starts the app

@@ -254,7 +254,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
         .id_salt("ridelab_seat_floor_scroll")
         .auto_shrink([false, false])
         .show(ui, |ui| {
-            let h = ui.heading("Seat on this floor");
+            let h = ui.heading("The seat on this floor");
             describe::heading(&h, 2);
             ui.add(
                 egui::Label::new(

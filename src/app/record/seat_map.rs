@@ -141,7 +141,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
         return;
     }
     ui.add_space(6.0);
-    let h = ui.heading("Tuning map on this floor");
+    let h = ui.heading("The seat tuning map on this floor");
     describe::heading(&h, 3);
     controls(app, ui);
     app.advance_floor_map(ui);
