@@ -66,7 +66,17 @@ pub fn substeps(column: &SeatColumn, dt: f64) -> usize {
 pub fn predict(
     column: &SeatColumn,
     floor: &Floor,
-    sink: impl FnMut(Sample),
+    mut sink: impl FnMut(Sample),
+) -> Result<Prediction, InputError> {
+    predict_dyn(column, floor, &mut sink)
+}
+
+/// [`predict`] with the sink behind a pointer: one copy of the integrator for every caller
+/// (each closure type would make its own, ~10 KB of wasm each), at one indirect call a sample.
+fn predict_dyn(
+    column: &SeatColumn,
+    floor: &Floor,
+    sink: &mut dyn FnMut(Sample),
 ) -> Result<Prediction, InputError> {
     column.validate()?;
     if column.dofs() == 1 {
@@ -114,7 +124,7 @@ fn run<const N: usize>(
     m: SMatrix<f64, N, N>,
     c: SMatrix<f64, N, N>,
     k: SMatrix<f64, N, N>,
-    mut sink: impl FnMut(Sample),
+    sink: &mut dyn FnMut(Sample),
 ) -> Result<Prediction, InputError> {
     let a = &floor.a;
     let dt = floor.dt;

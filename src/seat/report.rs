@@ -107,7 +107,12 @@ impl SeatReport {
         floor: &Floor,
         sink: impl FnMut(Sample),
     ) -> Result<Self, InputError> {
-        let p: Prediction = predict(column, floor, sink)?;
+        let p = predict(column, floor, sink)?;
+        Ok(Self::of_prediction(column, floor, &p))
+    }
+
+    /// The report of prediction `p` of `column` on `floor` (not generic: one copy).
+    fn of_prediction(column: &SeatColumn, floor: &Floor, p: &Prediction) -> Self {
         let mut warnings = floor.warnings.clone();
         if let Some(w) = p.seat.crest_warning() {
             warnings.push(format!("seat: {w}"));
@@ -122,7 +127,7 @@ impl SeatReport {
                 column.seat_stroke.unwrap_or(0.0)
             ));
         }
-        Ok(Self {
+        Self {
             floor: floor.comfort,
             seat: p.seat,
             seat_percent: percent(p.seat.aw_rms, floor.comfort.aw_rms),
@@ -140,7 +145,7 @@ impl SeatReport {
             identified: None,
             measured: None,
             warnings,
-        })
+        }
     }
 
     /// Pretty JSON.
