@@ -306,18 +306,21 @@ fn source_rows(app: &mut RideLabApp, ui: &mut Ui) {
     let view = &mut app.record.seat;
     ui.horizontal_wrapped(|ui| {
         ui.label("Floor:");
-        let record = view.record_floor.as_ref().map(|r| r.name.clone());
-        ui.add_enabled_ui(record.is_some(), |ui| {
-            ui.radio_value(
-                &mut view.source,
-                FloorSource::Record,
-                match &record {
-                    Some(n) => format!("the record's vertical axis ({n})"),
-                    None => "the record's vertical axis (none open)".to_owned(),
-                },
-            );
-        });
-        ui.radio_value(&mut view.source, FloorSource::Standard, "Standard input");
+        if let Some(name) = view.record_floor.as_ref().map(|r| r.name.clone()) {
+            let on = view.source == FloorSource::Record;
+            if ui
+                .radio(on, format!("the record's vertical axis ({name})"))
+                .clicked()
+            {
+                view.source = FloorSource::Record;
+            }
+        }
+        if ui
+            .radio(view.source == FloorSource::Standard, "Standard input")
+            .clicked()
+        {
+            view.source = FloorSource::Standard;
+        }
     });
     if view.source != FloorSource::Standard {
         return;

@@ -237,7 +237,8 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
     }
 }
 
-/// Metric, grid, travel limit and ranges.
+/// Metric, grid and travel limit (the ranges are `ridelab seat --tune`'s: k_seat 2000–40 000
+/// N/m, c_seat 100–4000 N·s/m, log-spaced).
 fn controls(app: &mut RideLabApp, ui: &mut Ui) {
     let has_stroke = app.settings.vehicle.contact.seat_stroke.is_some();
     let view = &mut app.record.seat.map;
@@ -248,7 +249,12 @@ fn controls(app: &mut RideLabApp, ui: &mut Ui) {
             .selected_text(metric_text(view.metric).0)
             .show_ui(ui, |ui| {
                 for m in FloorMetric::ALL {
-                    ui.selectable_value(&mut view.metric, m, metric_text(m).0);
+                    if ui
+                        .selectable_label(view.metric == m, metric_text(m).0)
+                        .clicked()
+                    {
+                        view.metric = m;
+                    }
                 }
             })
             .response
@@ -279,40 +285,5 @@ fn controls(app: &mut RideLabApp, ui: &mut Ui) {
                 s.travel_limit = mm / 1000.0;
             }
         }
-    });
-    ui.horizontal_wrapped(|ui| {
-        let (mut k0, mut k1) = s.k_range;
-        let (mut c0, mut c1) = s.c_range;
-        ui.label("k:");
-        ui.add(
-            egui::DragValue::new(&mut k0)
-                .range(100.0..=k1 * 0.99)
-                .speed(50.0),
-        )
-        .accessible_name("map k_seat from (N/m)");
-        ui.label("–");
-        ui.add(
-            egui::DragValue::new(&mut k1)
-                .range(k0 * 1.01..=1e7)
-                .speed(50.0),
-        )
-        .accessible_name("map k_seat to (N/m)");
-        ui.label("N/m   c:");
-        ui.add(
-            egui::DragValue::new(&mut c0)
-                .range(1.0..=c1 * 0.99)
-                .speed(10.0),
-        )
-        .accessible_name("map c_seat from (N·s/m)");
-        ui.label("–");
-        ui.add(
-            egui::DragValue::new(&mut c1)
-                .range(c0 * 1.01..=1e6)
-                .speed(10.0),
-        )
-        .accessible_name("map c_seat to (N·s/m)");
-        ui.label("N·s/m");
-        s.k_range = (k0, k1);
-        s.c_range = (c0, c1);
     });
 }

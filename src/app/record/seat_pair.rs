@@ -9,7 +9,7 @@
 //! the engine's reason.
 
 use egui::{RichText, Ui};
-use egui_plot::{HLine, Line, LineStyle, Plot};
+use egui_plot::{Line, LineStyle, Plot};
 
 use crate::analysis::record::RecordOptions;
 use crate::app::format::format_sig;
@@ -260,8 +260,10 @@ fn coherence_plot(ui: &mut Ui, id: &Identified, h: f32) {
                     .color(COHERENCE_C)
                     .width(1.4),
             );
-            p.hline(
-                HLine::new("fit threshold", MIN_COHERENCE)
+            let f = &id.spectrum.f_hz;
+            let ends = [f.first(), f.last()].map(|x| [x.copied().unwrap_or(0.0), MIN_COHERENCE]);
+            p.line(
+                Line::new("fit threshold", ends.to_vec())
                     .color(theme::TEXT)
                     .style(LineStyle::dashed_dense()),
             );
