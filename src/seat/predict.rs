@@ -80,11 +80,18 @@ fn predict_dyn(
 ) -> Result<Prediction, InputError> {
     column.validate()?;
     if column.dofs() == 1 {
-        let [m, c, k] = column.matrices1(0.0);
-        run::<1>(column, floor, m, c, k, sink)
+        // The rigid column as the 2-DOF one with a second, unloaded DOF of its own (unit mass,
+        // no spring, no damper, no load): it stays at rest and the pan's equations are the
+        // 1-DOF's, term for term (products with exact zeros add nothing), so one copy of the
+        // integrator serves both occupants (the page's bundle carries one).
+        let [m1, c1, k1] = column.matrices1(0.0);
+        let m = SMatrix::<f64, 2, 2>::new(m1[(0, 0)], 0.0, 0.0, 1.0);
+        let c = SMatrix::<f64, 2, 2>::new(c1[(0, 0)], 0.0, 0.0, 0.0);
+        let k = SMatrix::<f64, 2, 2>::new(k1[(0, 0)], 0.0, 0.0, 0.0);
+        run::<2>(column, floor, m, c, k, 1, sink)
     } else {
         let [m, c, k] = column.matrices2(0.0);
-        run::<2>(column, floor, m, c, k, sink)
+        run::<2>(column, floor, m, c, k, 2, sink)
     }
 }
 
@@ -124,13 +131,16 @@ fn run<const N: usize>(
     m: SMatrix<f64, N, N>,
     c: SMatrix<f64, N, N>,
     k: SMatrix<f64, N, N>,
+    loaded: usize,
     sink: &mut dyn FnMut(Sample),
 ) -> Result<Prediction, InputError> {
     let a = &floor.a;
     let dt = floor.dt;
     let nsub = substeps(column, dt);
     let hs = dt / nsub as f64;
-    let g = SeatColumn::load(&m);
+    // The floor loads the first `loaded` DOFs (G = −M·1 over them).
+    let mut g = SeatColumn::load(&m);
+    g.iter_mut().skip(loaded).for_each(|x| *x = 0.0);
     let mut tally = Tally {
         meter: ComfortMeter::new(Weighting::Wk, dt)?,
         factor: floor.factor,
