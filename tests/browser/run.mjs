@@ -544,7 +544,11 @@ try {
   const seatPanText = "t,a\n" + readFileSync(seatHistPath, "utf8").trim().split("\n").slice(1).map((l) => { const c = l.split(","); return `${c[0]},${c[2]}`; }).join("\n") + "\n";
   writeFileSync(seatPanPath, seatPanText);
   const seatFloorText = readFileSync(seatFloorPath, "utf8");
-  const nativeSeat = (...args) => J(execFileSync(native, ["seat", "--floor", seatFloorPath, ...args, "--json"], { encoding: "utf8", maxBuffer: 1 << 26 }));
+  // The page's vehicle (as set by the checks above) for the CLI: `ridelab seat --params`.
+  const seatParamsPath = join(artifacts, "seat-page-params.json");
+  const pageParams = async () => writeFileSync(seatParamsPath, await page.evaluate(() => window.ridelab.params()));
+  await pageParams();
+  const nativeSeat = (...args) => J(execFileSync(native, ["seat", "--floor", seatFloorPath, "--params", seatParamsPath, ...args, "--json"], { encoding: "utf8", maxBuffer: 1 << 26 }));
   const seatBefore = await stateOf();
   const pageSeat = J(await page.evaluate((t) => window.ridelab.seatOnFloor(t), seatFloorText));
   const cmpSeat = compareJson(pageSeat, nativeSeat());
@@ -553,10 +557,12 @@ try {
   const cmpPair = compareJson(pagePair, nativeSeat("--seat", seatPanPath));
   check("seatOnFloor(floorCsv, seatCsv) equals native `ridelab seat --floor F --seat S --json` (identified, measured)", cmpPair.ok && pagePair.identified && pagePair.measured, `${cmpPair.numbers} numbers, max rel diff ${cmpPair.rel.toExponential(2)}${cmpPair.what ? ` (${cmpPair.what})` : ""}; f_n ${pagePair.identified?.f_n_hz} Hz, k_seat ${pagePair.identified?.k_seat} N/m`);
   check("… and leaves the page as it was", JSON.stringify(await stateOf()) === JSON.stringify(seatBefore));
+  const kBefore = J(await page.evaluate(() => window.ridelab.params())).k_seat;
   await page.evaluate(() => window.ridelab.set("k_seat", 12000));
   const pageStiff = J(await page.evaluate((t) => window.ridelab.seatOnFloor(t), seatFloorText));
-  await page.evaluate(() => window.ridelab.set("k_seat", 8000));
-  const cmpStiff = compareJson(pageStiff, nativeSeat("--set", "k_seat=12000"));
+  await pageParams();
+  await page.evaluate((k) => window.ridelab.set("k_seat", k), kBefore);
+  const cmpStiff = compareJson(pageStiff, nativeSeat());
   check("seatOnFloor uses the page's settings: after set(\"k_seat\", 12000) it equals `ridelab seat --set k_seat=12000 --json`", cmpStiff.ok && pageStiff.column.k_seat === 12000, `max rel diff ${cmpStiff.rel.toExponential(2)}${cmpStiff.what ? ` (${cmpStiff.what})` : ""}`);
   const seatThrows = (f, s) => page.evaluate(([f, s]) => {
     try {
@@ -642,15 +648,16 @@ try {
   await page.evaluate(() => window.ridelab.set("k_seat", 16000));
   await page.waitForTimeout(400);
   const seatAfterMove = await page.evaluate(() => window.ridelab.widgetRect("Predicted SEAT:"));
-  const nativeEm1 = (k) => J(execFileSync(native, ["seat", "--floor", floor2minPath, "--set", `k_seat=${k}`, "--json"], { encoding: "utf8" })).seat_percent;
+  const nativeEm1 = (k) => J(execFileSync(native, ["seat", "--floor", floor2minPath, "--params", seatParamsPath, "--set", `k_seat=${k}`, "--json"], { encoding: "utf8" })).seat_percent;
   const shownSeat = (r) => Number((r?.text || "").match(/Predicted SEAT: ([0-9.]+)/)?.[1]);
-  const [em1At8000, em1At16000] = [nativeEm1(8000), nativeEm1(16000)];
+  await pageParams();
+  const [em1At8000, em1At16000] = [nativeEm1(kBefore), nativeEm1(16000)];
   check(
     "\"Seat on this floor\" on EM1 (standard input, no file): the readout's SEAT is the CLI's, and follows set(\"k_seat\", 16000)",
-    Math.abs(shownSeat(seatBeforeMove) - em1At8000) < 0.05 && Math.abs(shownSeat(seatAfterMove) - em1At16000) < 0.05,
+    Math.abs(shownSeat(seatBeforeMove) - em1At8000) <= 1e-3 * em1At8000 && Math.abs(shownSeat(seatAfterMove) - em1At16000) <= 1e-3 * em1At16000,
     `${seatBeforeMove?.text} → ${seatAfterMove?.text}; CLI ${em1At8000.toFixed(2)} → ${em1At16000.toFixed(2)} %`,
   );
-  await page.evaluate(() => window.ridelab.set("k_seat", 8000));
+  await page.evaluate((k) => window.ridelab.set("k_seat", k), kBefore);
   await page.screenshot({ path: join(artifacts, "tab-record-seat-floor.png") });
   await clickButton(page, "Tuning map on this floor");
   const mapT0 = Date.now();
