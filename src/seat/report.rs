@@ -97,7 +97,22 @@ fn percent(a: f64, b: f64) -> f64 {
 impl SeatReport {
     /// The report of `column` predicted on `floor` (no seat record).
     pub fn predict(column: &SeatColumn, floor: &Floor) -> Result<Self, InputError> {
-        let p: Prediction = predict(column, floor, |_| {})?;
+        Self::predict_with(column, floor, |_| {})
+    }
+
+    /// [`SeatReport::predict`] with `sink` seeing every analysis-grid sample of the predicted
+    /// time history (the page draws it from the same run that gives the figures).
+    pub fn predict_with(
+        column: &SeatColumn,
+        floor: &Floor,
+        sink: impl FnMut(Sample),
+    ) -> Result<Self, InputError> {
+        let p = predict(column, floor, sink)?;
+        Ok(Self::of_prediction(column, floor, &p))
+    }
+
+    /// The report of prediction `p` of `column` on `floor` (not generic: one copy).
+    fn of_prediction(column: &SeatColumn, floor: &Floor, p: &Prediction) -> Self {
         let mut warnings = floor.warnings.clone();
         if let Some(w) = p.seat.crest_warning() {
             warnings.push(format!("seat: {w}"));
@@ -112,7 +127,7 @@ impl SeatReport {
                 column.seat_stroke.unwrap_or(0.0)
             ));
         }
-        Ok(Self {
+        Self {
             floor: floor.comfort,
             seat: p.seat,
             seat_percent: percent(p.seat.aw_rms, floor.comfort.aw_rms),
@@ -130,7 +145,7 @@ impl SeatReport {
             identified: None,
             measured: None,
             warnings,
-        })
+        }
     }
 
     /// Pretty JSON.
@@ -278,10 +293,11 @@ pub fn history_csv(rows: &[[f64; 4]]) -> String {
     out
 }
 
-/// The JSON of [`seat_on_floor`] on CSV texts without file names, the records' own columns
-/// read: what the page's `window.ridelab.seatOnFloor(floorCsv, seatCsv?)` returns with the
-/// page's vehicle, and what `ridelab seat --floor FLOOR [--seat SEAT] --json` prints. The
-/// error is `field: message`, naming the line and the column of bad input.
+/// The JSON of [`seat_on_floor`] on CSV texts, the records' own columns read: what the
+/// page's `window.ridelab.seatOnFloor(floorCsv, seatCsv?)` returns with the page's vehicle,
+/// and what `ridelab seat --floor FLOOR [--seat SEAT] --json` prints (the file names enter
+/// only the messages). The error is `field: message`, naming the file (`floorCsv` or
+/// `seatCsv`, the handle's arguments), the line and the column of bad input.
 pub fn seat_on_floor_json(
     floor_csv: &str,
     seat_csv: Option<&str>,
@@ -290,9 +306,12 @@ pub fn seat_on_floor_json(
     seat_on_floor(
         RecordText {
             text: floor_csv,
-            name: None,
+            name: Some("floorCsv"),
         },
-        seat_csv.map(|text| RecordText { text, name: None }),
+        seat_csv.map(|text| RecordText {
+            text,
+            name: Some("seatCsv"),
+        }),
         vehicle,
         &RecordOptions::default(),
     )

@@ -5,13 +5,16 @@
 //!
 //! Every cell is one time-domain prediction ([`super::predict`]) on the same prepared
 //! floor (read and upsampled once); the caller says how rows run (the command line: on every
-//! core, by `pipeline::parallel`).
+//! core, by `pipeline::parallel`). A cell whose prediction is refused stays NaN, and the map
+//! keeps the count and the first reason ([`TuneMap::failed_cells`],
+//! [`TuneMap::first_failure`]), as the paper-road map does.
 
 use serde::Serialize;
 
 use super::column::SeatColumn;
 use super::floor::Floor;
 use super::predict::predict;
+use super::spectral::{FloorSpectrum, WK_RING_S};
 use crate::analysis::tune::{Metric, TuneMap, TuneSettings};
 use crate::error::InputError;
 
@@ -62,11 +65,36 @@ impl FloorMetric {
     }
 }
 
+/// How a map's cells are computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Domain {
+    /// One time-domain prediction per cell ([`super::predict`]): every figure, end stops.
+    Time,
+    /// By Parseval on the floor's transform ([`super::spectral`]): a_w and SEAT of a linear
+    /// seat only (no `seat_stroke`), the travel by one inverse FFT per cell.
+    Frequency,
+}
+
+impl Domain {
+    /// The frequency domain when it gives `metric` for `column` (a linear seat, a_w or SEAT),
+    /// else the time domain.
+    pub fn fastest(column: &SeatColumn, metric: FloorMetric) -> Self {
+        if column.seat_stroke.is_none() && metric != FloorMetric::Vdv {
+            Domain::Frequency
+        } else {
+            Domain::Time
+        }
+    }
+}
+
 /// A map on a floor.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FloorTuneMap {
     /// What `map.values` hold (`seat`: SEAT in %, the map's `metric` then says `aw`).
     pub shown: FloorMetric,
+    /// How the cells were computed.
+    pub domain: Domain,
     /// The floor's a_w (m/s²).
     pub floor_aw_rms: f64,
     /// The floor's VDV (m/s^1.75).
@@ -119,6 +147,7 @@ fn empty_map(
     cell(column, floor, metric, k_seat[0], c_seat[0])?;
     Ok(FloorTuneMap {
         shown: metric,
+        domain: Domain::Time,
         floor_aw_rms: floor.comfort.aw_rms,
         floor_vdv: floor.comfort.vdv,
         map: TuneMap {
@@ -135,13 +164,18 @@ fn empty_map(
     })
 }
 
-/// A row of the map: the cells (value, travel) of one k_seat index; a refused cell is NaN.
-pub type Row = Vec<(f64, f64)>;
+/// A row of the map: the cells (value, travel) of one k_seat index, or why a cell's
+/// prediction was refused.
+pub type Row = Vec<Result<(f64, f64), InputError>>;
+
+/// Why the cells of a row that came back empty (a worker that failed) are NaN.
+const ROW_FAILED: &str = "a worker computing a row of the map failed";
 
 /// The map of `metric` over `settings`' ranges for `column` (its other settings) on `floor`.
 /// `rows(n, f)` computes the n rows `f(0) … f(n − 1)` in order (e.g. on every core with
 /// `pipeline::parallel::map`; `None` for a row that failed):
-/// [`sequential`] runs them here.
+/// [`sequential`] runs them here. Refused cells and failed rows stay NaN and are counted in
+/// the map's `failed_cells` with the first reason in `first_failure`.
 pub fn tune_on_floor<R>(
     column: &SeatColumn,
     floor: &Floor,
@@ -157,14 +191,26 @@ where
     let (ks, cs) = (&map.k_seat, &map.c_seat);
     let row = |i: usize| -> Row {
         cs.iter()
-            .map(|&c| cell(column, floor, metric, ks[i], c).unwrap_or((f64::NAN, f64::NAN)))
+            .map(|&c| cell(column, floor, metric, ks[i], c))
             .collect()
     };
     let computed = rows(ks.len(), &row);
     for (i, row) in computed.into_iter().enumerate() {
-        for (j, (v, t)) in row.into_iter().flatten().enumerate() {
-            map.values[i][j] = v;
-            map.travel[i][j] = t;
+        let Some(row) = row else {
+            let e = InputError::new("tune", ROW_FAILED);
+            for _ in 0..map.c_seat.len() {
+                map.record_failure(&e);
+            }
+            continue;
+        };
+        for (j, r) in row.into_iter().enumerate() {
+            match r {
+                Ok((v, t)) => {
+                    map.values[i][j] = v;
+                    map.travel[i][j] = t;
+                }
+                Err(e) => map.record_failure(&e),
+            }
         }
     }
     map.best = map.best_within(map.travel_limit);
@@ -182,6 +228,8 @@ pub struct FloorTuneJob {
     column: SeatColumn,
     floor: Floor,
     metric: FloorMetric,
+    /// The floor's transform in the frequency domain.
+    spectrum: Option<FloorSpectrum>,
     out: FloorTuneMap,
     next: usize,
 }
@@ -194,14 +242,70 @@ impl FloorTuneJob {
         settings: &TuneSettings,
         metric: FloorMetric,
     ) -> Result<Self, InputError> {
-        let out = empty_map(&column, &floor, settings, metric)?;
+        Self::in_domain(column, floor, settings, metric, Domain::Time)
+    }
+
+    /// A job whose cells are computed in `domain`; the frequency domain is refused for a seat
+    /// with end stops or the VDV metric ([`Domain::fastest`] picks it when it applies).
+    pub fn in_domain(
+        column: SeatColumn,
+        floor: Floor,
+        settings: &TuneSettings,
+        metric: FloorMetric,
+        domain: Domain,
+    ) -> Result<Self, InputError> {
+        let mut out = empty_map(&column, &floor, settings, metric)?;
+        let spectrum = match domain {
+            Domain::Time => None,
+            Domain::Frequency if Domain::fastest(&column, metric) == Domain::Frequency => {
+                // The pan mode decays with the time constant 2·m_seat/c_seat (the occupant's,
+                // 2·m1/c1, is shorter at the defaults and is bounded by it unless c1 is tiny).
+                let c_min = settings.c_range.0.min(settings.c_range.1);
+                let mut tau = 2.0 * column.m_seat / c_min;
+                if column.occupant.model == crate::model::occupant::OccupantModel::OneDof {
+                    let o = &column.occupant;
+                    if o.c1() > 0.0 {
+                        tau = tau.max(2.0 * o.m1() / o.c1());
+                    }
+                }
+                Some(FloorSpectrum::new(&floor, 20.0 * tau + WK_RING_S)?)
+            }
+            Domain::Frequency => {
+                return Err(InputError::new(
+                    "domain",
+                    "the frequency domain gives a_w and SEAT of a seat without end stops \
+                     (seat_stroke) only; use the time domain",
+                ));
+            }
+        };
+        out.domain = domain;
         Ok(Self {
             column,
             floor,
             metric,
+            spectrum,
             out,
             next: 0,
         })
+    }
+
+    /// One cell in the job's domain.
+    fn cell(&self, k: f64, c: f64) -> Result<(f64, f64), InputError> {
+        let Some(sp) = &self.spectrum else {
+            return cell(&self.column, &self.floor, self.metric, k, c);
+        };
+        let col = SeatColumn {
+            k_seat: k,
+            c_seat: c,
+            ..self.column
+        };
+        col.validate()?;
+        let (aw, travel) = sp.aw_and_travel(&col);
+        let v = match self.metric {
+            FloorMetric::Seat => 100.0 * aw / self.floor.comfort.aw_rms,
+            _ => aw,
+        };
+        Ok((v, travel))
     }
 
     /// Number of cells.
@@ -219,7 +323,8 @@ impl FloorTuneJob {
         self.next >= self.cells()
     }
 
-    /// Computes the next cell (a refused cell stays NaN); false when already complete.
+    /// Computes the next cell (a refused cell stays NaN and is counted in the map's
+    /// `failed_cells`); false when already complete.
     pub fn step(&mut self) -> bool {
         if self.is_done() {
             return false;
@@ -227,9 +332,12 @@ impl FloorTuneJob {
         let n = self.out.map.c_seat.len();
         let (i, j) = (self.next / n, self.next % n);
         let (k, c) = (self.out.map.k_seat[i], self.out.map.c_seat[j]);
-        if let Ok((v, t)) = cell(&self.column, &self.floor, self.metric, k, c) {
-            self.out.map.values[i][j] = v;
-            self.out.map.travel[i][j] = t;
+        match self.cell(k, c) {
+            Ok((v, t)) => {
+                self.out.map.values[i][j] = v;
+                self.out.map.travel[i][j] = t;
+            }
+            Err(e) => self.out.map.record_failure(&e),
         }
         self.next += 1;
         if self.is_done() {
@@ -267,6 +375,8 @@ mod tests {
         while job.step() {}
         assert_eq!(job.map(), &all);
         assert!(all.map.values.iter().flatten().all(|v| v.is_finite()));
+        assert_eq!(all.map.failed_cells, 0);
+        assert_eq!(all.map.first_failure, None);
         // SEAT is a_w over the floor's a_w: the best cell is the lowest a_w within the limit
         let best = all.map.best.unwrap();
         for (i, row) in all.map.values.iter().enumerate() {
@@ -275,6 +385,105 @@ mod tests {
                     assert!(best.value <= *v);
                 }
             }
+        }
+    }
+
+    #[test]
+    fn failed_rows_are_counted_with_their_reason_not_left_silently_nan() {
+        let x = InputClass::from_name("input", "EM1")
+            .unwrap()
+            .generate(12.0, 200.0, 2)
+            .unwrap();
+        let floor = Floor::from_samples(&x, 1.0 / 200.0, "em1").unwrap();
+        let column = SeatColumn::of(&Vehicle::paper());
+        let settings = TuneSettings {
+            grid: 3,
+            ..TuneSettings::default()
+        };
+        // A runner whose worker for row 1 fails (returns no row).
+        let map = tune_on_floor(&column, &floor, &settings, FloorMetric::Aw, |n, f| {
+            (0..n).map(|i| (i != 1).then(|| f(i))).collect()
+        })
+        .unwrap();
+        assert_eq!(map.map.failed_cells, 3);
+        assert!(
+            map.map
+                .first_failure
+                .as_deref()
+                .is_some_and(|m| m.contains(ROW_FAILED)),
+            "{:?}",
+            map.map.first_failure
+        );
+        assert!(map.map.values[1].iter().all(|v| v.is_nan()));
+        assert!(map.map.values[0].iter().all(|v| v.is_finite()));
+        let json = serde_json::to_value(&map).unwrap();
+        assert_eq!(json["map"]["failed_cells"], 3);
+    }
+
+    /// The frequency-domain cells against the time-domain ones (rigid and one_dof occupant,
+    /// a_w and SEAT, EM1 60 s at 200 Hz, 4 × 4 over the default ranges, f_n 0.8 … 3.6 Hz,
+    /// ζ 0.02 … 3.5): the figure within 0.5 % (measured 0.12 %: the analog against the digital
+    /// Wk), the travel within 1 % (0.55 %: the record's instants against every sub-step).
+    #[test]
+    fn the_frequency_domain_map_of_a_linear_seat_is_the_time_domains() {
+        use crate::model::occupant::OccupantModel;
+        let x = InputClass::from_name("input", "EM1")
+            .unwrap()
+            .generate(60.0, 200.0, 5)
+            .unwrap();
+        let floor = Floor::from_samples(&x, 1.0 / 200.0, "em1").unwrap();
+        let settings = TuneSettings {
+            grid: 4,
+            ..TuneSettings::default()
+        };
+        for occupant in [OccupantModel::Rigid, OccupantModel::OneDof] {
+            let mut column = SeatColumn::of(&Vehicle::paper());
+            column.occupant.model = occupant;
+            for metric in [FloorMetric::Aw, FloorMetric::Seat] {
+                let time = tune_on_floor(&column, &floor, &settings, metric, sequential).unwrap();
+                let mut job = FloorTuneJob::in_domain(
+                    column,
+                    floor.clone(),
+                    &settings,
+                    metric,
+                    Domain::Frequency,
+                )
+                .unwrap();
+                while job.step() {}
+                let freq = job.map();
+                assert_eq!(freq.domain, Domain::Frequency);
+                let (mut worst_v, mut worst_t) = (0.0f64, 0.0f64);
+                for i in 0..4 {
+                    for j in 0..4 {
+                        let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+                        worst_v = worst_v.max(rel(freq.map.values[i][j], time.map.values[i][j]));
+                        worst_t = worst_t.max(rel(freq.map.travel[i][j], time.map.travel[i][j]));
+                    }
+                }
+                eprintln!(
+                    "{occupant:?} {metric:?}: worst value {worst_v:.2e}, travel {worst_t:.2e}"
+                );
+                assert!(worst_v < 0.005, "{occupant:?} {metric:?}: value {worst_v}");
+                assert!(worst_t < 0.01, "{occupant:?} {metric:?}: travel {worst_t}");
+            }
+        }
+        // Not for VDV, nor with end stops.
+        let mut stops = SeatColumn::of(&Vehicle::paper());
+        stops.seat_stroke = Some(0.02);
+        for (column, metric) in [
+            (SeatColumn::of(&Vehicle::paper()), FloorMetric::Vdv),
+            (stops, FloorMetric::Aw),
+        ] {
+            let e = FloorTuneJob::in_domain(
+                column,
+                floor.clone(),
+                &settings,
+                metric,
+                Domain::Frequency,
+            )
+            .unwrap_err();
+            assert_eq!(e.field, "domain");
+            assert_eq!(Domain::fastest(&column, metric), Domain::Time);
         }
     }
 }

@@ -245,7 +245,7 @@ try {
   figure("time to first frame (ms since navigation start, first WebGL draw)", Math.round(first.firstDraw));
   figure("first visit wall time incl. 300 ms settle (ms)", Date.now() - t0);
   const handle = await page.evaluate(() => {
-    const methods = ["summary", "params", "settings", "set", "study", "notices", "lastRunMs", "tuneProgress", "assessRecord", "recordSummary", "widgetRect"];
+    const methods = ["summary", "params", "settings", "set", "study", "notices", "lastRunMs", "tuneProgress", "assessRecord", "seatOnFloor", "recordSummary", "widgetRect"];
     return {
       typed: window.ridelab instanceof window.wasmBindings.RideLab,
       missing: methods.filter((m) => typeof window.ridelab[m] !== "function"),
@@ -253,7 +253,7 @@ try {
     };
   });
   check(
-    "window.ridelab (test build) is a RideLab with summary, params, settings, set, study, notices, lastRunMs, tuneProgress, assessRecord, recordSummary, widgetRect and version",
+    "window.ridelab (test build) is a RideLab with summary, params, settings, set, study, notices, lastRunMs, tuneProgress, assessRecord, seatOnFloor, recordSummary, widgetRect and version",
     handle.typed && handle.missing.length === 0 && typeof handle.version === "string" && handle.version.length > 0,
     `typed ${handle.typed}, missing [${handle.missing}], v${handle.version}`,
   );
@@ -538,6 +538,50 @@ try {
   });
   check("assessRecord(bad) throws an Error naming the line and the column", badRecord.threw && badRecord.isError && /line 3/.test(badRecord.message) && /column 3/.test(badRecord.message), badRecord.message || "did not throw");
 
+  // 2k. seatOnFloor() against the native `ridelab seat --floor … [--seat …] --json`, with the page's settings:
+  // a standard input written by the CLI is the floor; the seat record is the CLI's predicted seat on it
+  // (k_seat 12000), so the pair identifies that seat.
+  const seatFloorPath = join(artifacts, "seat-floor.csv");
+  execFileSync(native, ["seat", "--input", "EM1", "--duration", "60", "--seed", "3", "--rate", "100", "--out", seatFloorPath]);
+  const seatHistPath = join(artifacts, "seat-history.csv");
+  execFileSync(native, ["seat", "--floor", seatFloorPath, "--set", "k_seat=12000", "--out", seatHistPath]);
+  const seatPanPath = join(artifacts, "seat-pan.csv");
+  const seatPanText = "t,a\n" + readFileSync(seatHistPath, "utf8").trim().split("\n").slice(1).map((l) => { const c = l.split(","); return `${c[0]},${c[2]}`; }).join("\n") + "\n";
+  writeFileSync(seatPanPath, seatPanText);
+  const seatFloorText = readFileSync(seatFloorPath, "utf8");
+  // The page's vehicle (as set by the checks above) for the CLI: `ridelab seat --params`.
+  const seatParamsPath = join(artifacts, "seat-page-params.json");
+  const pageParams = async () => writeFileSync(seatParamsPath, await page.evaluate(() => window.ridelab.params()));
+  await pageParams();
+  const nativeSeat = (...args) => J(execFileSync(native, ["seat", "--floor", seatFloorPath, "--params", seatParamsPath, ...args, "--json"], { encoding: "utf8", maxBuffer: 1 << 26 }));
+  const seatBefore = await stateOf();
+  const pageSeat = J(await page.evaluate((t) => window.ridelab.seatOnFloor(t), seatFloorText));
+  const cmpSeat = compareJson(pageSeat, nativeSeat());
+  check("seatOnFloor(floorCsv) equals native `ridelab seat --floor FILE --json` (every number to 1e-9 relative, the rest exactly)", cmpSeat.ok, `${cmpSeat.numbers} numbers, max rel diff ${cmpSeat.rel.toExponential(2)}${cmpSeat.what ? ` (${cmpSeat.what})` : ""}; SEAT ${pageSeat.seat_percent} %`);
+  const pagePair = J(await page.evaluate(([f, s]) => window.ridelab.seatOnFloor(f, s), [seatFloorText, seatPanText]));
+  const cmpPair = compareJson(pagePair, nativeSeat("--seat", seatPanPath));
+  check("seatOnFloor(floorCsv, seatCsv) equals native `ridelab seat --floor F --seat S --json` (identified, measured)", cmpPair.ok && pagePair.identified && pagePair.measured, `${cmpPair.numbers} numbers, max rel diff ${cmpPair.rel.toExponential(2)}${cmpPair.what ? ` (${cmpPair.what})` : ""}; f_n ${pagePair.identified?.f_n_hz} Hz, k_seat ${pagePair.identified?.k_seat} N/m`);
+  check("… and leaves the page as it was", JSON.stringify(await stateOf()) === JSON.stringify(seatBefore));
+  const kBefore = J(await page.evaluate(() => window.ridelab.params())).k_seat;
+  await page.evaluate(() => window.ridelab.set("k_seat", 12000));
+  const pageStiff = J(await page.evaluate((t) => window.ridelab.seatOnFloor(t), seatFloorText));
+  await pageParams();
+  await page.evaluate((k) => window.ridelab.set("k_seat", k), kBefore);
+  const cmpStiff = compareJson(pageStiff, nativeSeat());
+  check("seatOnFloor uses the page's settings: after set(\"k_seat\", 12000) it equals `ridelab seat --set k_seat=12000 --json`", cmpStiff.ok && pageStiff.column.k_seat === 12000, `max rel diff ${cmpStiff.rel.toExponential(2)}${cmpStiff.what ? ` (${cmpStiff.what})` : ""}`);
+  const seatThrows = (f, s) => page.evaluate(([f, s]) => {
+    try {
+      window.ridelab.seatOnFloor(f, s);
+      return { threw: false };
+    } catch (e) {
+      return { threw: true, isError: e instanceof Error, message: e.message };
+    }
+  }, [f, s]);
+  const badFloor = await seatThrows("t,a\n0,1\n0.01,x\n", undefined);
+  check("seatOnFloor(bad floor) throws an Error naming floorCsv, the line and the column", badFloor.threw && badFloor.isError && /floorCsv/.test(badFloor.message) && /line 3/.test(badFloor.message) && /column 2/.test(badFloor.message), badFloor.message || "did not throw");
+  const badSeat = await seatThrows(seatFloorText, "t,a\n0,1\n0.01,x\n");
+  check("seatOnFloor(floor, bad seat) throws an Error naming seatCsv, the line and the column", badSeat.threw && badSeat.isError && /seatCsv/.test(badSeat.message) && /line 3/.test(badSeat.message) && /column 2/.test(badSeat.message), badSeat.message || "did not throw");
+
   const phyphoxText = sineRecord('"Time (s)","Acceleration x (m/s^2)","Acceleration y (m/s^2)","Acceleration z (m/s^2)","Absolute acceleration (m/s^2)"',
     (t, a) => [t, ...a, Math.hypot(...a)].map((v) => v.toExponential(9).replace("e+", "E").replace("e", "E")).join(","));
   const phyphoxPath = join(artifacts, "Raw Data.csv");
@@ -588,6 +632,51 @@ try {
   await page.waitForFunction(() => JSON.parse(window.ridelab.recordSummary())?.name === "ride.csv", null, { timeout: 10000 }).catch(() => {});
   const picked = J(await page.evaluate(() => window.ridelab.recordSummary()));
   check("\"Open record…\": the picked record replaces the one shown, with the CLI's figures", picked?.name === "ride.csv" && compareJson(picked.report, cliRecord).ok, picked?.name);
+
+  // 2l. "Seat on this floor": a standard input (EM1, 2 minutes at 200 Hz, the defaults) drives the page's seat; the
+  // readout follows a k_seat change; the 32 x 32 SEAT map on that floor (frequency domain) completes.
+  const floor2minPath = join(artifacts, "seat-floor-2min.csv");
+  execFileSync(native, ["seat", "--input", "EM1", "--duration", "120", "--seed", "1", "--rate", "200", "--out", floor2minPath]);
+  const floor2minText = readFileSync(floor2minPath, "utf8");
+  const seat2minMs = await page.evaluate((t) => {
+    window.ridelab.seatOnFloor(t);
+    const t0 = performance.now();
+    for (let i = 0; i < 5; i++) window.ridelab.seatOnFloor(t);
+    return (performance.now() - t0) / 5;
+  }, floor2minText);
+  figure("seatOnFloor on a 2-minute floor at 200 Hz: read, upsample, predict, report (ms, mean of 5; a slider move redoes only the prediction)", Math.round(seat2minMs * 10) / 10);
+  await clickButton(page, "Seat on this floor");
+  await page.waitForTimeout(300);
+  await clickButton(page, "Standard input");
+  await page.waitForTimeout(600);
+  const seatBeforeMove = await page.evaluate(() => window.ridelab.widgetRect("Predicted SEAT:"));
+  await page.evaluate(() => window.ridelab.set("k_seat", 16000));
+  await page.waitForTimeout(400);
+  const seatAfterMove = await page.evaluate(() => window.ridelab.widgetRect("Predicted SEAT:"));
+  const nativeEm1 = (k) => J(execFileSync(native, ["seat", "--floor", floor2minPath, "--params", seatParamsPath, "--set", `k_seat=${k}`, "--json"], { encoding: "utf8" })).seat_percent;
+  const shownSeat = (r) => Number((r?.text || "").match(/Predicted SEAT: ([0-9.]+)/)?.[1]);
+  await pageParams();
+  const [em1At8000, em1At16000] = [nativeEm1(kBefore), nativeEm1(16000)];
+  check(
+    "\"Seat on this floor\" on EM1 (standard input, no file): the readout's SEAT is the CLI's, and follows set(\"k_seat\", 16000)",
+    Math.abs(shownSeat(seatBeforeMove) - em1At8000) <= 1e-3 * em1At8000 && Math.abs(shownSeat(seatAfterMove) - em1At16000) <= 1e-3 * em1At16000,
+    `${seatBeforeMove?.text} → ${seatAfterMove?.text}; CLI ${em1At8000.toFixed(2)} → ${em1At16000.toFixed(2)} %`,
+  );
+  await page.evaluate((k) => window.ridelab.set("k_seat", k), kBefore);
+  await page.screenshot({ path: join(artifacts, "tab-record-seat-floor.png") });
+  await clickButton(page, "Tuning map on this floor");
+  const mapT0 = Date.now();
+  let mapDone = null;
+  while (!mapDone && Date.now() - mapT0 < 90000) {
+    await page.waitForTimeout(100);
+    mapDone = await page.evaluate(() => window.ridelab.widgetRect("map complete (frequency domain)"));
+  }
+  const mapMs = Date.now() - mapT0;
+  await page.screenshot({ path: join(artifacts, "tab-record-seat-map.png") });
+  check("the 32 x 32 SEAT map on the 2-minute floor completes in the page (artifacts/tab-record-seat-map.png)", mapDone?.label, `${mapMs} ms`);
+  figure("seat map 32 x 32 SEAT on a 2-minute floor in the page, frequency domain, click to complete (ms)", mapMs);
+  await clickButton(page, "Tuning map on this floor");
+  await clickButton(page, "Seat on this floor");
   await clickTab(page, "Time histories", "Time");
 
   // 2i. offline after the first visit: the service worker starts the app
