@@ -10,6 +10,7 @@ box drawing, Powerline, ... A subset to the characters a RideLab page can show i
 Ubuntu Light (proportional text, then the monospace fallback): Latin-1, Latin Extended-A (names
 in file names), Greek, general punctuation, super- and subscripts, the euro sign, letterlike
 symbols and number forms, what it has of arrows, operators and shapes (little), U+FFFD.
+Both without TrueType hinting instructions (egui's rasteriser autohints them).
 Hack (monospace: figures, parameter names; then the proportional fallback): Latin-1, Greek,
 general punctuation, super- and subscripts, arrows, mathematical operators, a few shapes (egui's
 replacement glyph U+25FB), plus every other non-ASCII character in the program's text
@@ -88,6 +89,10 @@ def make(src, dst, unicodes, names=None):
     options.name_IDs = ["*"]
     options.name_languages = ["*"]
     options.drop_tables += ["hdmx", "VDMX", "TTFA"]
+    # No TrueType hinting (glyph programs, fpgm, prep, cvt): egui's rasteriser (skrifa, hinting
+    # engine AutoFallback) hints a font without instructions with its autohinter, and the
+    # instructions were 106 kB of the two subsets (229 kB -> 123 kB).
+    options.hinting = False
     font = TTFont(src)
     sub = subset.Subsetter(options)
     sub.populate(unicodes=sorted(unicodes))

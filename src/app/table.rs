@@ -10,7 +10,7 @@ use egui::{Context, RichText, Ui, UiBuilder};
 
 use super::RideLabApp;
 use super::format::{format_sig, text_width};
-use super::plots::{PANELS, column_of};
+use super::view::{PANELS, column_of};
 use crate::pipeline::response::RunSummary;
 use crate::pipeline::simulate::COLUMNS;
 

@@ -1,5 +1,7 @@
 //! What the central plots show: displacements, velocities, accelerations or forces (the view
-//! selector).
+//! selector), the four panels, and the column and unit each panel reads in each view.
+
+use crate::pipeline::simulate::{COL_A, COL_F, COL_V, COL_X};
 
 /// What the central plots show.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -31,5 +33,29 @@ impl View {
             View::Acceleration => "Acceleration",
             View::Force => "Force",
         }
+    }
+}
+
+/// One of the four panels: title, DOF index (0 seat … 3 roll), whether angular.
+pub(crate) const PANELS: [(&str, usize, bool); 4] = [
+    ("Seat vertical", 0, false),
+    ("Body vertical", 1, false),
+    ("Pitch", 2, true),
+    ("Roll", 3, true),
+];
+
+/// Column, scale to display units and unit of panel `dof` in `view`.
+pub fn column_of(view: View, dof: usize) -> (usize, f64, &'static str) {
+    let angular = dof >= 2;
+    let deg = 180.0 / std::f64::consts::PI;
+    match view {
+        View::Displacement if angular => (COL_X + dof, deg, "deg"),
+        View::Displacement => (COL_X + dof, 1000.0, "mm"),
+        View::Velocity if angular => (COL_V + dof, deg, "deg/s"),
+        View::Velocity => (COL_V + dof, 1000.0, "mm/s"),
+        View::Acceleration if angular => (COL_A + dof, deg, "deg/s²"),
+        View::Acceleration => (COL_A + dof, 1.0, "m/s²"),
+        View::Force if angular => (COL_F + dof, 1.0, "N·m"),
+        View::Force => (COL_F + dof, 1.0, "N"),
     }
 }
