@@ -10,6 +10,7 @@
 //! | `pool` | the worker pool: the module compiled once, posted to `navigator.hardwareConcurrency` web workers (`web/ridelab-worker.js`) computing rows of the seat-tuning map |
 //! | `tune_map` | `window.ridelab.tuneMap(options)`: the map as `ridelab tune --json`, on the pool |
 //! | `locator` | `window.ridelab.widgetRect(text)`, the widget locator of the browser tests: only with the cargo feature `test-locator` |
+//! | `heap` | `window.ridelab.heapInUse()`, the test build's count of heap bytes in use (a counting allocator): only with `test-locator` |
 //!
 //! Compiled for `wasm32` only (see `lib.rs`). `web/index.html` holds the canvas
 //! (`#ridelab_canvas`), the loading message (`#ridelab_loading`) and the error box
@@ -25,6 +26,8 @@
 mod a11y;
 mod fonts;
 mod handle;
+#[cfg(feature = "test-locator")]
+mod heap;
 #[cfg(feature = "test-locator")]
 mod locator;
 mod platform;

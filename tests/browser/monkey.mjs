@@ -10,10 +10,11 @@
 //
 // First a warm-up tour (every tab at both sizes with a "Save picture", each good file once), then random input.
 // Checks: the page never panics (#ridelab_error stays hidden), no console error, window.ridelab.summary() still
-// answers (every 10 s and at the end), and memory is flat after the first minute: the wasm linear memory
-// (WebAssembly.Memory buffer, from Trunk's TrunkApplicationStarted event) and the JS heap (used size after a forced
-// garbage collection, CDP Runtime.getHeapUsage) each grow by less than 10 % or 4 MiB (whichever is larger) from
-// the sample at 60 s to the last one. Figures: the seed, the actions done by kind, the memory samples.
+// answers (every 10 s and at the end), and memory is flat after the first minute: the wasm heap in use (the test
+// build's counting allocator, window.ridelab.heapInUse()) never exceeds its first-minute maximum by more than 10 %
+// or 4 MiB, and the JS heap (used size after a forced garbage collection, CDP Runtime.getHeapUsage) grows by less
+// than 10 % or 4 MiB from the sample at 60 s to the last one. The wasm linear memory (WebAssembly.Memory buffer,
+// from Trunk's TrunkApplicationStarted event) is reported: it is the allocator's high-water mark. Figures: the seed, the actions done by kind, the memory samples.
 import { spawn } from "node:child_process";
 import { mkdirSync } from "node:fs";
 import { createServer } from "node:net";
@@ -159,8 +160,8 @@ async function healthy(page) {
 async function memory(page, cdp) {
   await cdp.send("HeapProfiler.collectGarbage");
   const heap = await cdp.send("Runtime.getHeapUsage");
-  const wasm = await page.evaluate(() => window.__monkeyMemory?.buffer.byteLength ?? null);
-  return { wasm, js: heap.usedSize };
+  const [wasm, live] = await page.evaluate(() => [window.__monkeyMemory?.buffer.byteLength ?? null, window.ridelab.heapInUse?.() ?? null]);
+  return { wasm, live, js: heap.usedSize };
 }
 
 const point = (p) => [{ x: p.x, y: p.y, id: 1, radiusX: 4, radiusY: 4, force: 1 }];
@@ -326,6 +327,8 @@ try {
       if (save) await tapAt(save);
       await frames(page, 5);
       toured++;
+      const m = await memory(page, cdp);
+      samples.push({ s: Math.round((Date.now() - t0) / 1000), wasm_bytes: m.wasm, live_bytes: m.live, js_heap_bytes: m.js, actions: 0 });
     }
   }
   for (const f of files.filter((f) => f.kind.startsWith("good"))) {
@@ -348,7 +351,7 @@ try {
     if (elapsed >= nextSample) {
       const h = await healthy(page);
       const m = await memory(page, cdp);
-      samples.push({ s: Math.round(elapsed), wasm_bytes: m.wasm, js_heap_bytes: m.js, actions });
+      samples.push({ s: Math.round(elapsed), wasm_bytes: m.wasm, live_bytes: m.live, js_heap_bytes: m.js, actions });
       if (!firstBad && (h.panicked || !h.answers || consoleErrors.length)) {
         firstBad = { at_s: Math.round(elapsed), ...h, console: consoleErrors.slice(0, 3), last_actions: log.slice() };
       }
@@ -359,10 +362,10 @@ try {
   }
   const end = await healthy(page);
   const last = await memory(page, cdp);
-  samples.push({ s: Math.round((Date.now() - t0) / 1000), wasm_bytes: last.wasm, js_heap_bytes: last.js, actions });
+  samples.push({ s: Math.round((Date.now() - t0) / 1000), wasm_bytes: last.wasm, live_bytes: last.live, js_heap_bytes: last.js, actions });
   figure("monkey actions by kind", done);
   figure("monkey wasm memory growths (s, action, MiB after)", growths);
-  figure("monkey memory samples (s, wasm linear memory bytes, JS heap used bytes after GC)", samples.map((x) => [x.s, x.wasm_bytes, x.js_heap_bytes]));
+  figure("monkey memory samples (s, wasm linear memory bytes, wasm heap in use bytes, JS heap used bytes after GC)", samples.map((x) => [x.s, x.wasm_bytes, x.live_bytes, x.js_heap_bytes]));
 
   check("no panic: #ridelab_error stays hidden", !end.panicked && !(firstBad && firstBad.panicked), end.text || (firstBad ? JSON.stringify(firstBad) : ""));
   check("window.ridelab.summary() still answers (every 10 s and at the end)", end.answers && !(firstBad && !firstBad.answers), JSON.stringify(end.summary).slice(0, 200));
@@ -378,7 +381,26 @@ try {
     figure(`${label} at ${at60.s} s and at the end (MiB)`, `${mib(a)} -> ${mib(b)} (${growth >= 0 ? "+" : ""}${mib(growth)} MiB, ${((100 * growth) / a).toFixed(1)} %)`);
     check(`${label} flat after the first minute (growth < max(10 %, 4 MiB))`, typeof a === "number" && growth < allowed, `${mib(a)} -> ${mib(b)} MiB`);
   };
-  flat("wasm_bytes", "wasm linear memory");
+  // The wasm heap in use (the test build's counting allocator): its largest value after the first minute
+  // against its largest value in the first minute (the warm-up toured every tab and file kind then): a leak
+  // grows past it, a tab or a record that is merely open does not. The linear memory only ever grows (the
+  // allocator's high-water mark, raised by large short-lived buffers such as a screenshot's copies and by
+  // fragmentation), so it is reported, not checked.
+  {
+    const mib = (v) => (v / 1048576).toFixed(2);
+    const before = Math.max(...samples.filter((x) => x.s <= at60.s).map((x) => x.live_bytes));
+    const after = Math.max(...samples.filter((x) => x.s > at60.s).map((x) => x.live_bytes));
+    const allowed = Math.max(0.1 * before, 4 * 1024 * 1024);
+    figure("wasm heap in use, largest up to the first minute and after it (MiB)", `${mib(before)} -> ${mib(after)}`);
+    check(
+      "wasm heap in use flat after the first minute (largest after it < largest before it + max(10 %, 4 MiB))",
+      Number.isFinite(before) && Number.isFinite(after) && after < before + allowed,
+      `${mib(before)} -> ${mib(after)} MiB`,
+    );
+    const w0 = at60.wasm_bytes;
+    const w1 = samples[samples.length - 1].wasm_bytes;
+    figure(`wasm linear memory (high-water mark) at ${at60.s} s and at the end (MiB)`, `${mib(w0)} -> ${mib(w1)}`);
+  }
   flat("js_heap_bytes", "JS heap (used, after GC)");
   await page.screenshot({ path: join(here, "artifacts", "monkey-end.png") }).catch(() => {});
 } catch (err) {
