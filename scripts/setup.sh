@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # RideLab web toolchain setup: installs whatever is missing (idempotent; fast when everything is there).
-#   wasm32 target, trunk 0.21.14, wasm-bindgen-cli = the version in Cargo.lock, npm binaryen + playwright-core
+#   wasm32 target, trunk 0.21.14, wasm-bindgen-cli = the version in Cargo.lock, npm axe-core + binaryen + playwright-core
 #   (tests/browser, from package-lock.json), Debian chromium + chromium-driver.
 # Needs rustup/cargo, node/npm; apt-get (as root, or with sudo) only if /usr/bin/chromium is missing.
 # Set RIDELAB_SKIP_CHROMIUM=1 to skip the browser (building dist/ does not need it).
@@ -41,14 +41,14 @@ fi
 npm_ok() {
   node -e '
     const lock = require("./package-lock.json").packages;
-    for (const name of ["binaryen", "playwright-core"]) {
+    for (const name of ["axe-core", "binaryen", "playwright-core"]) {
       const want = lock["node_modules/" + name].version;
       const have = require("./node_modules/" + name + "/package.json").version;
       if (want !== have) process.exit(1);
     }' 2>/dev/null
 }
 if ! (cd tests/browser && npm_ok); then
-  say "installing npm tools (binaryen, playwright-core) into tests/browser/node_modules"
+  say "installing npm tools (axe-core, binaryen, playwright-core) into tests/browser/node_modules"
   (cd tests/browser && npm ci --no-audit --no-fund)
 fi
 if [ "$(wasm-opt --version 2>/dev/null | cut -d' ' -f3)" != "132" ]; then
