@@ -319,31 +319,14 @@ impl TuneView {
             }
         });
         ui.horizontal_wrapped(|ui| {
-            let mut mm = self.settings.travel_limit * 1000.0;
-            let name = ui.label("seat travel limit:").id;
-            if ui
-                .add(
-                    egui::DragValue::new(&mut mm)
-                        .range(1.0..=500.0)
-                        .speed(0.5)
-                        .suffix(" mm"),
-                )
-                .labelled_by(name)
-                .changed()
-            {
-                self.settings.travel_limit = mm / 1000.0;
-            }
+            travel_limit_field(ui, "seat travel limit:", &mut self.settings.travel_limit);
             ui.separator();
-            let name = ui.label("grid:").id;
-            egui::ComboBox::from_id_salt("extras_tune_grid")
-                .selected_text(format!("{0} × {0}", self.settings.grid))
-                .show_ui(ui, |ui| {
-                    for g in [8usize, 16, 24, 32, 48] {
-                        ui.selectable_value(&mut self.settings.grid, g, format!("{g} × {g}"));
-                    }
-                })
-                .response
-                .labelled_by(name);
+            grid_picker(
+                ui,
+                "extras_tune_grid",
+                &mut self.settings.grid,
+                &[8, 16, 24, 32, 48],
+            );
             ui.separator();
             let (mut k0, mut k1) = self.settings.k_range;
             let (mut c0, mut c1) = self.settings.c_range;
@@ -470,5 +453,38 @@ impl TuneView {
         let (rect, actions) = shown.ui(ui, vehicle);
         self.map_rect = Some(rect);
         Some(actions)
+    }
+}
+
+/// The "grid:" choice of a tuning map (n × n cells, n from `choices`), labelled for
+/// accessibility; `salt` keeps two maps' pickers apart.
+pub(crate) fn grid_picker(ui: &mut egui::Ui, salt: &str, grid: &mut usize, choices: &[usize]) {
+    let name = ui.label("grid:").id;
+    egui::ComboBox::from_id_salt(salt)
+        .selected_text(format!("{0} × {0}", *grid))
+        .show_ui(ui, |ui| {
+            for &g in choices {
+                ui.selectable_value(grid, g, format!("{g} × {g}"));
+            }
+        })
+        .response
+        .labelled_by(name);
+}
+
+/// A travel limit `limit_m` (m) edited in millimetres, 1 to 500 mm, labelled `label`.
+pub(crate) fn travel_limit_field(ui: &mut egui::Ui, label: &str, limit_m: &mut f64) {
+    let mut mm = *limit_m * 1000.0;
+    let name = ui.label(label).id;
+    if ui
+        .add(
+            egui::DragValue::new(&mut mm)
+                .range(1.0..=500.0)
+                .speed(0.5)
+                .suffix(" mm"),
+        )
+        .labelled_by(name)
+        .changed()
+    {
+        *limit_m = mm / 1000.0;
     }
 }

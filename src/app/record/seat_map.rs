@@ -10,6 +10,7 @@
 use egui::Ui;
 
 use crate::analysis::tune::TuneSettings;
+use crate::app::extras::tune::{grid_picker, travel_limit_field};
 use crate::app::extras::{ExtrasAction, Heatmap};
 use crate::app::{RideLabApp, describe};
 use crate::seat::SeatColumn;
@@ -259,31 +260,9 @@ fn controls(app: &mut RideLabApp, ui: &mut Ui) {
             })
             .response
             .labelled_by(name);
-        let name = ui.label("grid:").id;
-        egui::ComboBox::from_id_salt("ridelab_seat_map_grid")
-            .selected_text(format!("{0} × {0}", s.grid))
-            .show_ui(ui, |ui| {
-                for g in [8usize, 16, 24, 32] {
-                    ui.selectable_value(&mut s.grid, g, format!("{g} × {g}"));
-                }
-            })
-            .response
-            .labelled_by(name);
+        grid_picker(ui, "ridelab_seat_map_grid", &mut s.grid, &[8, 16, 24, 32]);
         if !has_stroke {
-            let mut mm = s.travel_limit * 1000.0;
-            let name = ui.label("travel limit:").id;
-            if ui
-                .add(
-                    egui::DragValue::new(&mut mm)
-                        .range(1.0..=500.0)
-                        .speed(0.5)
-                        .suffix(" mm"),
-                )
-                .labelled_by(name)
-                .changed()
-            {
-                s.travel_limit = mm / 1000.0;
-            }
+            travel_limit_field(ui, "travel limit:", &mut s.travel_limit);
         }
     });
 }
