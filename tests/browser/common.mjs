@@ -1,5 +1,5 @@
-// Shared by the browser tests (smoke.mjs, run.mjs): Chromium's headless flags, the first-frame probe and
-// the "canvas is not blank" picture check.
+// Shared by the browser tests (smoke.mjs, run.mjs, tune.mjs, …): Chromium's headless flags, the first-frame probe,
+// the "canvas is not blank" picture check and the comparison of the page's JSON with the CLI's.
 
 // Headless Debian Chromium with software GL; no background traffic (this machine reaches no other host).
 export const CHROMIUM_ARGS = [
@@ -60,3 +60,26 @@ export async function pictureStats(analysisPage, png) {
 
 
 export const notBlank = (s) => s.dominant !== "#1b1f24" && s.colors >= 16 && s.offBackground >= 0.002;
+
+// Two JSON values alike: the same keys and strings, numbers to `tol` relative; the worst difference named.
+export function compareJson(a, b, tol = 1e-9) {
+  let worst = { rel: 0, what: "" };
+  let numbers = 0;
+  let ok = true;
+  const walk = (x, y, path) => {
+    if (typeof x === "number" && typeof y === "number") {
+      numbers++;
+      const rel = x === y ? 0 : Math.abs(x - y) / Math.max(Math.abs(x), Math.abs(y));
+      if (!(rel <= worst.rel)) worst = { rel, what: `${path}: ${x} vs ${y}` };
+      if (!(rel <= tol)) ok = false;
+    } else if (x && y && typeof x === "object" && typeof y === "object") {
+      const keys = new Set([...Object.keys(x), ...Object.keys(y)]);
+      for (const k of keys) walk(x[k], y[k], `${path}.${k}`);
+    } else if (x !== y) {
+      ok = false;
+      worst = { rel: Infinity, what: `${path}: ${JSON.stringify(x)} vs ${JSON.stringify(y)}` };
+    }
+  };
+  walk(a, b, "");
+  return { ok, numbers, ...worst };
+}

@@ -29,7 +29,7 @@ import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import { gzipSync } from "node:zlib";
 import { chromium } from "playwright-core";
-import { CHROMIUM_ARGS, firstFrameProbe, notBlank, pictureStats } from "./common.mjs";
+import { CHROMIUM_ARGS, compareJson, firstFrameProbe, notBlank, pictureStats } from "./common.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = resolve(here, "../..");
@@ -112,29 +112,6 @@ function sineRecord(header, row) {
     lines.push(row(t, a));
   }
   return lines.join("\n") + "\n";
-}
-
-/// Two JSON values alike: the same keys and strings, numbers to `tol` relative; the worst difference named.
-function compareJson(a, b, tol = 1e-9) {
-  let worst = { rel: 0, what: "" };
-  let numbers = 0;
-  let ok = true;
-  const walk = (x, y, path) => {
-    if (typeof x === "number" && typeof y === "number") {
-      numbers++;
-      const rel = x === y ? 0 : Math.abs(x - y) / Math.max(Math.abs(x), Math.abs(y));
-      if (!(rel <= worst.rel)) worst = { rel, what: `${path}: ${x} vs ${y}` };
-      if (!(rel <= tol)) ok = false;
-    } else if (x && y && typeof x === "object" && typeof y === "object") {
-      const keys = new Set([...Object.keys(x), ...Object.keys(y)]);
-      for (const k of keys) walk(x[k], y[k], `${path}.${k}`);
-    } else if (x !== y) {
-      ok = false;
-      worst = { rel: Infinity, what: `${path}: ${JSON.stringify(x)} vs ${JSON.stringify(y)}` };
-    }
-  };
-  walk(a, b, "");
-  return { ok, numbers, ...worst };
 }
 
 // --- sizes -----------------------------------------------------------------------------------------

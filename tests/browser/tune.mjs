@@ -15,7 +15,7 @@ import { loadavg, tmpdir } from "node:os";
 import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import { chromium } from "playwright-core";
-import { CHROMIUM_ARGS, firstFrameProbe } from "./common.mjs";
+import { CHROMIUM_ARGS, compareJson, firstFrameProbe } from "./common.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = resolve(here, "../..");
@@ -41,27 +41,8 @@ const native = join(root, "target/release/ridelab");
 if (!existsSync(native)) execFileSync("cargo", ["build", "--release"], { cwd: root, stdio: "inherit" });
 const cliTune = (...args) => execFileSync(native, ["tune", "--json", ...args], { encoding: "utf8", maxBuffer: 1 << 26 }).trim();
 
-/// Two JSON texts alike: the same keys and strings (null for null), numbers to `tol` relative; the worst named.
-function compareJson(a, b, tol = 1e-9) {
-  let worst = { rel: 0, what: "" };
-  let numbers = 0;
-  let ok = true;
-  const walk = (x, y, path) => {
-    if (typeof x === "number" && typeof y === "number") {
-      numbers++;
-      const rel = x === y ? 0 : Math.abs(x - y) / Math.max(Math.abs(x), Math.abs(y));
-      if (!(rel <= worst.rel)) worst = { rel, what: `${path}: ${x} vs ${y}` };
-      if (!(rel <= tol)) ok = false;
-    } else if (x && y && typeof x === "object" && typeof y === "object") {
-      for (const k of new Set([...Object.keys(x), ...Object.keys(y)])) walk(x[k], y[k], `${path}.${k}`);
-    } else if (x !== y) {
-      ok = false;
-      worst = { rel: Infinity, what: `${path}: ${JSON.stringify(x)} vs ${JSON.stringify(y)}` };
-    }
-  };
-  walk(JSON.parse(a), JSON.parse(b), "");
-  return { ok, numbers, exact: a === b, ...worst };
-}
+/// Two JSON texts alike (common.mjs's compareJson on the parsed values), and whether they are the same text.
+const compareJsonText = (a, b, tol = 1e-9) => ({ ...compareJson(JSON.parse(a), JSON.parse(b), tol), exact: a === b });
 const describe = (c) => `${c.numbers} numbers, ${c.exact ? "the same text" : `max rel diff ${c.rel.toExponential(2)}${c.what ? ` (${c.what})` : ""}`}`;
 
 const server = spawn("python3", [join(root, "scripts/serve.py"), "--dir", dist, "--port", String(port)], { stdio: ["ignore", "pipe", "pipe"] });
@@ -138,7 +119,7 @@ try {
   const options = { grid: 6, metric: "aw", k_seat_range: [3000, 30000], c_seat_range: "200:3000", travel_limit: 0.03, paper_speeds: true, combine: "mean" };
   const small = await timedMap(page, options);
   const cliSmall = cliTune("--grid", "6", "--metric", "aw", "--k-seat-range", "3000:30000", "--c-seat-range", "200:3000", "--travel-limit", "0.03", "--paper-speeds", "--combine", "mean");
-  const cmpSmall = compareJson(small.json, cliSmall);
+  const cmpSmall = compareJsonText(small.json, cliSmall);
   check("tuneMap({grid: 6, metric, ranges, travel_limit, paper_speeds, combine}) equals `ridelab tune --json` with the same flags (numbers to 1e-9)", cmpSmall.ok, describe(cmpSmall));
   const promise = await page.evaluate(() => window.ridelab.tuneMap({ grid: 2 }) instanceof Promise);
   check("tuneMap returns a Promise", promise);
@@ -157,7 +138,7 @@ try {
   const one = best(ones);
   const two = best(twos);
   check(`workers: 1, 2 and ${cores} (all, the default) give the same JSON text (32 x 32)`, [...ones, ...twos, all, def, warm].every((r) => r.json === one.json), `${one.json.length} characters`);
-  const cmpMap = compareJson(all.json, cliTune());
+  const cmpMap = compareJsonText(all.json, cliTune());
   check("tuneMap() (32 x 32) equals `ridelab tune --json` (numbers to 1e-9)", cmpMap.ok, describe(cmpMap));
   figure("tuneMap 32 x 32, paper1 60 km/h, best of 3 (ms)", { workers_1: +one.ms.toFixed(0), workers_2: +two.ms.toFixed(0), speedup_2_over_1: +(one.ms / two.ms).toFixed(2), runs_1: ones.map((r) => +r.ms.toFixed(0)), runs_2: twos.map((r) => +r.ms.toFixed(0)), first_run_on_2: +warm.ms.toFixed(0) });
   figure("the page's thread while the map ran (frames drawn, longest 10 ms-timer stall ms)", { workers_1: [one.frames, +one.stall.toFixed(0)], workers_2: [two.frames, +two.stall.toFixed(0)] });
