@@ -167,6 +167,40 @@ async function memory(page, cdp) {
 const point = (p) => [{ x: p.x, y: p.y, id: 1, radiusX: 4, radiusY: 4, force: 1 }];
 const somewhere = () => ({ x: between(2, screen.width - 2), y: between(2, screen.height - 2) });
 
+/// A tap at `p`: a touch on the phone, a mouse click on the laptop.
+async function tap(page, cdp, p) {
+  if (screen.mobile) {
+    await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: point(p) });
+    await frames(page, 1);
+    await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+  } else {
+    await page.mouse.click(p.x, p.y);
+  }
+}
+
+/// The centre of the first widget the locator finds for one of `titles`, with the title it matched, or null.
+async function findWidget(page, titles) {
+  for (const title of titles) {
+    const w = await page.evaluate((t) => window.ridelab.widgetRect(t), title);
+    const box = w?.rect || w?.label;
+    if (box) return { title, at: { x: box.x + box.width / 2, y: box.y + box.height / 2 } };
+  }
+  return null;
+}
+
+/// Drops a file named `name` (payload `{text}` or `{bytes}`) on the canvas at `p`.
+async function dropFile(page, name, payload, p) {
+  await page.evaluate(([name, payload, p]) => {
+    const canvas = document.getElementById("ridelab_canvas");
+    const body = payload.bytes ? new Uint8Array(payload.bytes) : payload.text;
+    const dt = new DataTransfer();
+    dt.items.add(new File([body], name, { type: name.endsWith(".json") ? "application/json" : "text/csv" }));
+    for (const type of ["dragenter", "dragover", "drop"]) {
+      canvas.dispatchEvent(new DragEvent(type, { bubbles: true, cancelable: true, dataTransfer: dt, clientX: p.x, clientY: p.y }));
+    }
+  }, [name, payload, p]);
+}
+
 async function act(page, cdp) {
   const r = random();
   let kind;
@@ -175,13 +209,7 @@ async function act(page, cdp) {
     kind = "tap";
     const p = somewhere();
     what = `(${p.x.toFixed(0)}, ${p.y.toFixed(0)})`;
-    if (screen.mobile) {
-      await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: point(p) });
-      await frames(page, 1);
-      await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
-    } else {
-      await page.mouse.click(p.x, p.y);
-    }
+    await tap(page, cdp, p);
   } else if (r < 0.5) {
     kind = "drag";
     const a = somewhere();
@@ -215,21 +243,10 @@ async function act(page, cdp) {
     kind = "tab";
     const titles = pick(TABS);
     what = titles[0];
-    for (const t of titles) {
-      const w = await page.evaluate((t) => window.ridelab.widgetRect(t), t);
-      const box = w?.rect || w?.label;
-      if (box) {
-        const c = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
-        if (screen.mobile) {
-          await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: point(c) });
-          await frames(page, 1);
-          await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
-        } else {
-          await page.mouse.click(c.x, c.y);
-        }
-        what += ` (${t})`;
-        break;
-      }
+    const found = await findWidget(page, titles);
+    if (found) {
+      await tap(page, cdp, found.at);
+      what += ` (${found.title})`;
     }
   } else if (r < 0.9) {
     kind = "resize";
@@ -242,15 +259,7 @@ async function act(page, cdp) {
     what = `${f.kind} (${f.name})`;
     const payload = f.bytes ? { bytes: f.bytes() } : { text: f.text() };
     const p = somewhere();
-    await page.evaluate(([name, payload, p]) => {
-      const canvas = document.getElementById("ridelab_canvas");
-      const body = payload.bytes ? new Uint8Array(payload.bytes) : payload.text;
-      const dt = new DataTransfer();
-      dt.items.add(new File([body], name, { type: name.endsWith(".json") ? "application/json" : "text/csv" }));
-      for (const type of ["dragenter", "dragover", "drop"]) {
-        canvas.dispatchEvent(new DragEvent(type, { bubbles: true, cancelable: true, dataTransfer: dt, clientX: p.x, clientY: p.y }));
-      }
-    }, [f.name, payload, p]);
+    await dropFile(page, f.name, payload, p);
   }
   done[kind] = (done[kind] || 0) + 1;
   log.push(`${kind} ${what}`);
@@ -296,35 +305,20 @@ try {
   // The warm-up (inside the first minute): every tab at both sizes, a "Save picture" at each (its screenshot is
   // the page's largest transient buffer: 4 bytes a device pixel, twice), and each good file once — so that the
   // wasm memory's high-water mark is reached before the check starts, and growth after it means a leak.
-  const tapAt = async (box) => {
-    const c = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
-    if (screen.mobile) {
-      await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: point(c) });
-      await frames(page, 1);
-      await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
-    } else {
-      await page.mouse.click(c.x, c.y);
-    }
-    await frames(page, 3);
-  };
-  const find = async (...titles) => {
-    for (const t of titles) {
-      const w = await page.evaluate((t) => window.ridelab.widgetRect(t), t);
-      const box = w?.rect || w?.label;
-      if (box) return box;
-    }
-    return null;
-  };
   let toured = 0;
   for (const size of [PHONE, LAPTOP]) {
     await emulate(cdp, size);
     await frames(page, 5);
     for (const titles of TABS) {
-      const tab = await find(...titles);
+      const tab = await findWidget(page, titles);
       if (!tab) continue;
-      await tapAt(tab);
-      const save = await find("Save picture");
-      if (save) await tapAt(save);
+      await tap(page, cdp, tab.at);
+      await frames(page, 3);
+      const save = await findWidget(page, ["Save picture"]);
+      if (save) {
+        await tap(page, cdp, save.at);
+        await frames(page, 3);
+      }
       await frames(page, 5);
       toured++;
       const m = await memory(page, cdp);
@@ -332,14 +326,7 @@ try {
     }
   }
   for (const f of files.filter((f) => f.kind.startsWith("good"))) {
-    await page.evaluate(([name, text]) => {
-      const canvas = document.getElementById("ridelab_canvas");
-      const dt = new DataTransfer();
-      dt.items.add(new File([text], name, { type: name.endsWith(".json") ? "application/json" : "text/csv" }));
-      for (const type of ["dragenter", "dragover", "drop"]) {
-        canvas.dispatchEvent(new DragEvent(type, { bubbles: true, cancelable: true, dataTransfer: dt, clientX: 200, clientY: 200 }));
-      }
-    }, [f.name, f.text()]);
+    await dropFile(page, f.name, { text: f.text() }, { x: 200, y: 200 });
     await frames(page, 5);
   }
   figure("monkey warm-up", { tabs_visited: toured, seconds: Math.round((Date.now() - t0) / 1000) });
