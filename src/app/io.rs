@@ -1,6 +1,7 @@
 //! The platform boundary: settings string (localStorage), URL hash, outbox of requests,
 //! files opened (routed by content) and downloads. Plain Rust — the browser glue does the I/O.
 
+use super::i18n::{Lang, trf};
 use super::runs::{UI_MAX_STEPS, page_limit_note};
 use super::{FileKind, PlatformRequest, RideLabApp};
 use crate::model::vehicle::Vehicle;
@@ -17,10 +18,16 @@ impl RideLabApp {
     pub fn from_settings(text: Option<&str>) -> Self {
         let mut app = Self::default();
         if let Some(text) = text {
+            // The view entries saved with the settings (`lang`): taken out before the codec.
+            let (view, model) = split_view(text);
             let mut s = Settings::default();
-            let errors = apply_text(&mut s, text);
+            let mut errors: Vec<String> = app
+                .apply_view(&view, ViewSource::Saved)
+                .into_iter()
+                .collect();
+            errors.extend(apply_text(&mut s, &model).iter().map(ToString::to_string));
             for e in &errors {
-                app.notice(format!("Saved settings: ignored {e}"));
+                app.notice(trf("Saved settings: ignored {entry}", &[("entry", e)]));
             }
             app.settings = s;
             app.recompute();
@@ -37,26 +44,18 @@ impl RideLabApp {
     /// why, and the address is rewritten without it. An empty hash (`""` or `"#"`) changes
     /// nothing, so the glue may call this on every load.
     ///
-    /// `present=1` (or `present=0`) is a view setting, not a model one: it is taken out here,
-    /// before the settings codec, and turns presentation mode on (off). A link of view entries
-    /// only (`#present=1`) changes only the view, like an empty hash.
+    /// The view settings ([`VIEW_NAMES`]: `present=1`, `lang=de`, …) are not model ones: they
+    /// are taken out here, before the settings codec ([`RideLabApp::apply_view`]). A link of
+    /// view entries only (`#present=1`) changes only the view, like an empty hash.
     pub fn apply_hash(&mut self, hash: &str) {
         let body = hash.trim().trim_start_matches('#');
         if body.trim().is_empty() {
             return;
         }
-        let (present, model) = split_present(body);
-        let mut view_errors = Vec::new();
-        match present.as_deref().map(str::trim) {
-            None => {}
-            Some("1" | "true" | "on" | "") => self.set_present(true),
-            Some("0" | "false" | "off") => self.set_present(false),
-            Some(other) => view_errors.push(format!(
-                "present={other} (present takes 1 or 0; presentation mode unchanged)"
-            )),
-        }
+        let (view, model) = split_view(body);
+        let view_errors = self.apply_view(&view, ViewSource::Link);
         for e in &view_errors {
-            self.notice(format!("Link: ignored {e}"));
+            self.notice(trf("Link: ignored {entry}", &[("entry", e)]));
         }
         if !view_errors.is_empty() {
             // Rewrite the address without the ignored entry.
@@ -76,13 +75,41 @@ impl RideLabApp {
         }
         let errors = apply_text(&mut s, body);
         for e in &errors {
-            self.notice(format!("Link: ignored {e}"));
+            self.notice(trf("Link: ignored {entry}", &[("entry", e)]));
         }
         self.replace_settings(s);
         if !errors.is_empty() {
             // Rewrite the address (and the stored settings) without the ignored entries.
             self.settings_dirty = true;
         }
+    }
+
+    /// Applies view entries (`name`, decoded value) from a link or the saved settings; the
+    /// refusals, each as `name=value (why)`.
+    fn apply_view(&mut self, entries: &[(String, String)], from: ViewSource) -> Vec<String> {
+        let mut errors = Vec::new();
+        for (name, value) in entries {
+            let v = value.trim();
+            match name.as_str() {
+                "present" if from == ViewSource::Link => match v {
+                    "1" | "true" | "on" | "" => self.set_present(true),
+                    "0" | "false" | "off" => self.set_present(false),
+                    other => errors.push(trf(
+                        "present={value} (present takes 1 or 0; presentation mode unchanged)",
+                        &[("value", &other)],
+                    )),
+                },
+                "lang" => match Lang::from_code(v) {
+                    Some(lang) => self.choose_language(lang),
+                    None => errors.push(trf(
+                        "lang={value} (the page speaks en, tr, de, es and fr; language unchanged)",
+                        &[("value", &v)],
+                    )),
+                },
+                _ => {}
+            }
+        }
+        errors
     }
 
     fn measured_road(&self) -> Option<RoadSpec> {
@@ -104,7 +131,7 @@ impl RideLabApp {
         if self.settings_dirty {
             self.settings_dirty = false;
             self.hash_dirty = false;
-            let s = self.settings_string();
+            let s = self.saved_string();
             self.outbox.push(PlatformRequest::SaveSettings(s));
             self.outbox
                 .push(PlatformRequest::SetHash(self.address_hash()));
@@ -116,15 +143,25 @@ impl RideLabApp {
         std::mem::take(&mut self.outbox)
     }
 
-    /// The page address's hash: the settings, and `present=1` while presenting (`""` for the
-    /// defaults outside presentation mode).
+    /// What localStorage keeps: the settings, then the view entries that are kept with them
+    /// (`lang=de` when a language other than English was chosen).
+    pub fn saved_string(&self) -> String {
+        let mut s = self.settings_string();
+        if self.language_chosen() {
+            push_entry(&mut s, &format!("lang={}", self.language().code()));
+        }
+        s
+    }
+
+    /// The page address's hash: the settings, `present=1` while presenting, and `lang=xx`
+    /// once a language was chosen (`""` for the defaults in the ordinary view).
     pub fn address_hash(&self) -> String {
         let mut s = self.settings_string();
         if self.present() {
-            if !s.is_empty() {
-                s.push('&');
-            }
-            s.push_str("present=1");
+            push_entry(&mut s, "present=1");
+        }
+        if self.language_chosen() {
+            push_entry(&mut s, &format!("lang={}", self.language().code()));
         }
         if s.is_empty() { s } else { format!("#{s}") }
     }
@@ -196,7 +233,10 @@ impl RideLabApp {
     /// page address. Presentation mode stays out: students following the teacher's link get
     /// the ordinary view.
     pub(super) fn copy_link(&mut self) {
-        let s = self.settings_string();
+        let mut s = self.settings_string();
+        if self.language_chosen() {
+            push_entry(&mut s, &format!("lang={}", self.language().code()));
+        }
         let hash = if s.is_empty() {
             String::new()
         } else {
@@ -249,21 +289,44 @@ impl RideLabApp {
     }
 }
 
-/// Splits the `present` entry (the last one wins) off a hash body: (its value, the rest).
-fn split_present(body: &str) -> (Option<String>, String) {
-    let mut present = None;
+/// The view settings: they travel in links (and some in the saved settings) but are not the
+/// model's, so the settings codec never sees them.
+pub const VIEW_NAMES: [&str; 6] = ["present", "lang", "controls", "lock", "reveal", "embed"];
+
+/// Where view entries come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum ViewSource {
+    /// A link (`#…`).
+    Link,
+    /// The saved settings (localStorage).
+    Saved,
+}
+
+/// Appends `entry` to a `name=value&…` string.
+fn push_entry(s: &mut String, entry: &str) {
+    if !s.is_empty() {
+        s.push('&');
+    }
+    s.push_str(entry);
+}
+
+/// Splits the view entries ([`VIEW_NAMES`], in order; decoded) off a hash body: (them, the
+/// rest).
+fn split_view(body: &str) -> (Vec<(String, String)>, String) {
+    let mut view = Vec::new();
     let mut rest = Vec::new();
     for entry in body.split('&') {
         let (name, value) = entry.split_once('=').unwrap_or((entry, ""));
         let name = crate::settings::query::decode(name).unwrap_or_default();
-        if name.trim() == "present" {
-            present =
-                Some(crate::settings::query::decode(value).unwrap_or_else(|_| value.to_owned()));
+        let name = name.trim();
+        if VIEW_NAMES.contains(&name) {
+            let value = crate::settings::query::decode(value).unwrap_or_else(|_| value.to_owned());
+            view.push((name.to_owned(), value));
         } else {
             rest.push(entry);
         }
     }
-    (present, rest.join("&"))
+    (view, rest.join("&"))
 }
 
 /// Applies a settings string with the page's step limit; every refusal, in order.

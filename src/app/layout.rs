@@ -26,6 +26,8 @@ use egui::{Panel, Rect, RichText, Ui};
 
 pub use super::mode::Mode;
 
+use super::i18n::{Lang, tr};
+
 use super::format::{format_sig, text_width};
 use super::theme::{self, Look};
 use super::{PlatformRequest, RideLabApp, TITLE, Tab, View, panel, plots, readout};
@@ -445,7 +447,35 @@ fn more_menu(app: &mut RideLabApp, ui: &mut Ui) {
     });
 }
 
+/// The language picker: each language by its own name.
+fn language_picker(app: &mut RideLabApp, ui: &mut Ui) {
+    let current = app.language();
+    let label = ui.label(tr("Language"));
+    let mut chosen = None;
+    egui::ComboBox::from_id_salt("ridelab_language")
+        .selected_text(current.endonym())
+        .show_ui(ui, |ui| {
+            for lang in Lang::ALL {
+                if ui
+                    .selectable_label(lang == current, lang.endonym())
+                    .clicked()
+                {
+                    chosen = Some(lang);
+                }
+            }
+        })
+        .response
+        .labelled_by(label.id)
+        .on_hover_text(tr(
+            "The language of the page (kept with the settings and in links)",
+        ));
+    if let Some(lang) = chosen {
+        app.choose_language(lang);
+    }
+}
+
 fn file_buttons(app: &mut RideLabApp, ui: &mut Ui) {
+    language_picker(app, ui);
     super::keys::button(app, ui);
     if ui
         .button("Copy link")

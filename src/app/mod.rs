@@ -23,8 +23,10 @@ mod describe;
 pub mod extras;
 mod format;
 mod handle;
+pub mod i18n;
 mod io;
 mod keys;
+mod language;
 pub mod layout;
 mod legend;
 mod mode;
@@ -102,6 +104,14 @@ pub enum PlatformRequest {
     /// Say this sentence to screen readers (the page's polite live region): each new run's
     /// result and the notices (`announce`).
     Announce(String),
+    /// Fetch the table of a language (`url`, relative to the page, e.g. `lang/de.json`) and
+    /// hand its text, or why it failed, to [`RideLabApp::language_loaded`] with `code`.
+    LoadLanguage {
+        /// The language's code (`de`).
+        code: String,
+        /// Where its table is.
+        url: String,
+    },
 }
 
 /// Which part of the settings a "Reset" button restores.
@@ -149,6 +159,10 @@ pub struct RideLabApp {
     table_open: bool,
     /// The one-key shortcuts (`?`, `T`) are off (WCAG 2.1.4: they can be turned off).
     single_keys_off: bool,
+    /// The language the page speaks ([`language`]).
+    lang: i18n::Lang,
+    /// Whether a link, the saved settings or the picker chose it.
+    lang_chosen: bool,
 }
 
 impl Default for RideLabApp {
@@ -180,6 +194,8 @@ impl Default for RideLabApp {
             shortcuts_open: false,
             table_open: false,
             single_keys_off: false,
+            lang: i18n::Lang::En,
+            lang_chosen: false,
         }
     }
 }
@@ -190,6 +206,13 @@ pub const TITLE: &str = "RideLab — 8-DOF ride simulator (Newmark average accel
 impl RideLabApp {
     /// Draw the whole interface into `ui`, arranged for its width ([`layout`]).
     pub fn ui(&mut self, ui: &mut egui::Ui) {
+        // This frame speaks the app's language (English until its table has arrived).
+        let lang = self.lang;
+        i18n::set_current(if i18n::is_loaded(lang) {
+            lang
+        } else {
+            i18n::Lang::En
+        });
         keys::handle(self, ui.ctx());
         layout::show(self, ui);
         keys::window(self, ui.ctx());

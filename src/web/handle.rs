@@ -127,6 +127,18 @@ impl RideLab {
         self.shared.borrow().app.last_run_ms()
     }
 
+    /// The current language's table as a JSON string `{key: text}`: every text of the page,
+    /// keyed by its English text (English where the language has no entry).
+    pub fn strings(&self) -> String {
+        crate::app::i18n::strings_json()
+    }
+
+    /// The code of the language the page speaks (`en`, `tr`, `de`, `es`, `fr`); the chosen
+    /// one while its table is still on its way.
+    pub fn language(&self) -> String {
+        self.shared.borrow().app.language().code().to_owned()
+    }
+
     /// The crate version.
     #[wasm_bindgen(getter)]
     pub fn version(&self) -> String {

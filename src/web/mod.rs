@@ -195,6 +195,8 @@ fn restore_app() -> RideLabApp {
     app.set_reduced_motion(platform::reduced_motion());
     // Runs, notices and refusals are said in the live region (`a11y`), the link's own too.
     app.set_announcements(true);
+    // A first visit speaks the browser's language; a saved or linked `lang` wins.
+    app.set_browser_language(&platform::browser_language());
     app.apply_hash(&platform::current_hash());
     app
 }

@@ -104,7 +104,50 @@ fn perform_one(shared: &SharedRc, req: PlatformRequest) -> Result<(), String> {
             super::a11y::announce(&text);
             Ok(())
         }
+        PlatformRequest::LoadLanguage { code, url } => {
+            load_language(shared, code, url);
+            Ok(())
+        }
     }
+}
+
+/// Fetches a language table (the service worker keeps it for offline use) and hands its text,
+/// or why it failed, to the app.
+fn load_language(shared: &SharedRc, code: String, url: String) {
+    let shared = Rc::clone(shared);
+    wasm_bindgen_futures::spawn_local(async move {
+        let text = fetch_text(&url).await;
+        let mut s = shared.borrow_mut();
+        s.app
+            .language_loaded(&code, text.as_deref().map_err(Clone::clone));
+        s.repaint();
+    });
+}
+
+/// The text at `url` (relative to the page), or why not.
+async fn fetch_text(url: &str) -> Result<String, String> {
+    let w = window().ok_or("no window")?;
+    let response = wasm_bindgen_futures::JsFuture::from(w.fetch_with_str(url))
+        .await
+        .map_err(|e| js_err(url, e))?;
+    let response: web_sys::Response = response
+        .dyn_into()
+        .map_err(|_| format!("{url}: no response"))?;
+    if !response.ok() {
+        return Err(format!("{url}: HTTP {}", response.status()));
+    }
+    let text = response.text().map_err(|e| js_err(url, e))?;
+    let text = wasm_bindgen_futures::JsFuture::from(text)
+        .await
+        .map_err(|e| js_err(url, e))?;
+    text.as_string().ok_or_else(|| format!("{url}: not text"))
+}
+
+/// The browser's language (`navigator.language`, e.g. `de-AT`), or `""`.
+pub(super) fn browser_language() -> String {
+    window()
+        .and_then(|w| w.navigator().language())
+        .unwrap_or_default()
 }
 
 /// localStorage, at once (eframe's own persistence saves on a timer and may miss the unload).
