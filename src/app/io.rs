@@ -1,7 +1,7 @@
 //! The platform boundary: settings string (localStorage), URL hash, outbox of requests,
 //! files opened (routed by content) and downloads. Plain Rust — the browser glue does the I/O.
 
-use super::i18n::{Lang, trf};
+use super::i18n::{Lang, tr, trf};
 use super::runs::{UI_MAX_STEPS, page_limit_note};
 use super::{FileKind, PlatformRequest, RideLabApp};
 use crate::model::vehicle::Vehicle;
@@ -197,14 +197,16 @@ impl RideLabApp {
             Ok(s) => {
                 let n = s.scenario.road.measured.as_ref().map_or(0, |m| m.x.len());
                 self.replace_settings(s);
-                self.notice(format!(
+                self.notice(trf(
                     "Road profile loaded from {name}: {n} points (road = measured). \
-                     Links do not carry the profile."
+                     Links do not carry the profile.",
+                    &[("name", &name), ("n", &n)],
                 ));
             }
-            Err(e) => self.notice(format!(
-                "Could not open {name} as a road CSV: {e} (an accelerometer record needs a \
-                 time column in its header, or \"Open record…\")"
+            Err(e) => self.notice(trf(
+                "Could not open {name} as a road CSV: {error} (an accelerometer record needs a \
+                 time column in its header, or \"Open record…\")",
+                &[("name", &name), ("error", &e)],
             )),
         }
     }
@@ -221,10 +223,11 @@ impl RideLabApp {
             Ok(s) => {
                 self.replace_settings(s);
                 self.field_errors.clear();
-                self.notice(format!("Parameters loaded from {name}."));
+                self.notice(trf("Parameters loaded from {name}.", &[("name", &name)]));
             }
-            Err(e) => self.notice(format!(
-                "Could not open {name} as parameters (nothing changed): {e}"
+            Err(e) => self.notice(trf(
+                "Could not open {name} as parameters (nothing changed): {error}",
+                &[("name", &name), ("error", &e)],
             )),
         }
     }
@@ -267,7 +270,7 @@ impl RideLabApp {
     /// "Download CSV": the current run, the CLI's columns.
     pub(super) fn download_csv(&mut self) {
         let Some(run) = self.current() else {
-            self.notice("No run to download: the engine refused the settings.");
+            self.notice(tr("No run to download: the engine refused the settings."));
             return;
         };
         let contents = run.response.to_csv();

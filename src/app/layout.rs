@@ -26,7 +26,7 @@ use egui::{Panel, Rect, RichText, Ui};
 
 pub use super::mode::Mode;
 
-use super::i18n::{Lang, tr};
+use super::i18n::{Lang, num, tr, trf};
 
 use super::format::{format_sig, text_width};
 use super::theme::{self, Look};
@@ -206,7 +206,7 @@ impl RideLabApp {
         if let Some(v) = next
             && let Err(e) = self.set(Key::SpeedKmh, Value::Number(v))
         {
-            self.notice(format!("Speed step refused: {e}"));
+            self.notice(trf("Speed step refused: {error}", &[("error", &e)]));
         }
     }
 }
@@ -259,7 +259,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
                 ui,
                 "ridelab_controls_sheet",
                 sheet_h,
-                "Close controls",
+                tr("Close controls"),
                 |app, ui| {
                     panel::show(app, ui);
                 },
@@ -271,7 +271,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
                 ui,
                 "ridelab_readout_sheet",
                 sheet_h,
-                "Close figures",
+                tr("Close figures"),
                 |app, ui| {
                     readout::show(app, ui);
                 },
@@ -330,7 +330,7 @@ fn sheet(
                     app.set_controls_open(false);
                     app.set_readout_open(false);
                 }
-                ui.label(RichText::new("The plots above follow.").small());
+                ui.label(RichText::new(tr("The plots above follow.")).small());
             });
             contents(app, ui);
         })
@@ -372,8 +372,8 @@ fn top_bar(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
         ui.horizontal_wrapped(|ui| {
             let h = ui.heading(match mode {
                 Mode::Phone => "RideLab",
-                Mode::Tablet => "RideLab — 8-DOF ride simulator",
-                Mode::Laptop | Mode::Projector => TITLE,
+                Mode::Tablet => tr("RideLab — 8-DOF ride simulator"),
+                Mode::Laptop | Mode::Projector => tr(TITLE),
             });
             super::describe::heading(&h, 1);
             if mode == Mode::Phone {
@@ -401,7 +401,7 @@ fn top_bar(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
 /// (not on a phone: in "More").
 fn view_buttons(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
     let controls = app.controls_open();
-    if toggle(ui, controls, "Controls", "Show or hide the inputs") {
+    if toggle(ui, controls, tr("Controls"), tr("Show or hide the inputs")) {
         app.set_controls_open(!controls);
     }
     if mode != Mode::Phone {
@@ -409,17 +409,17 @@ fn view_buttons(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
         if toggle(
             ui,
             readout,
-            "Readout",
-            "Show all figures in a side panel, or the short strip under the plots",
+            tr("Readout"),
+            tr("Show all figures in a side panel, or the short strip under the plots"),
         ) {
             app.set_readout_open(!readout);
         }
     }
     if ui
-        .button(RichText::new("Present").strong())
-        .on_hover_text(
+        .button(RichText::new(tr("Present")).strong())
+        .on_hover_text(tr(
             "Presentation mode: large plots and text; the left and right arrow keys step the speed",
-        )
+        ))
         .clicked()
     {
         app.set_present(true);
@@ -431,8 +431,10 @@ fn view_buttons(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
 
 fn save_picture_button(app: &mut RideLabApp, ui: &mut Ui) {
     if ui
-        .button(RichText::new("Save picture").strong())
-        .on_hover_text("Download a PNG of what is on the screen, named after the run")
+        .button(RichText::new(tr("Save picture")).strong())
+        .on_hover_text(tr(
+            "Download a PNG of what is on the screen, named after the run",
+        ))
         .clicked()
     {
         app.save_picture();
@@ -441,7 +443,7 @@ fn save_picture_button(app: &mut RideLabApp, ui: &mut Ui) {
 
 /// The file actions in a menu (phone, tablet).
 fn more_menu(app: &mut RideLabApp, ui: &mut Ui) {
-    ui.menu_button(RichText::new("More").strong(), |ui| {
+    ui.menu_button(RichText::new(tr("More")).strong(), |ui| {
         save_picture_button(app, ui);
         file_buttons(app, ui);
     });
@@ -478,39 +480,41 @@ fn file_buttons(app: &mut RideLabApp, ui: &mut Ui) {
     language_picker(app, ui);
     super::keys::button(app, ui);
     if ui
-        .button("Copy link")
-        .on_hover_text("Copy a link to these settings")
+        .button(tr("Copy link"))
+        .on_hover_text(tr("Copy a link to these settings"))
         .clicked()
     {
         app.copy_link();
     }
     if ui
-        .button("Download CSV")
-        .on_hover_text("The current run, every column of `ridelab run` (SI units, rad)")
+        .button(tr("Download CSV"))
+        .on_hover_text(tr(
+            "The current run, every column of `ridelab run` (SI units, rad)",
+        ))
         .clicked()
     {
         app.download_csv();
     }
     if ui
-        .button("Download parameters")
-        .on_hover_text("The vehicle as JSON, as `ridelab params` prints it")
+        .button(tr("Download parameters"))
+        .on_hover_text(tr("The vehicle as JSON, as `ridelab params` prints it"))
         .clicked()
     {
         app.download_parameters();
     }
     if ui
-        .button("Open parameters…")
-        .on_hover_text(
+        .button(tr("Open parameters…"))
+        .on_hover_text(tr(
             "Open a parameters JSON file (or a road profile CSV: x,z_left[,z_right]; \
              a CSV with a time column opens as a record)",
-        )
+        ))
         .clicked()
     {
         app.outbox.push(PlatformRequest::OpenFile);
     }
     if ui
-        .button("Open record…")
-        .on_hover_text(super::record::OPEN_RECORD_HOVER)
+        .button(tr("Open record…"))
+        .on_hover_text(tr(super::record::OPEN_RECORD_HOVER))
         .clicked()
     {
         app.outbox.push(PlatformRequest::OpenRecord);
@@ -522,15 +526,15 @@ fn file_buttons(app: &mut RideLabApp, ui: &mut Ui) {
 fn present_bar(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
     ui.horizontal_wrapped(|ui| {
         if ui
-            .button(RichText::new("Exit presentation").strong())
+            .button(RichText::new(tr("Exit presentation")).strong())
             .clicked()
         {
             app.set_present(false);
         }
         ui.separator();
         if ui
-            .button(RichText::new("Slower").strong())
-            .on_hover_text("The paper's speed below (left arrow key)")
+            .button(RichText::new(tr("Slower")).strong())
+            .on_hover_text(tr("The paper's speed below (left arrow key)"))
             .clicked()
         {
             app.step_speed(false);
@@ -538,19 +542,19 @@ fn present_bar(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
         ui.label(
             RichText::new(format!(
                 "{} km/h",
-                format_sig(app.settings.scenario.speed_kmh, 4)
+                num(&format_sig(app.settings.scenario.speed_kmh, 4))
             ))
             .heading(),
         );
         if ui
-            .button(RichText::new("Faster").strong())
-            .on_hover_text("The paper's speed above (right arrow key)")
+            .button(RichText::new(tr("Faster")).strong())
+            .on_hover_text(tr("The paper's speed above (right arrow key)"))
             .clicked()
         {
             app.step_speed(true);
         }
         ui.separator();
-        let tab_label = ui.label("Tab");
+        let tab_label = ui.label(tr("Tab"));
         egui::ComboBox::from_id_salt("ridelab_present_tab")
             .selected_text(if mode == Mode::Phone {
                 app.tab.short_label()
@@ -565,7 +569,7 @@ fn present_bar(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
             .response
             .labelled_by(tab_label.id);
         if app.tab == Tab::TimeHistories {
-            let view_label = ui.label("Show");
+            let view_label = ui.label(tr("Show"));
             egui::ComboBox::from_id_salt("ridelab_present_view")
                 .selected_text(app.view.label())
                 .show_ui(ui, |ui| {
@@ -578,7 +582,7 @@ fn present_bar(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
         }
         ui.separator();
         let controls = app.controls_open();
-        if toggle(ui, controls, "Controls", "Show or hide the inputs") {
+        if toggle(ui, controls, tr("Controls"), tr("Show or hide the inputs")) {
             app.set_controls_open(!controls);
         }
         save_picture_button(app, ui);
@@ -623,7 +627,7 @@ fn central(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
             // The tabs form a tab list for screen readers (the page's mirror: role=tablist).
             ui.ctx().accesskit_node_builder(ui.unique_id(), |b| {
                 b.set_role(egui::accesskit::Role::TabList);
-                b.set_label("Views");
+                b.set_label(tr("Views"));
             });
             if short {
                 // Six short tabs on one row of a 390 px phone (or a squeezed centre).

@@ -255,7 +255,7 @@ impl RideLabApp {
         for (i, n) in self.notices.iter().enumerate() {
             theme::notice_frame().show(ui, |ui| {
                 ui.horizontal(|ui| {
-                    if ui.button("Dismiss").clicked() {
+                    if ui.button(i18n::tr("Dismiss")).clicked() {
                         dismiss = Some(i);
                     }
                     ui.add(egui::Label::new(egui::RichText::new(n).color(theme::TEXT)).wrap());
@@ -265,7 +265,7 @@ impl RideLabApp {
         if let Some(i) = dismiss {
             self.notices.remove(i);
         }
-        if self.notices.len() > 1 && ui.button("Dismiss all notices").clicked() {
+        if self.notices.len() > 1 && ui.button(i18n::tr("Dismiss all notices")).clicked() {
             self.notices.clear();
         }
     }
@@ -308,12 +308,20 @@ impl RideLabApp {
         let kept = self
             .settings
             .get(key)
-            .map(|v| format!(" — kept {}", display_value(v, key)))
+            .map(|v| {
+                i18n::trf(
+                    " — kept {value}",
+                    &[("value", &i18n::num(&display_value(v, key)))],
+                )
+            })
             .unwrap_or_default();
         let msg = if e.field == key.name() {
             format!("{e}{kept}")
         } else {
-            format!("{} refused: {e}{kept}", key.name())
+            i18n::trf(
+                "{name} refused: {error}{kept}",
+                &[("name", &key.name()), ("error", &e), ("kept", &kept)],
+            )
         };
         self.say(msg.clone());
         self.field_errors.insert(key, msg);
@@ -385,7 +393,10 @@ impl RideLabApp {
             }
         }
         if let Err(e) = next.check_run(UI_MAX_STEPS).map_err(runs::page_limit_note) {
-            self.notice(format!("Reset refused (nothing changed): {e}"));
+            self.notice(i18n::trf(
+                "Reset refused (nothing changed): {error}",
+                &[("error", &e)],
+            ));
             return;
         }
         for k in keys {
@@ -496,7 +507,7 @@ impl RideLabApp {
         if let Ok(r) = &self.run {
             let entries = r.settings.entries();
             let label = if entries.is_empty() {
-                "paper defaults".to_owned()
+                i18n::tr("paper defaults").to_owned()
             } else {
                 entries
                     .iter()

@@ -10,6 +10,7 @@
 use egui::{CollapsingHeader, RichText, Slider, SliderClamping, TextEdit, Ui};
 
 use super::format::{display_value, format_sig};
+use super::i18n::{labels, num, parse_text, tr, trf};
 use super::{ResetScope, RideLabApp, theme};
 use crate::model::contact::TyreContact;
 use crate::model::vehicle::{Group, PARAMETERS};
@@ -60,43 +61,60 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
             ui.add_space(4.0);
             ui.horizontal_wrapped(|ui| {
                 if ui
-                    .button(RichText::new("Paper defaults").strong())
-                    .on_hover_text("Table I of the paper, paper road 1 at 60 km/h, automatic dt")
+                    .button(RichText::new(tr("Paper defaults")).strong())
+                    .on_hover_text(tr(
+                        "Table I of the paper, paper road 1 at 60 km/h, automatic dt",
+                    ))
                     .clicked()
                 {
                     app.reset_all();
                 }
-                ui.label(RichText::new("Drag a slider or type a value, then Enter.").small());
+                ui.label(RichText::new(tr("Drag a slider or type a value, then Enter.")).small());
             });
             ui.add_space(4.0);
-            CollapsingHeader::new(RichText::new("Speed").strong())
+            CollapsingHeader::new(RichText::new(tr("Speed")).strong())
                 .id_salt("speed")
                 .default_open(true)
                 .show(ui, |ui| speed_group(app, ui));
             // The model choice beyond the paper, near the top where it is seen.
-            CollapsingHeader::new(RichText::new("Tyre contact and end stops").strong())
+            CollapsingHeader::new(RichText::new(tr("Tyre contact and end stops")).strong())
                 .id_salt("contact")
                 .default_open(true)
                 .show(ui, |ui| contact_group(app, ui));
             let groups = [
-                (Group::Seat, "Seat", true),
-                (Group::Front, "Front suspension", true),
-                (Group::Rear, "Rear suspension", true),
-                (Group::Tyres, "Tyres", false),
-                (Group::Masses, "Masses and inertias", false),
-                (Group::Geometry, "Geometry (where the seat sits)", false),
+                (Group::Seat, "Seat", tr("Seat"), true),
+                (
+                    Group::Front,
+                    "Front suspension",
+                    tr("Front suspension"),
+                    true,
+                ),
+                (Group::Rear, "Rear suspension", tr("Rear suspension"), true),
+                (Group::Tyres, "Tyres", tr("Tyres"), false),
+                (
+                    Group::Masses,
+                    "Masses and inertias",
+                    tr("Masses and inertias"),
+                    false,
+                ),
+                (
+                    Group::Geometry,
+                    "Geometry (where the seat sits)",
+                    tr("Geometry (where the seat sits)"),
+                    false,
+                ),
             ];
-            for (group, title, open) in groups {
+            for (group, salt, title, open) in groups {
                 CollapsingHeader::new(RichText::new(title).strong())
-                    .id_salt(title)
+                    .id_salt(salt)
                     .default_open(open)
                     .show(ui, |ui| vehicle_group(app, ui, group));
             }
-            CollapsingHeader::new(RichText::new("Road").strong())
+            CollapsingHeader::new(RichText::new(tr("Road")).strong())
                 .id_salt("road")
                 .default_open(true)
                 .show(ui, |ui| road_group(app, ui));
-            CollapsingHeader::new(RichText::new("Advanced (integrator)").strong())
+            CollapsingHeader::new(RichText::new(tr("Advanced (integrator)")).strong())
                 .id_salt("advanced")
                 .default_open(false)
                 .show(ui, |ui| advanced_group(app, ui));
@@ -127,28 +145,30 @@ fn vehicle_group(app: &mut RideLabApp, ui: &mut Ui, group: Group) {
     if group == Group::Geometry {
         let v = &app.settings.vehicle;
         ui.label(
-            RichText::new(format!(
-                "Wheelbase {} m, track {} m. The seat must sit between the axles and the wheels.",
-                format_sig(v.wheelbase(), 4),
-                format_sig(v.l_left + v.l_right, 4)
+            RichText::new(trf(
+                "Wheelbase {wheelbase} m, track {track} m. The seat must sit between the axles and the wheels.",
+                &[
+                    ("wheelbase", &num(&format_sig(v.wheelbase(), 4))),
+                    ("track", &num(&format_sig(v.l_left + v.l_right, 4))),
+                ],
             ))
             .small(),
         );
     }
     errors_for(app, ui, &names);
-    if ui.button(format!("Reset {}", group_title(group))).clicked() {
+    if ui.button(group_reset(group)).clicked() {
         app.reset(ResetScope::Vehicle(group));
     }
 }
 
-fn group_title(g: Group) -> &'static str {
+fn group_reset(g: Group) -> &'static str {
     match g {
-        Group::Seat => "seat",
-        Group::Front => "front suspension",
-        Group::Rear => "rear suspension",
-        Group::Tyres => "tyres",
-        Group::Masses => "masses",
-        Group::Geometry => "geometry",
+        Group::Seat => tr("Reset seat"),
+        Group::Front => tr("Reset front suspension"),
+        Group::Rear => tr("Reset rear suspension"),
+        Group::Tyres => tr("Reset tyres"),
+        Group::Masses => tr("Reset masses"),
+        Group::Geometry => tr("Reset geometry"),
     }
 }
 
@@ -162,10 +182,9 @@ fn number_row(
     meaning: &str,
     slider: Option<((f64, f64), bool)>,
 ) {
-    let name = key.name();
     if app.layout.stacked_rows {
         ui.horizontal(|ui| {
-            let label = name_label(app, ui, name, meaning);
+            let label = name_label(app, ui, key, meaning);
             text_field(app, ui, key, label.id, FIELD_W);
             ui.label(RichText::new(unit).small());
         });
@@ -178,7 +197,7 @@ fn number_row(
         ui.add_space(4.0);
         return;
     }
-    let label = name_label(app, ui, name, meaning);
+    let label = name_label(app, ui, key, meaning);
     slider_widget(app, ui, key, unit, meaning, slider);
     text_field(app, ui, key, label.id, FIELD_W);
     ui.label(RichText::new(unit).small());
@@ -210,11 +229,23 @@ fn slider_widget(
                         .show_value(false),
                 )
                 .accessible_name(format!("{name} slider"))
-                .on_hover_text(format!("{meaning} ({lo} … {hi} {unit})"));
-            // A screen reader says the value with its unit ("8000 N/m": aria-valuetext).
-            let said = format!("{} {unit}", super::format::format_sig(current, 6));
-            r.ctx
-                .accesskit_node_builder(r.id, |b| b.set_value(said.trim_end()));
+                .on_hover_text(format!(
+                    "{} ({} … {} {unit})",
+                    labels::hover(key, meaning),
+                    num(&lo.to_string()),
+                    num(&hi.to_string())
+                ));
+            // A screen reader says the value with its unit ("8000 N/m": aria-valuetext) and
+            // what the slider is, in words ("Seat stiffness (k_p)").
+            let said = format!("{} {unit}", num(&super::format::format_sig(current, 6)));
+            let words = match labels::symbol(key) {
+                "" => labels::word(key).to_owned(),
+                sym => format!("{} ({sym})", labels::word(key)),
+            };
+            r.ctx.accesskit_node_builder(r.id, |b| {
+                b.set_value(said.trim_end());
+                b.set_description(words);
+            });
             if r.changed() && v != current {
                 // Refusals are shown under the group.
                 let _ = app.set(key, Value::Number(v));
@@ -224,8 +255,10 @@ fn slider_widget(
     }
 }
 
-/// The name of a setting, left-aligned in a fixed-width cell, its meaning on hover.
-fn name_label(app: &RideLabApp, ui: &mut Ui, name: &str, meaning: &str) -> egui::Response {
+/// A setting in words ("Seat stiffness"), with its canonical name (`k_seat`) in small type
+/// under it, left-aligned in a fixed-width cell; the paper's symbol and the meaning on hover.
+/// The returned label (the words) names the setting's field.
+fn name_label(app: &RideLabApp, ui: &mut Ui, key: Key, meaning: &str) -> egui::Response {
     let w = if app.layout.stacked_rows {
         NAME_W_STACKED
     } else {
@@ -237,11 +270,18 @@ fn name_label(app: &RideLabApp, ui: &mut Ui, name: &str, meaning: &str) -> egui:
         egui::Layout::left_to_right(egui::Align::Center),
         |ui| {
             ui.set_min_width(w);
-            ui.label(RichText::new(name).monospace().strong())
+            ui.vertical(|ui| {
+                ui.spacing_mut().item_spacing.y = 0.0;
+                let words =
+                    ui.add(egui::Label::new(RichText::new(labels::word(key)).strong()).wrap());
+                ui.label(RichText::new(key.name()).monospace().small().weak());
+                words
+            })
+            .inner
         },
     )
     .inner
-    .on_hover_text(meaning)
+    .on_hover_text(labels::hover(key, meaning))
 }
 
 /// A typed field for setting `name`: shows the value; while focused holds the text being
@@ -251,7 +291,7 @@ fn text_field(app: &mut RideLabApp, ui: &mut Ui, key: Key, label: egui::Id, widt
     let shown = app
         .settings
         .get(key)
-        .map(|v| display_value(v, key))
+        .map(|v| num(&display_value(v, key)))
         .unwrap_or_default();
     let mut text = app.edits.get(&key).cloned().unwrap_or(shown);
     let r = ui
@@ -268,7 +308,7 @@ fn text_field(app: &mut RideLabApp, ui: &mut Ui, key: Key, label: egui::Id, widt
         if let Some(t) = app.edits.remove(&key) {
             // Text typed by the user: parsed here, at the edge.
             let _ = key
-                .value(t.trim())
+                .value(parse_text(t.trim()).as_str())
                 .map_err(|e| app.refuse(key, &e))
                 .and_then(|v| app.set(key, v).map_err(drop));
         }
@@ -291,20 +331,24 @@ fn errors_for(app: &RideLabApp, ui: &mut Ui, keys: &[Key]) {
 fn road_setting_info(kind: RoadKind, p: RoadParam) -> Option<((f64, f64), bool, &'static str)> {
     use RoadParam as R;
     Some(match p {
-        R::RoadStart => ((0.0, 50.0), false, "where the first feature begins"),
-        R::BumpHeight if kind == RoadKind::Pothole => ((0.0, 0.3), false, "pothole depth"),
+        R::RoadStart => ((0.0, 50.0), false, tr("where the first feature begins")),
+        R::BumpHeight if kind == RoadKind::Pothole => ((0.0, 0.3), false, tr("pothole depth")),
         R::BumpHeight if kind == RoadKind::Step => {
-            ((-0.3, 0.3), false, "step height (negative: step down)")
+            ((-0.3, 0.3), false, tr("step height (negative: step down)"))
         }
-        R::BumpHeight => ((-0.3, 0.3), false, "first bump height (negative: a dip)"),
-        R::BumpWidth if kind == RoadKind::Step => ((0.01, 5.0), true, "length of the ramp"),
-        R::BumpWidth => ((0.05, 5.0), true, "first bump width"),
-        R::Bump2Height => ((-0.3, 0.3), false, "second bump height (0: none)"),
-        R::Bump2Width => ((0.05, 5.0), true, "second bump width"),
-        R::BumpSpacing => ((0.0, 50.0), false, "gap from the end of the first bump"),
-        R::Amplitude => ((0.0, 0.1), false, "sine amplitude"),
-        R::Wavelength => ((0.1, 50.0), true, "sine wavelength"),
-        R::RoadLength => ((1.0, 1000.0), true, "length of the stretch"),
+        R::BumpHeight => (
+            (-0.3, 0.3),
+            false,
+            tr("first bump height (negative: a dip)"),
+        ),
+        R::BumpWidth if kind == RoadKind::Step => ((0.01, 5.0), true, tr("length of the ramp")),
+        R::BumpWidth => ((0.05, 5.0), true, tr("first bump width")),
+        R::Bump2Height => ((-0.3, 0.3), false, tr("second bump height (0: none)")),
+        R::Bump2Width => ((0.05, 5.0), true, tr("second bump width")),
+        R::BumpSpacing => ((0.0, 50.0), false, tr("gap from the end of the first bump")),
+        R::Amplitude => ((0.0, 0.1), false, tr("sine amplitude")),
+        R::Wavelength => ((0.1, 50.0), true, tr("sine wavelength")),
+        R::RoadLength => ((1.0, 1000.0), true, tr("length of the stretch")),
         R::Side | R::IsoClass | R::Seed | R::Coherence => return None,
     })
 }
@@ -312,7 +356,7 @@ fn road_setting_info(kind: RoadKind, p: RoadParam) -> Option<((f64, f64), bool, 
 fn road_group(app: &mut RideLabApp, ui: &mut Ui) {
     let kind = app.settings.scenario.road.kind;
     ui.horizontal(|ui| {
-        let label = ui.label("profile");
+        let label = ui.label(tr("profile"));
         let mut chosen = None;
         egui::ComboBox::from_id_salt("road_kind")
             .selected_text(kind.name())
@@ -323,7 +367,10 @@ fn road_group(app: &mut RideLabApp, ui: &mut Ui) {
                         continue;
                     }
                     if ui
-                        .selectable_label(k == kind, format!("{} — {}", k.name(), k.description()))
+                        .selectable_label(
+                            k == kind,
+                            format!("{} — {}", k.name(), tr(k.description())),
+                        )
                         .clicked()
                     {
                         chosen = Some(k);
@@ -338,7 +385,7 @@ fn road_group(app: &mut RideLabApp, ui: &mut Ui) {
             let _ = app.set(Key::Road, Value::Road(k));
         }
     });
-    ui.label(RichText::new(kind.description()).small().italics());
+    ui.label(RichText::new(tr(kind.description())).small().italics());
     let params: Vec<RoadParam> = app.settings.scenario.road.settings().to_vec();
     rows(app.layout.stacked_rows, ui, "road_grid", |ui| {
         for p in &params {
@@ -359,18 +406,18 @@ fn road_group(app: &mut RideLabApp, ui: &mut Ui) {
             .measured
             .as_ref()
             .map_or(0, |m| m.x.len());
-        ui.label(format!("Measured profile: {n} points."));
+        ui.label(trf("Measured profile: {n} points.", &[("n", &n)]));
     }
     let mut keys: Vec<Key> = params.iter().map(|p| Key::RoadParam(*p)).collect();
     keys.push(Key::Road);
     errors_for(app, ui, &keys);
     ui.horizontal(|ui| {
-        if ui.button("Reset road").clicked() {
+        if ui.button(tr("Reset road")).clicked() {
             app.reset(ResetScope::Road);
         }
         if ui
-            .button("Open road CSV…")
-            .on_hover_text("A measured profile: lines x,z_left[,z_right] in metres")
+            .button(tr("Open road CSV…"))
+            .on_hover_text(tr("A measured profile: lines x,z_left[,z_right] in metres"))
             .clicked()
         {
             app.outbox.push(super::PlatformRequest::OpenFile);
@@ -397,11 +444,11 @@ fn options(key: Key) -> Vec<(Value, &'static str)> {
         Key::TyreContact => vec![
             (
                 Value::TyreContact(TyreContact::Linear),
-                "paper (linear: the tyre may pull)",
+                tr("paper (linear: the tyre may pull)"),
             ),
             (
                 Value::TyreContact(TyreContact::Liftoff),
-                "lift-off (the wheel may leave the road)",
+                tr("lift-off (the wheel may leave the road)"),
             ),
         ],
         _ => Vec::new(),
@@ -421,15 +468,17 @@ fn choice_row(app: &mut RideLabApp, ui: &mut Ui, key: Key) {
 fn choice_cells(app: &mut RideLabApp, ui: &mut Ui, key: Key) {
     let name = key.name();
     let meaning = match key {
-        Key::RoadParam(RoadParam::Side) => "which wheel track the feature lies on",
+        Key::RoadParam(RoadParam::Side) => tr("which wheel track the feature lies on"),
         Key::RoadParam(RoadParam::IsoClass) => {
-            "ISO 8608 roughness class, A (very good) to H (very poor)"
+            tr("ISO 8608 roughness class, A (very good) to H (very poor)")
         }
-        Key::RoadParam(RoadParam::Coherence) => "same profile under both tracks, or independent",
-        Key::RoadParam(RoadParam::Seed) => "random road seed (whole number)",
+        Key::RoadParam(RoadParam::Coherence) => {
+            tr("same profile under both tracks, or independent")
+        }
+        Key::RoadParam(RoadParam::Seed) => tr("random road seed (whole number)"),
         _ => "",
     };
-    let label = name_label(app, ui, name, meaning);
+    let label = name_label(app, ui, key, meaning);
     let current = app.settings.get(key);
     let options = options(key);
     if options.is_empty() {
@@ -464,15 +513,15 @@ fn choice_cells(app: &mut RideLabApp, ui: &mut Ui, key: Key) {
 fn contact_group(app: &mut RideLabApp, ui: &mut Ui) {
     let current = app.settings.vehicle.contact.tyre_contact;
     ui.horizontal_wrapped(|ui| {
-        ui.label(RichText::new("Tyre contact:").strong());
+        ui.label(RichText::new(tr("Tyre contact:")).strong());
         for (v, text) in options(Key::TyreContact) {
             let on = v == Value::TyreContact(current);
             if ui
                 .selectable_label(on, text)
-                .on_hover_text(
+                .on_hover_text(tr(
                     "tyre_contact: linear is the paper's model (the tyre may pull the wheel \
                      onto the road); liftoff lets a wheel leave the road and fly",
-                )
+                ))
                 .clicked()
                 && !on
             {
@@ -481,28 +530,23 @@ fn contact_group(app: &mut RideLabApp, ui: &mut Ui) {
         }
     });
     rows(app.layout.stacked_rows, ui, "contact_grid", |ui| {
-        for (stroke, k_stop, what) in [
-            (Key::SeatStroke, Key::KSeatStop, "seat"),
-            (Key::SuspStroke, Key::KSuspStop, "each strut"),
+        for (stroke, k_stop, travel, stop) in [
+            (
+                Key::SeatStroke,
+                Key::KSeatStop,
+                tr("seat: travel from static, each way, before the end stop"),
+                tr("seat: end-stop stiffness"),
+            ),
+            (
+                Key::SuspStroke,
+                Key::KSuspStop,
+                tr("each strut: travel from static, each way, before the end stop"),
+                tr("each strut: end-stop stiffness"),
+            ),
         ] {
-            optional_row(
-                app,
-                ui,
-                stroke,
-                "m",
-                &format!("{what}: travel from static, each way, before the end stop"),
-                "none",
-                0.05,
-            );
+            optional_row(app, ui, stroke, "m", travel, "none", 0.05);
             ui.end_row();
-            number_row(
-                app,
-                ui,
-                k_stop,
-                "N/m",
-                &format!("{what}: end-stop stiffness"),
-                Some(((1e4, 1e7), true)),
-            );
+            number_row(app, ui, k_stop, "N/m", stop, Some(((1e4, 1e7), true)));
             ui.end_row();
         }
     });
@@ -517,7 +561,7 @@ fn contact_group(app: &mut RideLabApp, ui: &mut Ui) {
             Key::KSuspStop,
         ],
     );
-    if ui.button("Reset tyre contact and stops").clicked() {
+    if ui.button(tr("Reset tyre contact and stops")).clicked() {
         app.reset(ResetScope::Contact);
     }
 }
@@ -550,10 +594,15 @@ fn optional_cells(
     word: &str,
     start: f64,
 ) {
-    let label = name_label(app, ui, key.name(), meaning);
+    let label = name_label(app, ui, key, meaning);
     let unset = app.settings.get(key) == Some(Value::Unset);
     let mut ticked = unset;
-    if ui.checkbox(&mut ticked, word).changed() {
+    let shown_word = match word {
+        "auto" => tr("auto"),
+        "none" => tr("none"),
+        other => other,
+    };
+    if ui.checkbox(&mut ticked, shown_word).changed() {
         let value = if ticked {
             Value::Unset
         } else {
@@ -578,13 +627,13 @@ fn speed_group(app: &mut RideLabApp, ui: &mut Ui) {
             ui,
             Key::SpeedKmh,
             "km/h",
-            "vehicle speed, constant",
+            tr("vehicle speed, constant"),
             Some(((10.0, 200.0), false)),
         );
         ui.end_row();
     });
     errors_for(app, ui, &[Key::SpeedKmh]);
-    if ui.button("Reset speed").clicked() {
+    if ui.button(tr("Reset speed")).clicked() {
         app.reset(ResetScope::Speed);
     }
 }
@@ -594,11 +643,11 @@ fn advanced_group(app: &mut RideLabApp, ui: &mut Ui) {
         for (key, meaning) in [
             (
                 Key::Dt,
-                "time step: auto (50 steps per shortest period and road feature) or a value",
+                tr("time step: auto (50 steps per shortest period and road feature) or a value"),
             ),
             (
                 Key::Duration,
-                "simulated time: auto (rear axle clears the road + 3 s) or a value",
+                tr("simulated time: auto (rear axle clears the road + 3 s) or a value"),
             ),
         ] {
             optional_row(app, ui, key, "s", meaning, "auto", 1e-3);
@@ -609,7 +658,7 @@ fn advanced_group(app: &mut RideLabApp, ui: &mut Ui) {
             ui,
             Key::Gamma,
             "",
-            "Newmark γ (½: average acceleration; > ½ adds numerical damping)",
+            tr("Newmark γ (½: average acceleration; > ½ adds numerical damping)"),
             Some(((0.5, 1.0), false)),
         );
         ui.end_row();
@@ -618,25 +667,37 @@ fn advanced_group(app: &mut RideLabApp, ui: &mut Ui) {
             ui,
             Key::Beta,
             "",
-            "Newmark β (¼: average acceleration, unconditionally stable)",
+            tr("Newmark β (¼: average acceleration, unconditionally stable)"),
             Some(((0.01, 0.5), false)),
         );
         ui.end_row();
     });
     if let Some(run) = app.current() {
         ui.label(
-            RichText::new(format!(
-                "This run: dt = {} s{}, {} steps, {} s simulated.",
-                format_sig(run.plan.dt, 4),
-                if run.plan.auto_dt { " (auto)" } else { "" },
-                run.plan.steps,
-                format_sig(run.plan.duration, 4)
-            ))
+            RichText::new(if run.plan.auto_dt {
+                trf(
+                    "This run: dt = {dt} s (auto), {steps} steps, {duration} s simulated.",
+                    &[
+                        ("dt", &num(&format_sig(run.plan.dt, 4))),
+                        ("steps", &run.plan.steps),
+                        ("duration", &num(&format_sig(run.plan.duration, 4))),
+                    ],
+                )
+            } else {
+                trf(
+                    "This run: dt = {dt} s, {steps} steps, {duration} s simulated.",
+                    &[
+                        ("dt", &num(&format_sig(run.plan.dt, 4))),
+                        ("steps", &run.plan.steps),
+                        ("duration", &num(&format_sig(run.plan.duration, 4))),
+                    ],
+                )
+            })
             .small(),
         );
     }
     errors_for(app, ui, &[Key::Dt, Key::Duration, Key::Gamma, Key::Beta]);
-    if ui.button("Reset integrator").clicked() {
+    if ui.button(tr("Reset integrator")).clicked() {
         app.reset(ResetScope::Advanced);
     }
 }

@@ -1,0 +1,145 @@
+//! The page's languages, driven headless with egui_kittest: `lang=de` in a link asks the
+//! platform for `lang/de.json`, the table's texts then appear on screen (read from the table
+//! file itself, not from the app), numbers take the decimal comma, the typed comma is read,
+//! the language is kept with the settings and in links, a bad code or a failed fetch is a
+//! notice and the page stays English.
+
+#![cfg(not(target_arch = "wasm32"))]
+
+use std::collections::BTreeMap;
+
+use egui::vec2;
+use egui_kittest::Harness;
+use egui_kittest::kittest::{NodeT, Queryable};
+use ridelab::app::i18n::Lang;
+use ridelab::app::{PlatformRequest, RideLabApp};
+
+fn table_text(code: &str) -> String {
+    let path = format!("{}/assets/lang/{code}.json", env!("CARGO_MANIFEST_DIR"));
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+fn table(code: &str) -> BTreeMap<String, String> {
+    serde_json::from_str(&table_text(code)).unwrap()
+}
+
+fn quiet() -> RideLabApp {
+    let mut app = RideLabApp::default();
+    app.set_study_mode(false);
+    app
+}
+
+fn harness(app: RideLabApp) -> Harness<'static, RideLabApp> {
+    Harness::builder()
+        .with_size(vec2(1280.0, 720.0))
+        .build_ui_state(|ui, app: &mut RideLabApp| app.ui(ui), app)
+}
+
+/// The language tables the app asked the platform for: (code, url).
+fn loads(app: &mut RideLabApp) -> Vec<(String, String)> {
+    app.take_outbox()
+        .into_iter()
+        .filter_map(|r| match r {
+            PlatformRequest::LoadLanguage { code, url } => Some((code, url)),
+            _ => None,
+        })
+        .collect()
+}
+
+#[test]
+fn a_link_chooses_german_and_the_page_speaks_it_with_a_decimal_comma() {
+    let de = table("de");
+    let mut app = quiet();
+    app.apply_hash("#speed_kmh=72.5&present=1&lang=de");
+    assert_eq!(app.language(), Lang::De);
+    assert_eq!(
+        loads(&mut app),
+        vec![("de".to_owned(), "lang/de.json".to_owned())]
+    );
+    app.language_loaded("de", Ok(&table_text("de")));
+    let mut h = harness(app);
+    h.run();
+    // The presentation bar's buttons, in the table's words.
+    let exit = &de["Exit presentation"];
+    assert_ne!(exit, "Exit presentation");
+    assert!(h.query_by_label(exit).is_some(), "no button {exit:?}");
+    assert!(h.query_by_label("Exit presentation").is_none());
+    // The speed, with a comma.
+    assert!(h.query_by_label("72,5 km/h").is_some());
+    assert!(h.query_by_label("72.5 km/h").is_none());
+    // Kept with the settings and in the link; the model's text keeps the point.
+    let saved = h.state().saved_string();
+    assert!(
+        saved.contains("speed_kmh=72.5") && saved.contains("lang=de"),
+        "{saved}"
+    );
+    assert!(h.state().address_hash().contains("lang=de"));
+    // The next visit (saved settings, no hash) speaks German again.
+    let mut next = RideLabApp::from_settings(Some(&saved));
+    assert_eq!(next.language(), Lang::De);
+    assert!(next.notices().is_empty(), "{:?}", next.notices());
+    assert_eq!(loads(&mut next).len(), 0, "the table is already there");
+}
+
+#[test]
+fn a_typed_comma_is_read_in_a_language_that_writes_one() {
+    let mut app = quiet();
+    app.apply_hash("#lang=fr");
+    app.language_loaded("fr", Ok(&table_text("fr")));
+    let mut h = harness(app);
+    h.run();
+    // The typed field of the seat's mass, found by its words in French.
+    let words = &table("fr")["Seat and passenger mass"];
+    let is_field =
+        |n: &egui_kittest::Node<'_>| n.accesskit_node().role() == egui::accesskit::Role::TextInput;
+    fn field<'h>(
+        h: &'h Harness<'static, RideLabApp>,
+        words: &'h str,
+        is_field: impl Fn(&egui_kittest::Node<'_>) -> bool,
+    ) -> egui_kittest::Node<'h> {
+        h.get_all_by_label(words)
+            .find(|n| is_field(n))
+            .unwrap_or_else(|| panic!("no field named {words:?}"))
+    }
+    field(&h, words, is_field).focus();
+    h.run();
+    h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::A);
+    field(&h, words, is_field).type_text("82,5");
+    h.key_press(egui::Key::Enter);
+    h.run();
+    assert_eq!(h.state().vehicle().m_seat, 82.5);
+}
+
+#[test]
+fn a_bad_code_and_a_failed_fetch_leave_the_page_in_english() {
+    let mut app = quiet();
+    app.apply_hash("#lang=xx");
+    assert_eq!(app.language(), Lang::En);
+    assert!(
+        app.notices().iter().any(|n| n.contains("lang=xx")),
+        "{:?}",
+        app.notices()
+    );
+    app.apply_hash("#lang=es");
+    app.language_loaded("es", Err("lang/es.json: HTTP 404".to_owned()));
+    assert!(
+        app.notices().iter().any(|n| n.contains("HTTP 404")),
+        "{:?}",
+        app.notices()
+    );
+    let mut h = harness(app);
+    h.run();
+    assert!(h.query_by_label("Copy link").is_some());
+}
+
+#[test]
+fn the_browser_language_counts_only_on_a_first_visit() {
+    let mut app = quiet();
+    app.set_browser_language("tr-TR");
+    assert_eq!(app.language(), Lang::Tr);
+    assert!(!app.language_chosen());
+    assert!(!app.saved_string().contains("lang="));
+    let mut chosen = RideLabApp::from_settings(Some("lang=es"));
+    chosen.set_browser_language("tr-TR");
+    assert_eq!(chosen.language(), Lang::Es);
+}
