@@ -10,7 +10,7 @@ if (!dir) {
   process.exit(1);
 }
 
-// The app shell: the page, the hashed bindings and wasm, the manifest and icons. Relative URLs only,
+// The app shell: the page, the hashed bindings and wasm, the manifest, icons and language tables. Relative URLs only,
 // so the site works from any sub-path.
 const files = readdirSync(dir)
   .filter((f) => /\.(html|js|wasm|webmanifest|svg|png)$/.test(f) && f !== "sw.js")
@@ -19,6 +19,15 @@ if (!files.some((f) => f.endsWith(".wasm")) || !files.includes("index.html")) {
   console.error(`stamp-sw: expected index.html and a .wasm in ${dir}, found: ${files.join(", ")}`);
   process.exit(1);
 }
+// The language tables (lang/xx.json), so the page speaks any of its languages offline.
+let langs = [];
+try {
+  langs = readdirSync(join(dir, "lang")).filter((f) => f.endsWith(".json")).sort().map((f) => "lang/" + f);
+} catch {
+  console.error(`stamp-sw: no lang/ folder in ${dir}`);
+  process.exit(1);
+}
+files.push(...langs);
 const hash = createHash("sha256");
 for (const f of files) {
   hash.update(f + "\0");

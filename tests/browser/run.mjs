@@ -11,7 +11,7 @@
 // RIDELAB_SKIP_SMOKE=1 (skip smoke.mjs), RIDELAB_SKIP_TUNE=1 (skip tune.mjs: tuneMap and the worker pool on dist-test/), RIDELAB_SKIP_LAYOUT=1 (skip layout.mjs: phone, tablet, laptop, projector and
 // presentation layouts on dist-test/), RIDELAB_SKIP_LINKS=1 (skip links.mjs: bad links and stored settings on dist/),
 // RIDELAB_SKIP_MONKEY=1 (skip monkey.mjs: a warm-up tour and 3 minutes of seeded random input on dist-test/;
-// RIDELAB_MONKEY_SEED, default 1, replays), RIDELAB_SKIP_A11Y=1 (skip a11y.mjs: axe-core, the accessibility
+// RIDELAB_MONKEY_SEED, default 1, replays), RIDELAB_SKIP_LANG=1 (skip lang.mjs: the five languages), RIDELAB_SKIP_A11Y=1 (skip a11y.mjs: axe-core, the accessibility
 // tree and the keyboard on dist-test/, about 1.5 minutes).
 //
 // Prints one `ok  `/`FAIL` line per check, figures as `figure: …` lines, and finally `N passed, M failed`;
@@ -161,6 +161,8 @@ if (process.env.RIDELAB_SKIP_LINKS !== "1") await child("links.mjs", "links", "R
 // tune.mjs: window.ridelab.tuneMap against `ridelab tune --json`, the worker pool (workers 1 vs N, the same JSON), the
 // tuning view on the workers, the one-thread fallback, the no-SIMD message; the map's timings as figures.
 if (process.env.RIDELAB_SKIP_TUNE !== "1") await child("tune.mjs", "tune", "RIDELAB_TUNE_PORT", dist);
+// lang.mjs: the five languages by link, the browser's language, kept after a reload, precached; each first screen.
+if (process.env.RIDELAB_SKIP_LANG !== "1") await child("lang.mjs", "lang", "RIDELAB_LANG_PORT", dist);
 // a11y.mjs: axe-core, Chromium's accessibility tree and the keyboard alone (the DOM mirror, src/web/a11y).
 if (process.env.RIDELAB_SKIP_A11Y !== "1") await child("a11y.mjs", "a11y", "RIDELAB_A11Y_PORT", dist);
 // monkey.mjs: a warm-up tour, then three minutes of seeded random input and file drops on the test build (it
