@@ -143,3 +143,78 @@ fn the_browser_language_counts_only_on_a_first_visit() {
     chosen.set_browser_language("tr-TR");
     assert_eq!(chosen.language(), Lang::Es);
 }
+
+/// The leaf nodes with a text (labels, buttons, …) that the screen shows at least partly:
+/// (text, rectangle).
+fn texts_on_screen(h: &Harness<'_, RideLabApp>, screen: egui::Rect) -> Vec<(String, egui::Rect)> {
+    h.root()
+        .children_recursive()
+        .filter(|n| n.children().next().is_none())
+        .filter(|n| {
+            use egui::accesskit::Role;
+            matches!(
+                n.accesskit_node().role(),
+                Role::Label
+                    | Role::Button
+                    | Role::CheckBox
+                    | Role::RadioButton
+                    | Role::Tab
+                    | Role::Link
+            )
+        })
+        .filter_map(|n| {
+            let label = n.accesskit_node().label()?;
+            let r = n.rect();
+            (!label.trim().is_empty()
+                && r.width() > 0.5
+                && r.height() > 0.5
+                && r.intersects(screen))
+            .then_some((label, r))
+        })
+        .collect()
+}
+
+#[test]
+fn each_language_s_first_screen_has_no_text_cut_off_at_the_edge_nor_overlapping() {
+    for code in ["en", "tr", "de", "es", "fr"] {
+        for (size, w, hgt) in [("phone", 390.0, 844.0), ("laptop", 1280.0, 720.0)] {
+            let mut app = quiet();
+            app.apply_hash(&format!("#lang={code}"));
+            if code != "en" {
+                app.language_loaded(code, Ok(&table_text(code)));
+            }
+            let mut h = Harness::builder()
+                .with_size(vec2(w, hgt))
+                .build_ui_state(|ui, app: &mut RideLabApp| app.ui(ui), app);
+            h.run();
+            let screen = egui::Rect::from_min_size(egui::Pos2::ZERO, vec2(w, hgt));
+            let texts = texts_on_screen(&h, screen);
+            assert!(
+                texts.len() > 10,
+                "{code} {size}: only {} texts",
+                texts.len()
+            );
+            let cut: Vec<_> = texts
+                .iter()
+                .filter(|(_, r)| r.max.x > screen.max.x + 0.5 || r.min.x < -0.5)
+                .collect();
+            assert!(
+                cut.is_empty(),
+                "{code} at {size} size: cut at the edge: {cut:?}"
+            );
+            let mut overlaps = Vec::new();
+            for (i, (a, ra)) in texts.iter().enumerate() {
+                for (b, rb) in &texts[i + 1..] {
+                    let o = ra.intersect(*rb);
+                    if o.width() > 1.0 && o.height() > 1.0 {
+                        overlaps.push((a.clone(), b.clone()));
+                    }
+                }
+            }
+            assert!(
+                overlaps.is_empty(),
+                "{code} at {size} size: overlapping texts: {overlaps:?}"
+            );
+        }
+    }
+}
