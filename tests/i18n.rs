@@ -2,7 +2,7 @@
 //! in a `tr("…")` or `trf("…")` call, or one the engine's tables give: `dynamic_keys`), the key
 //! list `src/app/i18n/keys.rs` and `assets/lang/en.json` are those keys, and each other
 //! language (`assets/lang/{tr,de,es,fr}.json`) has every key, no stale one, the same `{holes}`,
-//! and a text of its own — equal to English only where `tests/i18n_same.txt` says so (names,
+//! and a text of its own — equal to English only where `tests/i18n_same*.txt` say so (names,
 //! units, symbols) or the key has no word to translate.
 //!
 //! `RIDELAB_WRITE_LANG=1 cargo test --test i18n` rewrites `keys.rs` and `en.json` from the
@@ -179,10 +179,18 @@ fn has_words(key: &str) -> bool {
     false
 }
 
-/// `tests/i18n_same.txt`: lines `code<TAB>key` (or `*<TAB>key` for every language) of texts
-/// that stay as in English.
+/// `tests/i18n_same*.txt`: lines `code<TAB>key` (or `*<TAB>key` for every language) of texts
+/// that stay as in English (`\n` for a line break in the key).
 fn same_as_english() -> BTreeSet<(String, String)> {
-    let text = std::fs::read_to_string(root().join("tests/i18n_same.txt")).unwrap_or_default();
+    let mut text = String::new();
+    for e in std::fs::read_dir(root().join("tests")).unwrap() {
+        let p = e.unwrap().path();
+        let name = p.file_name().unwrap().to_string_lossy().into_owned();
+        if name.starts_with("i18n_same") && name.ends_with(".txt") {
+            text.push_str(&std::fs::read_to_string(&p).unwrap());
+            text.push('\n');
+        }
+    }
     text.lines()
         .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
         .filter_map(|l| l.split_once('\t'))
