@@ -3,6 +3,7 @@
 //! engine's [`RunSummary`], and the notices and refusals as they appear.
 
 use super::format::format_sig;
+use super::i18n::{num, tr, trf};
 use crate::InputError;
 use crate::model::contact::TyreContact;
 use crate::pipeline::response::RunSummary;
@@ -11,30 +12,44 @@ use crate::pipeline::response::RunSummary;
 /// a_w 0.29 m/s², not uncomfortable." — then where a wheel leaves the road, if one does.
 pub fn run_sentence(s: &RunSummary) -> String {
     let road = match s.road.strip_prefix("paper") {
-        Some(n) if !n.is_empty() && n.chars().all(|c| c.is_ascii_digit()) => format!("Road {n}"),
-        _ => format!("Road {}", s.road),
+        Some(n) if !n.is_empty() && n.chars().all(|c| c.is_ascii_digit()) => n,
+        _ => s.road.as_str(),
     };
-    let mut text = format!("{road}, {} km/h:", format_sig(s.speed_kmh, 4));
-    if let Some(p) = s.peaks.get("x_seat") {
-        text += &format!(
-            " seat peak {} mm at {} s,",
-            format_sig(1000.0 * p.value, 3),
-            format_sig(p.time, 2)
-        );
-    }
+    let speed = num(&format_sig(s.speed_kmh, 4));
     let c = &s.seat_comfort;
-    text += &format!(
-        " a_w {} m/s², {}.",
-        format_sig(c.aw_rms, 2),
-        c.class.label()
-    );
+    let aw = num(&format_sig(c.aw_rms, 2));
+    let class = tr(c.class.label());
+    let mut text = match s.peaks.get("x_seat") {
+        Some(p) => trf(
+            "Road {road}, {speed} km/h: seat peak {peak} mm at {time} s, a_w {aw} m/s², {class}.",
+            &[
+                ("road", &road),
+                ("speed", &speed),
+                ("peak", &num(&format_sig(1000.0 * p.value, 3))),
+                ("time", &num(&format_sig(p.time, 2))),
+                ("aw", &aw),
+                ("class", &class),
+            ],
+        ),
+        None => trf(
+            "Road {road}, {speed} km/h: a_w {aw} m/s², {class}.",
+            &[
+                ("road", &road),
+                ("speed", &speed),
+                ("aw", &aw),
+                ("class", &class),
+            ],
+        ),
+    };
     if let Some(t) = s.first_liftoff_s {
+        let time = num(&format_sig(t, 3));
+        text.push(' ');
         text += &match s.tyre_contact {
-            TyreContact::Liftoff => format!(" A wheel leaves the road at {} s.", format_sig(t, 3)),
-            TyreContact::Linear => format!(
-                " From {} s a real wheel would leave the road: the paper's linear tyre pulls it \
-                 back, so the curves after that are not physical.",
-                format_sig(t, 3)
+            TyreContact::Liftoff => trf("A wheel leaves the road at {time} s.", &[("time", &time)]),
+            TyreContact::Linear => trf(
+                "From {time} s a real wheel would leave the road: the paper's linear tyre pulls \
+                 it back, so the curves after that are not physical.",
+                &[("time", &time)],
             ),
         };
     }
@@ -43,5 +58,5 @@ pub fn run_sentence(s: &RunSummary) -> String {
 
 /// The sentence for a run the engine refused.
 pub fn refusal_sentence(e: &InputError) -> String {
-    format!("No run: {e}")
+    trf("No run: {error}", &[("error", e)])
 }

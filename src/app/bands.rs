@@ -5,7 +5,10 @@
 use egui::{Color32, Ui};
 use egui_plot::PlotTransform;
 
-/// The ISO 2631-1 Annex C band edges (m/s²) and the class from each edge up.
+use super::i18n::{num, tr};
+
+/// The ISO 2631-1 Annex C band edges (m/s²) and the class from each edge up (the English
+/// class names of [`crate::analysis::comfort::ComfortClass::label`]: shown through `tr`).
 pub const BANDS: [(f64, f64, &str); 5] = [
     (0.315, 0.5, "a little uncomfortable"),
     (0.5, 0.8, "fairly uncomfortable"),
@@ -26,18 +29,23 @@ pub fn band_fill(i: usize) -> Color32 {
     c[i.min(c.len() - 1)]
 }
 
+/// The label of the band edge `lo` (m/s²) of class `name`: "0.315 m/s² a little uncomfortable".
+fn edge_label(lo: f64, name: &str) -> String {
+    format!("{} m/s² {}", num(&lo.to_string()), tr(name))
+}
+
 /// Labels the band edges on screen, above +edge and below −edge (the bands drawn on both
 /// signs of an acceleration), at the plot's left edge.
-pub fn signed_labels(ui: &Ui, tr: &PlotTransform) {
-    let frame = *tr.frame();
-    let b = tr.bounds();
+pub fn signed_labels(ui: &Ui, transform: &PlotTransform) {
+    let frame = *transform.frame();
+    let b = transform.bounds();
     let painter = ui.painter().with_clip_rect(frame);
     let font = egui::FontId::proportional(12.0);
     for (lo, _, name) in BANDS {
         for sign in [1.0, -1.0] {
             let y = sign * lo;
             if y > b.min()[1] && y < b.max()[1] {
-                let pos = tr.position_from_point(&egui_plot::PlotPoint::new(b.min()[0], y));
+                let pos = transform.position_from_point(&egui_plot::PlotPoint::new(b.min()[0], y));
                 let anchor = if sign > 0.0 {
                     egui::Align2::LEFT_BOTTOM
                 } else {
@@ -46,7 +54,7 @@ pub fn signed_labels(ui: &Ui, tr: &PlotTransform) {
                 painter.text(
                     egui::pos2(frame.left() + 4.0, pos.y),
                     anchor,
-                    format!("{lo} m/s² {name}"),
+                    edge_label(lo, name),
                     font.clone(),
                     Color32::from_rgb(120, 70, 0),
                 );
@@ -57,9 +65,9 @@ pub fn signed_labels(ui: &Ui, tr: &PlotTransform) {
 
 /// Names the band edges on screen, at the plot's left edge, leaving out those too close to
 /// the one below to be read.
-pub fn labels_above_zero(ui: &Ui, tr: &PlotTransform) {
-    let frame = *tr.frame();
-    let b = tr.bounds();
+pub fn labels_above_zero(ui: &Ui, transform: &PlotTransform) {
+    let frame = *transform.frame();
+    let b = transform.bounds();
     let painter = ui.painter().with_clip_rect(frame);
     let font = egui::FontId::proportional(12.0);
     let mut below = f32::INFINITY;
@@ -67,7 +75,7 @@ pub fn labels_above_zero(ui: &Ui, tr: &PlotTransform) {
         if !(lo > b.min()[1] && lo < b.max()[1]) {
             continue;
         }
-        let y = tr
+        let y = transform
             .position_from_point(&egui_plot::PlotPoint::new(b.min()[0], lo))
             .y;
         if below - y < 15.0 {
@@ -83,7 +91,7 @@ pub fn labels_above_zero(ui: &Ui, tr: &PlotTransform) {
         painter.text(
             egui::pos2(frame.left() + 4.0, y),
             anchor,
-            format!("{lo} m/s² {name}"),
+            edge_label(lo, name),
             font.clone(),
             Color32::from_rgb(120, 70, 0),
         );

@@ -7,6 +7,7 @@ use egui::{RichText, Ui};
 
 use super::RideLabApp;
 use super::format::{format_sig, text_width};
+use super::i18n::{num, tr, trf};
 use super::runs::RunData;
 use super::theme;
 use crate::model::contact::TyreContact;
@@ -28,16 +29,19 @@ pub(super) fn contact_notice(app: &mut RideLabApp, ui: &mut Ui, run: &RunData, f
             format!(
                 "{} {} s",
                 DOF_NAMES[4 + i],
-                format_sig(*s.airborne_s.get(i), 2)
+                num(&format_sig(*s.airborne_s.get(i), 2))
             )
         })
         .collect();
     if s.tyre_contact == TyreContact::Liftoff {
         ui.label(
-            RichText::new(format!(
-                "Lift-off model: a wheel first leaves the road at {} s; time in the air: {}.",
-                format_sig(first, 3),
-                flights.join(", ")
+            RichText::new(trf(
+                "Lift-off model: a wheel first leaves the road at {time} s; time in the air: \
+                 {flights}.",
+                &[
+                    ("time", &num(&format_sig(first, 3))),
+                    ("flights", &flights.join(", ")),
+                ],
             ))
             .small(),
         );
@@ -52,14 +56,14 @@ pub(super) fn contact_notice(app: &mut RideLabApp, ui: &mut Ui, run: &RunData, f
         let buttons = |ui: &mut Ui, switch: &mut Option<bool>| {
             if ui
                 .button(leave)
-                .on_hover_text("tyre_contact = liftoff: the tyre only pushes")
+                .on_hover_text(tr("tyre_contact = liftoff: the tyre only pushes"))
                 .clicked()
             {
                 *switch = Some(false);
             }
             if ui
                 .button(compare)
-                .on_hover_text("The linear run stays drawn dashed as the baseline")
+                .on_hover_text(tr("The linear run stays drawn dashed as the baseline"))
                 .clicked()
             {
                 *switch = Some(true);
@@ -90,30 +94,31 @@ fn notice_words(
     flights: &[String],
 ) -> (String, &'static str, &'static str) {
     let compact = form != NoticeForm::Full;
+    let time = num(&format_sig(first, 3));
     let text = if form == NoticeForm::OneRow {
-        format!(
-            "Not physical after {} s: the paper's tyre pulls the wheels back.",
-            format_sig(first, 3)
+        trf(
+            "Not physical after {time} s: the paper's tyre pulls the wheels back.",
+            &[("time", &time)],
         )
     } else if compact {
-        format!(
-            "Not physical after {} s: the paper's linear tyre pulls the wheels back onto the road.",
-            format_sig(first, 3)
+        trf(
+            "Not physical after {time} s: the paper's linear tyre pulls the wheels back onto the \
+             road.",
+            &[("time", &time)],
         )
     } else {
-        format!(
-            "The paper's linear tyre pulls the wheels back onto the road: from {} s a real wheel \
-             would be off it ({}), so the curves after that are not physical.",
-            format_sig(first, 3),
-            flights.join(", ")
+        trf(
+            "The paper's linear tyre pulls the wheels back onto the road: from {time} s a real \
+             wheel would be off it ({flights}), so the curves after that are not physical.",
+            &[("time", &time), ("flights", &flights.join(", "))],
         )
     };
     let (leave, compare) = if compact {
-        ("Let them leave the road", "Pin, then switch")
+        (tr("Let them leave the road"), tr("Pin, then switch"))
     } else {
         (
-            "Let the wheels leave the road",
-            "Compare: pin this run, then switch",
+            tr("Let the wheels leave the road"),
+            tr("Compare: pin this run, then switch"),
         )
     };
     (text, leave, compare)

@@ -9,6 +9,7 @@ use egui::Ui;
 
 use super::RideLabApp;
 use super::format::format_sig;
+use super::i18n::{num, tr, trf};
 use super::runs::RunData;
 use crate::analysis::comfort::Comfort;
 use crate::analysis::frf::FrequencyResponse;
@@ -38,13 +39,21 @@ pub(super) fn heading(r: &egui::Response, level: usize) {
     });
 }
 
+/// `v` to `sig` significant digits with the page's decimal mark.
+fn n(v: f64, sig: usize) -> String {
+    num(&format_sig(v, sig))
+}
+
 /// "peak 18.1 mm at 0.52 s" for column `col` of `s`, in display units (`scale`, `unit`).
 fn peak_text(s: &RunSummary, col: usize, scale: f64, unit: &str) -> Option<String> {
     let p = s.peaks.get(COLUMNS[col])?;
-    Some(format!(
-        "peak {} {unit} at {} s",
-        format_sig(scale * p.value, 3),
-        format_sig(p.time, 3)
+    Some(trf(
+        "peak {value} {unit} at {time} s",
+        &[
+            ("value", &n(scale * p.value, 3)),
+            ("unit", &unit),
+            ("time", &n(p.time, 3)),
+        ],
     ))
 }
 
@@ -67,23 +76,29 @@ pub(super) fn curves(
             if let Some(Ok(r)) = r
                 && let Some(p) = peak_text(&r.summary, col, scale, unit)
             {
-                let mark = if (v - now).abs() < 1e-9 {
+                let args: &[(&str, &dyn std::fmt::Display)] = &[("speed", &n(*v, 4)), ("peak", &p)];
+                parts.push(if (v - now).abs() < 1e-9 {
                     current_listed = true;
-                    " (the run shown)"
+                    trf("{speed} km/h (the run shown): {peak}", args)
                 } else {
-                    ""
-                };
-                parts.push(format!("{} km/h{mark}: {p}", format_sig(*v, 4)));
+                    trf("{speed} km/h: {peak}", args)
+                });
             }
         }
     }
     if !current_listed && let Some(p) = peak_text(&run.summary, col, scale, unit) {
-        parts.push(format!("{} km/h (the run shown): {p}", format_sig(now, 4)));
+        parts.push(trf(
+            "{speed} km/h (the run shown): {peak}",
+            &[("speed", &n(now, 4)), ("peak", &p)],
+        ));
     }
     if let Some(b) = &app.baseline
         && let Some(p) = peak_text(&b.run.summary, col, scale, unit)
     {
-        parts.push(format!("baseline ({}): {p}", b.label));
+        parts.push(trf(
+            "baseline ({label}): {peak}",
+            &[("label", &b.label), ("peak", &p)],
+        ));
     }
     let mut text = parts.join("; ");
     if !extra.is_empty() {
@@ -96,25 +111,34 @@ pub(super) fn curves(
 /// The comfort lines drawn on the seat's and body's accelerations: "ISO 2631-1 comfort
 /// lines at 0.315, 0.5, … m/s²; the seat's a_w is 0.29 m/s², not uncomfortable".
 pub(super) fn comfort_lines(run: &RunData, edges: &[f64]) -> String {
-    let list: Vec<String> = edges.iter().map(|e| format_sig(*e, 3)).collect();
+    let list: Vec<String> = edges.iter().map(|e| n(*e, 3)).collect();
     let c = &run.summary.seat_comfort;
-    format!(
-        "ISO 2631-1 comfort lines at ±{} m/s²; the seat's weighted a_w is {} m/s², {}",
-        list.join(", "),
-        format_sig(c.aw_rms, 2),
-        c.class.label()
+    trf(
+        "ISO 2631-1 comfort lines at ±{edges} m/s²; the seat's weighted a_w is {aw} m/s², {class}",
+        &[
+            ("edges", &list.join(", ")),
+            ("aw", &n(c.aw_rms, 2)),
+            ("class", &tr(c.class.label())),
+        ],
     )
 }
 
-/// "peaks at 2.31 at 1.52 Hz" for `curve` of `fr`, in `unit`.
+/// "peak 2.31 at 1.52 Hz" for `curve` of `fr`, in `unit` (`""`: a ratio).
 fn frf_peak(fr: &FrequencyResponse, curve: &[f64], unit: &str) -> String {
     match fr.peak(curve) {
-        Some(p) => format!(
-            "peak {}{unit} at {} Hz",
-            format_sig(p.value, 3),
-            format_sig(p.f_hz, 3)
+        Some(p) if unit.is_empty() => trf(
+            "peak {value} at {freq} Hz",
+            &[("value", &n(p.value, 3)), ("freq", &n(p.f_hz, 3))],
         ),
-        None => "no finite value".to_owned(),
+        Some(p) => trf(
+            "peak {value} {unit} at {freq} Hz",
+            &[
+                ("value", &n(p.value, 3)),
+                ("unit", &unit),
+                ("freq", &n(p.f_hz, 3)),
+            ],
+        ),
+        None => tr("no finite value").to_owned(),
     }
 }
 
@@ -122,13 +146,16 @@ fn frf_peak(fr: &FrequencyResponse, curve: &[f64], unit: &str) -> String {
 /// marked at 1.2 Hz (body bounce), …".
 fn mode_marks(marks: &[(f64, String)]) -> String {
     if marks.is_empty() {
-        return "no natural frequency in the range shown".to_owned();
+        return tr("no natural frequency in the range shown").to_owned();
     }
     let list: Vec<String> = marks
         .iter()
-        .map(|(f, label)| format!("{} Hz ({label})", format_sig(*f, 3)))
+        .map(|(f, label)| format!("{} Hz ({label})", n(*f, 3)))
         .collect();
-    format!("natural frequencies marked at {}", list.join(", "))
+    trf(
+        "natural frequencies marked at {list}",
+        &[("list", &list.join(", "))],
+    )
 }
 
 /// The descriptions of the frequency-response plots (transmissibility, the seat's weighted
@@ -138,21 +165,32 @@ pub(crate) fn frf(fr: &FrequencyResponse, marks: &[(f64, String)]) -> (String, S
         fr.freq_hz.first().copied().unwrap_or(0.0),
         fr.freq_hz.last().copied().unwrap_or(0.0),
     );
-    let range = format!(
-        "{} to {} Hz, log axis",
-        format_sig(lo, 3),
-        format_sig(hi, 3)
+    let range = trf(
+        "{lo} to {hi} Hz, log axis",
+        &[("lo", &n(lo, 3)), ("hi", &n(hi, 3))],
     );
     let modes = mode_marks(marks);
-    let transmissibility = format!(
-        "{range}. Seat |z_seat/z_road|: {}; body |z_body/z_road|: {}; pitch: {}; {modes}.",
-        frf_peak(fr, &fr.seat, ""),
-        frf_peak(fr, &fr.body, ""),
-        frf_peak(fr, &fr.pitch_rad_per_m, " rad/m"),
+    let transmissibility = trf(
+        "{range}. Seat |z_seat/z_road|: {seat}; body |z_body/z_road|: {body}; pitch: {pitch}; \
+         {modes}.",
+        &[
+            ("range", &range),
+            ("seat", &frf_peak(fr, &fr.seat, "")),
+            ("body", &frf_peak(fr, &fr.body, "")),
+            ("pitch", &frf_peak(fr, &fr.pitch_rad_per_m, "rad/m")),
+            ("modes", &modes),
+        ],
     );
-    let weighted = format!(
-        "{range}. Seat Wk-weighted acceleration: {}; {modes}.",
-        frf_peak(fr, &fr.seat_weighted_accel, " m/s² per m"),
+    let weighted = trf(
+        "{range}. Seat Wk-weighted acceleration: {peak}; {modes}.",
+        &[
+            ("range", &range),
+            (
+                "peak",
+                &frf_peak(fr, &fr.seat_weighted_accel, tr("m/s² per m")),
+            ),
+            ("modes", &modes),
+        ],
     );
     (transmissibility, weighted)
 }
@@ -167,59 +205,98 @@ pub(crate) fn tune_map(
     best: Option<&Best>,
     seat: (f64, f64),
 ) -> String {
-    let (n, m) = (map.k_seat.len(), map.c_seat.len());
+    let (rows, cols) = (map.k_seat.len(), map.c_seat.len());
     let axis = |a: &[f64]| {
-        format!(
-            "{} to {}",
-            format_sig(a.first().copied().unwrap_or(0.0), 3),
-            format_sig(a.last().copied().unwrap_or(0.0), 3)
+        trf(
+            "{lo} to {hi}",
+            &[
+                ("lo", &n(a.first().copied().unwrap_or(0.0), 3)),
+                ("hi", &n(a.last().copied().unwrap_or(0.0), 3)),
+            ],
         )
     };
-    let mut text = format!(
-        "{metric} ({unit}) over k_seat {} N/m (across, log) and c_seat {} N·s/m (up, log), \
-         {n} × {m} cells",
-        axis(&map.k_seat),
-        axis(&map.c_seat)
-    );
     let cells = map.values.iter().flatten().filter(|v| v.is_finite());
     let done = cells.clone().count();
-    if done < n * m {
-        text += &format!(", {done} computed so far");
-    }
+    let (k_axis, c_axis) = (axis(&map.k_seat), axis(&map.c_seat));
+    let args: &[(&str, &dyn std::fmt::Display)] = &[
+        ("metric", &metric),
+        ("unit", &unit),
+        ("k", &k_axis),
+        ("c", &c_axis),
+        ("n", &rows),
+        ("m", &cols),
+        ("done", &done),
+    ];
+    let mut text = if done < rows * cols {
+        trf(
+            "{metric} ({unit}) over k_seat {k} N/m (across, log) and c_seat {c} N·s/m (up, log), \
+             {n} × {m} cells, {done} computed so far",
+            args,
+        )
+    } else {
+        trf(
+            "{metric} ({unit}) over k_seat {k} N/m (across, log) and c_seat {c} N·s/m (up, log), \
+             {n} × {m} cells",
+            args,
+        )
+    };
     let cell_text = |k: f64, c: f64, v: f64| {
-        format!(
-            "{} {unit} at k_seat {} N/m, c_seat {} N·s/m",
-            format_sig(v, 3),
-            format_sig(k, 3),
-            format_sig(c, 3)
+        trf(
+            "{value} {unit} at k_seat {k} N/m, c_seat {c} N·s/m",
+            &[
+                ("value", &n(v, 3)),
+                ("unit", &unit),
+                ("k", &n(k, 3)),
+                ("c", &n(c, 3)),
+            ],
         )
     };
     if let Some(lowest) = map.best_within(f64::INFINITY) {
-        text += &format!(
-            ". Lowest {}",
-            cell_text(lowest.k_seat, lowest.c_seat, lowest.value)
+        text += ". ";
+        text += &trf(
+            "Lowest {cell}",
+            &[(
+                "cell",
+                &cell_text(lowest.k_seat, lowest.c_seat, lowest.value),
+            )],
         );
     }
     if let Some(highest) = cells
         .copied()
         .fold(None, |h: Option<f64>, v| Some(h.map_or(v, |h| h.max(v))))
     {
-        text += &format!("; highest {} {unit}", format_sig(highest, 3));
+        text += "; ";
+        text += &trf(
+            "highest {value} {unit}",
+            &[("value", &n(highest, 3)), ("unit", &unit)],
+        );
     }
-    let limit_mm = format_sig(1000.0 * map.travel_limit, 3);
-    text += &match best {
-        Some(b) => format!(
-            ". Best within {limit_mm} mm of seat travel (the star): {}, travel {} mm",
-            cell_text(b.k_seat, b.c_seat, b.value),
-            format_sig(1000.0 * b.travel, 3)
-        ),
-        None if done == n * m => format!(". No cell keeps the seat travel within {limit_mm} mm"),
-        None => String::new(),
-    };
-    text += &format!(
-        ". The seat now (the cross): k_seat {} N/m, c_seat {} N·s/m.",
-        format_sig(seat.0, 3),
-        format_sig(seat.1, 3)
+    let limit_mm = n(1000.0 * map.travel_limit, 3);
+    match best {
+        Some(b) => {
+            text += ". ";
+            text += &trf(
+                "Best within {limit} mm of seat travel (the star): {cell}, travel {travel} mm",
+                &[
+                    ("limit", &limit_mm),
+                    ("cell", &cell_text(b.k_seat, b.c_seat, b.value)),
+                    ("travel", &n(1000.0 * b.travel, 3)),
+                ],
+            );
+        }
+        None if done == rows * cols => {
+            text += ". ";
+            text += &trf(
+                "No cell keeps the seat travel within {limit} mm",
+                &[("limit", &limit_mm)],
+            );
+        }
+        None => {}
+    }
+    text += ". ";
+    text += &trf(
+        "The seat now (the cross): k_seat {k} N/m, c_seat {c} N·s/m.",
+        &[("k", &n(seat.0, 3)), ("c", &n(seat.1, 3))],
     );
     text
 }
@@ -227,19 +304,26 @@ pub(crate) fn tune_map(
 /// The description of the modes view's drawing: the mode drawn, then all eight.
 pub(crate) fn modes(modes: &Modes, selected: Option<usize>, animate: bool) -> String {
     let shown = match selected.and_then(|i| modes.modes.get(i).map(|m| (i, m))) {
-        Some((i, m)) => format!(
-            "Mode {} drawn ({}): {}, at {} Hz, ζ {}. ",
-            i + 1,
+        Some((i, m)) => {
+            let args: &[(&str, &dyn std::fmt::Display)] = &[
+                ("n", &(i + 1)),
+                ("label", &m.label),
+                ("freq", &n(m.frequency_hz, 3)),
+                ("zeta", &n(m.damping_ratio, 2)),
+            ];
             if animate {
-                "oscillating, slowed"
+                trf(
+                    "Mode {n} drawn (oscillating, slowed): {label}, at {freq} Hz, ζ {zeta}.",
+                    args,
+                )
             } else {
-                "still, at its extreme"
-            },
-            m.label,
-            format_sig(m.frequency_hz, 3),
-            format_sig(m.damping_ratio, 2)
-        ),
-        None => "No mode selected: the car at rest. ".to_owned(),
+                trf(
+                    "Mode {n} drawn (still, at its extreme): {label}, at {freq} Hz, ζ {zeta}.",
+                    args,
+                )
+            }
+        }
+        None => tr("No mode selected: the car at rest.").to_owned(),
     };
     let list: Vec<String> = modes
         .modes
@@ -250,33 +334,42 @@ pub(crate) fn modes(modes: &Modes, selected: Option<usize>, animate: bool) -> St
                 "{} {} {} Hz ζ {}",
                 i + 1,
                 m.label,
-                format_sig(m.frequency_hz, 3),
-                format_sig(m.damping_ratio, 2)
+                n(m.frequency_hz, 3),
+                n(m.damping_ratio, 2)
             )
         })
         .collect();
-    format!("{shown}The {} modes: {}.", list.len(), list.join("; "))
+    let all = trf(
+        "The {n} modes: {list}.",
+        &[("n", &list.len()), ("list", &list.join("; "))],
+    );
+    format!("{shown} {all}")
 }
 
 /// The description of a Record tab plot of one axis: its ISO 2631-1 figures (the engine's
 /// report of the record) and, when drawn, the model's seat beside it.
 pub(crate) fn record_axis(c: &Comfort, model: Option<(f64, &Comfort)>) -> String {
-    let mut text = format!(
-        "Weighted r.m.s. a_w {} m/s², {}; peak |a| {} m/s²; MTVV (largest 1 s running r.m.s.) {} \
-         m/s²; VDV {} m/s^1.75; ISO 2631-1 comfort bands drawn from 0.315 m/s²",
-        format_sig(c.aw_rms, 3),
-        c.class.label(),
-        format_sig(c.peak, 3),
-        format_sig(c.mtvv, 3),
-        format_sig(c.vdv, 3)
+    let mut text = trf(
+        "Weighted r.m.s. a_w {aw} m/s², {class}; peak |a| {peak} m/s²; MTVV (largest 1 s running \
+         r.m.s.) {mtvv} m/s²; VDV {vdv} m/s^1.75; ISO 2631-1 comfort bands drawn from 0.315 m/s²",
+        &[
+            ("aw", &n(c.aw_rms, 3)),
+            ("class", &tr(c.class.label())),
+            ("peak", &n(c.peak, 3)),
+            ("mtvv", &n(c.mtvv, 3)),
+            ("vdv", &n(c.vdv, 3)),
+        ],
     );
     if let Some((speed, m)) = model {
-        text += &format!(
-            ". The model's seat at {} km/h: a_w {} m/s², MTVV {} m/s², {}",
-            format_sig(speed, 4),
-            format_sig(m.aw_rms, 3),
-            format_sig(m.mtvv, 3),
-            m.class.label()
+        text += ". ";
+        text += &trf(
+            "The model's seat at {speed} km/h: a_w {aw} m/s², MTVV {mtvv} m/s², {class}",
+            &[
+                ("speed", &n(speed, 4)),
+                ("aw", &n(m.aw_rms, 3)),
+                ("mtvv", &n(m.mtvv, 3)),
+                ("class", &tr(m.class.label())),
+            ],
         );
     }
     text + "."

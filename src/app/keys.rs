@@ -5,39 +5,50 @@
 use egui::{Context, Key, RichText};
 
 use super::RideLabApp;
+use super::i18n::tr;
 use super::mode::Mode;
 
-/// The shortcuts, as listed: keys, what they do.
-pub const SHORTCUTS: [(&str, &str); 10] = [
-    (
-        "Tab / Shift+Tab",
-        "the next / previous control, in reading order",
-    ),
-    (
-        "Enter or Space",
-        "press the button, tick the box, open the menu",
-    ),
-    (
-        "Left / Right (Down / Up) arrow",
-        "a slider or number one step down / up",
-    ),
-    (
-        "Page Down / Page Up",
-        "a slider a tenth of its range down / up",
-    ),
-    ("Home / End", "a slider to its lowest / highest value"),
-    (
-        "Escape",
-        "close this list, the data table, a menu or the phone's controls sheet",
-    ),
-    ("?", "this list"),
-    ("T", "the data table of the plots' figures"),
-    (
-        "Left / Right arrow, presenting",
-        "the paper's speed below / above",
-    ),
-    ("Enter in a typed field", "apply the value typed"),
-];
+/// The shortcuts, as listed: keys, what they do (in the page's language).
+pub fn shortcuts() -> [(&'static str, &'static str); 10] {
+    [
+        (
+            tr("Tab / Shift+Tab"),
+            tr("the next / previous control, in reading order"),
+        ),
+        (
+            tr("Enter or Space"),
+            tr("press the button, tick the box, open the menu"),
+        ),
+        (
+            tr("Left / Right (Down / Up) arrow"),
+            tr("a slider or number one step down / up"),
+        ),
+        (
+            tr("Page Down / Page Up"),
+            tr("a slider a tenth of its range down / up"),
+        ),
+        (
+            tr("Home / End"),
+            tr("a slider to its lowest / highest value"),
+        ),
+        (
+            tr("Escape"),
+            tr("close this list, the data table, a menu or the phone's controls sheet"),
+        ),
+        ("?", tr("this list")),
+        ("T", tr("the data table of the plots' figures")),
+        (
+            tr("Left / Right arrow, presenting"),
+            tr("the paper's speed below / above"),
+        ),
+        (tr("Enter in a typed field"), tr("apply the value typed")),
+    ]
+}
+
+/// The list's title (and its button's label).
+fn title() -> &'static str {
+    tr("Keyboard shortcuts")
+}
 
 /// `?` opens (or closes) the list and `T` the data table (unless the one-key shortcuts are
 /// off); Escape closes the list, else the table, else the phone's controls sheet; not while a
@@ -80,8 +91,8 @@ pub(super) fn handle(app: &mut RideLabApp, ctx: &Context) {
 /// The "Keyboard shortcuts" button (for the buttons row and the phone's "More" menu).
 pub(super) fn button(app: &mut RideLabApp, ui: &mut egui::Ui) {
     if ui
-        .button("Keyboard shortcuts")
-        .on_hover_text("The keys that work the page (also ?)")
+        .button(title())
+        .on_hover_text(tr("The keys that work the page (also ?)"))
         .clicked()
     {
         app.shortcuts_open = true;
@@ -95,7 +106,9 @@ pub(super) fn window(app: &mut RideLabApp, ctx: &Context) {
     }
     let mut open = true;
     let mut close = false;
-    egui::Window::new("Keyboard shortcuts")
+    egui::Window::new(title())
+        // The id of the English title (as `Window::new` makes it), whatever the language.
+        .id(egui::Id::unique(Some("Keyboard shortcuts")))
         .open(&mut open)
         .collapsible(false)
         .resizable(false)
@@ -105,17 +118,17 @@ pub(super) fn window(app: &mut RideLabApp, ctx: &Context) {
                 .num_columns(2)
                 .striped(true)
                 .show(ui, |ui| {
-                    for (keys, what) in SHORTCUTS {
+                    for (keys, what) in shortcuts() {
                         ui.label(RichText::new(keys).strong());
                         ui.label(what);
                         ui.end_row();
                     }
                 });
             let mut on = !app.single_keys_off;
-            ui.checkbox(&mut on, "One-key shortcuts (? and T)")
-                .on_hover_text("Turn off if they get in the way of speech input");
+            ui.checkbox(&mut on, tr("One-key shortcuts (? and T)"))
+                .on_hover_text(tr("Turn off if they get in the way of speech input"));
             app.single_keys_off = !on;
-            if ui.button("Close").clicked() {
+            if ui.button(tr("Close")).clicked() {
                 close = true;
             }
         });

@@ -9,6 +9,7 @@ use egui_plot::{Line, LineStyle, Plot, Span, VLine};
 
 use super::contact_notice::{NoticeForm, contact_notice};
 use super::format::format_sig;
+use super::i18n::{num, tr, trf};
 use super::legend::{LegendEntry, legend, legend_items, text_rows};
 use super::runs::RunData;
 use super::view::{PANELS, column_of};
@@ -71,7 +72,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui, arrangement: Arrangement) 
 fn header(app: &mut RideLabApp, ui: &mut Ui, compact: bool) {
     ui.horizontal_wrapped(|ui| {
         if compact {
-            let label = ui.label(RichText::new("Show").strong());
+            let label = ui.label(RichText::new(tr("Show")).strong());
             egui::ComboBox::from_id_salt("ridelab_view")
                 .selected_text(app.view.label())
                 .show_ui(ui, |ui| {
@@ -82,44 +83,51 @@ fn header(app: &mut RideLabApp, ui: &mut Ui, compact: bool) {
                 .response
                 .labelled_by(label.id);
         } else {
-            ui.label(RichText::new("Show").strong());
+            ui.label(RichText::new(tr("Show")).strong());
             for v in View::ALL {
                 ui.selectable_value(&mut app.view, v, v.label());
             }
             ui.separator();
         }
         let study_label = if compact {
-            "5 speeds"
+            tr("5 speeds")
         } else {
-            "Paper study: 60 … 180 km/h"
+            tr("Paper study: 60 … 180 km/h")
         };
         ui.checkbox(&mut app.study_mode, study_label)
-            .on_hover_text("Overlay the paper's five speeds on the current road (figures 4–11)");
+            .on_hover_text(tr(
+                "Overlay the paper's five speeds on the current road (figures 4–11)",
+            ));
         if let Some((done, all)) = app.study_progress()
             && done < all
         {
             ui.spinner();
-            ui.label(format!("computing {done}/{all}…"));
+            ui.label(trf(
+                "computing {done}/{all}…",
+                &[("done", &done), ("all", &all)],
+            ));
         }
         if !compact {
             ui.separator();
         }
         let (pin, unpin) = if compact {
-            ("Pin", "Unpin")
+            (tr("Pin"), tr("Unpin"))
         } else {
-            ("Pin as baseline", "Unpin")
+            (tr("Pin as baseline"), tr("Unpin"))
         };
         if app.baseline.is_some() {
             if ui
                 .button(unpin)
-                .on_hover_text("Remove the baseline")
+                .on_hover_text(tr("Remove the baseline"))
                 .clicked()
             {
                 app.unpin_baseline();
             }
         } else if ui
             .button(pin)
-            .on_hover_text("Keep this run drawn dashed and show the changes against it")
+            .on_hover_text(tr(
+                "Keep this run drawn dashed and show the changes against it",
+            ))
             .clicked()
         {
             app.pin_baseline();
@@ -134,7 +142,7 @@ fn legend_entries(app: &RideLabApp, run: &RunData, compact: bool) -> Vec<LegendE
     let mut entries = Vec::new();
     if let Some(b) = &app.baseline {
         entries.push(LegendEntry {
-            label: format!("baseline ({})", b.label),
+            label: baseline_label(&b.label),
             color: theme::BASELINE,
             dashed: true,
             strong: false,
@@ -167,7 +175,7 @@ fn legend_entries(app: &RideLabApp, run: &RunData, compact: bool) -> Vec<LegendE
         }
     } else {
         entries.push(LegendEntry {
-            label: format!("{} km/h", format_sig(run.settings.scenario.speed_kmh, 4)),
+            label: speed_label(run.settings.scenario.speed_kmh),
             color: theme::LIVE,
             dashed: false,
             strong: true,
@@ -185,7 +193,20 @@ fn is_paper_speed(speed: f64) -> bool {
 
 /// The legend name of the run shown when its speed is not one of the paper's.
 fn current_label(speed: f64) -> String {
-    format!("{} km/h (now)", format_sig(speed, 4))
+    trf(
+        "{speed} km/h (now)",
+        &[("speed", &num(&format_sig(speed, 4)))],
+    )
+}
+
+/// The legend name of the live run: "60 km/h".
+fn speed_label(speed: f64) -> String {
+    format!("{} km/h", num(&format_sig(speed, 4)))
+}
+
+/// The legend name of the pinned baseline: "baseline (k_seat 12000)".
+fn baseline_label(label: &str) -> String {
+    trf("baseline ({label})", &[("label", &label)])
 }
 
 /// The legend of the road plot: the four wheels (rear ones dashed, as drawn).
@@ -206,14 +227,14 @@ fn road_entries() -> Vec<LegendEntry> {
 /// leaves (or, with the linear tyre, would leave) the road.
 fn road_title(ui: &mut Ui, run: &RunData) {
     text_rows(ui, |ui| {
-        ui.label(RichText::new("Road under the wheels [mm]").strong());
+        ui.label(RichText::new(tr("Road under the wheels [mm]")).strong());
         ui.add_space(8.0);
         legend_items(ui, &road_entries());
         if run.summary.first_liftoff_s.is_some() {
             ui.add_space(8.0);
             ui.label(RichText::new(match run.summary.tyre_contact {
-                TyreContact::Liftoff => "shaded: the wheel is in the air",
-                TyreContact::Linear => "shaded: a real tyre would be off the road",
+                TyreContact::Liftoff => tr("shaded: the wheel is in the air"),
+                TyreContact::Linear => tr("shaded: a real tyre would be off the road"),
             }));
         }
     });
@@ -223,7 +244,14 @@ fn road_title(ui: &mut Ui, run: &RunData) {
 fn panel_title(app: &RideLabApp, ui: &mut Ui, dof: usize) {
     let (title, _, _) = PANELS[dof];
     let (_, _, unit) = column_of(app.view, dof);
-    ui.label(RichText::new(format!("{title} — {} [{unit}]", quantity(app.view, dof))).strong());
+    ui.label(
+        RichText::new(format!(
+            "{} — {} [{unit}]",
+            title(),
+            quantity(app.view, dof)
+        ))
+        .strong(),
+    );
 }
 
 /// The 2×2 grid and the road under it, sized to the space left; returns the time clicked.
@@ -377,7 +405,7 @@ fn panel(
     if let Some(b) = &app.baseline {
         let pts = app.plot_cache.get(b.run.id, &b.run.response, col, scale);
         lines.push(
-            Line::new(format!("baseline ({})", b.label), pts)
+            Line::new(baseline_label(&b.label), pts)
                 .color(theme::BASELINE)
                 .style(LineStyle::dashed_dense())
                 .width(1.5),
@@ -419,12 +447,9 @@ fn panel(
     } else {
         let pts = app.plot_cache.get(run.id, &run.response, col, scale);
         lines.push(
-            Line::new(
-                format!("{} km/h", format_sig(run.settings.scenario.speed_kmh, 4)),
-                pts,
-            )
-            .color(theme::LIVE)
-            .width(2.0),
+            Line::new(speed_label(run.settings.scenario.speed_kmh), pts)
+                .color(theme::LIVE)
+                .width(2.0),
         );
     }
     let bands = view == View::Acceleration && dof < 2;
@@ -446,7 +471,6 @@ fn panel(
     if bands {
         bands::signed_labels(ui, &resp.transform);
     }
-    let (title, _, _) = PANELS[dof];
     let extra = if bands {
         let edges: Vec<f64> = bands::BANDS.iter().map(|b| b.0).collect();
         super::describe::comfort_lines(run, &edges)
@@ -455,13 +479,20 @@ fn panel(
     };
     let text = super::describe::curves(app, run, col, scale, unit, &extra);
     // (Worded apart from the title above it, which is its own label.)
-    let name = format!(
-        "Plot of {}, {} in {unit}",
-        title.to_lowercase(),
-        quantity(view, dof)
-    );
+    let name = plot_name(dof, quantity(view, dof), unit);
     super::describe::expose(ui, resp.response.id, &name, &text);
     resp.inner
+}
+
+/// The accessible name of panel `dof`'s plot: "Plot of seat vertical, x_seat in mm".
+fn plot_name(dof: usize, quantity: &str, unit: &str) -> String {
+    let args: &[(&str, &dyn std::fmt::Display)] = &[("quantity", &quantity), ("unit", &unit)];
+    match dof {
+        0 => trf("Plot of seat vertical, {quantity} in {unit}", args),
+        1 => trf("Plot of body vertical, {quantity} in {unit}", args),
+        2 => trf("Plot of pitch, {quantity} in {unit}", args),
+        _ => trf("Plot of roll, {quantity} in {unit}", args),
+    }
 }
 
 /// The road profile under the four wheels vs time; returns the time clicked, if any.
@@ -503,9 +534,12 @@ fn road_plot(
         for corner in 0..4 {
             for [a, b] in s.airborne_intervals.get(corner) {
                 pui.span(
-                    Span::new(format!("{} off the road", DOF_NAMES[4 + corner]), *a..=*b)
-                        .axis(egui_plot::Axis::X)
-                        .fill(shade(corner)),
+                    Span::new(
+                        trf("{wheel} off the road", &[("wheel", &DOF_NAMES[4 + corner])]),
+                        *a..=*b,
+                    )
+                    .axis(egui_plot::Axis::X)
+                    .fill(shade(corner)),
                 );
             }
         }
@@ -515,7 +549,7 @@ fn road_plot(
     super::describe::expose(
         ui,
         resp.response.id,
-        "Plot of the road under the wheels in mm",
+        tr("Plot of the road under the wheels in mm"),
         &text,
     );
     resp.inner

@@ -7,13 +7,15 @@
 use egui::{RichText, Ui};
 
 use super::format::format_sig;
+use super::i18n::{num, tr, trf};
 use super::mode::Mode;
 use super::{RideLabApp, theme};
 use crate::pipeline::response::RunSummary;
 
-/// A figure of the readout: label, unit, and how to read it from a summary.
+/// A figure of the readout: label (in the page's language), unit, and how to read it from a
+/// summary.
 struct Figure {
-    label: &'static str,
+    label: fn() -> &'static str,
     unit: &'static str,
     get: fn(&RunSummary) -> f64,
 }
@@ -26,67 +28,67 @@ const DEG: f64 = 180.0 / std::f64::consts::PI;
 
 const FIGURES: &[Figure] = &[
     Figure {
-        label: "seat displacement",
+        label: || tr("seat displacement"),
         unit: "mm",
         get: |s| 1000.0 * peak(s, "x_seat"),
     },
     Figure {
-        label: "body displacement",
+        label: || tr("body displacement"),
         unit: "mm",
         get: |s| 1000.0 * peak(s, "x_body"),
     },
     Figure {
-        label: "pitch",
+        label: || tr("pitch"),
         unit: "deg",
         get: |s| DEG * peak(s, "x_pitch"),
     },
     Figure {
-        label: "roll",
+        label: || tr("roll"),
         unit: "deg",
         get: |s| DEG * peak(s, "x_roll"),
     },
     Figure {
-        label: "seat velocity",
+        label: || tr("seat velocity"),
         unit: "mm/s",
         get: |s| 1000.0 * peak(s, "v_seat"),
     },
     Figure {
-        label: "body velocity",
+        label: || tr("body velocity"),
         unit: "mm/s",
         get: |s| 1000.0 * peak(s, "v_body"),
     },
     Figure {
-        label: "seat acceleration",
+        label: || tr("seat acceleration"),
         unit: "m/s²",
         get: |s| peak(s, "a_seat"),
     },
     Figure {
-        label: "body acceleration",
+        label: || tr("body acceleration"),
         unit: "m/s²",
         get: |s| peak(s, "a_body"),
     },
     Figure {
-        label: "f_seat",
+        label: || "f_seat",
         unit: "N",
         get: |s| peak(s, "f_seat"),
     },
     Figure {
-        label: "f_body",
+        label: || "f_body",
         unit: "N",
         get: |s| peak(s, "f_body"),
     },
     Figure {
-        label: "m_pitch",
+        label: || "m_pitch",
         unit: "N·m",
         get: |s| peak(s, "m_pitch"),
     },
     Figure {
-        label: "m_roll",
+        label: || "m_roll",
         unit: "N·m",
         get: |s| peak(s, "m_roll"),
     },
     Figure {
-        label: "seat travel",
+        label: || tr("seat travel"),
         unit: "mm",
         get: |s| 1000.0 * s.seat_travel,
     },
@@ -94,22 +96,22 @@ const FIGURES: &[Figure] = &[
 
 const COMFORT: &[Figure] = &[
     Figure {
-        label: "a_w (r.m.s., Wk)",
+        label: || tr("a_w (r.m.s., Wk)"),
         unit: "m/s²",
         get: |s| s.seat_comfort.aw_rms,
     },
     Figure {
-        label: "VDV",
+        label: || "VDV",
         unit: "m/s^1.75",
         get: |s| s.seat_comfort.vdv,
     },
     Figure {
-        label: "MTVV (1 s)",
+        label: || tr("MTVV (1 s)"),
         unit: "m/s²",
         get: |s| s.seat_comfort.mtvv,
     },
     Figure {
-        label: "crest factor",
+        label: || tr("crest factor"),
         unit: "",
         get: |s| s.seat_comfort.crest_factor,
     },
@@ -127,7 +129,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
 
 fn body(app: &mut RideLabApp, ui: &mut Ui) {
     ui.add_space(4.0);
-    let h = ui.heading("Run figures");
+    let h = ui.heading(tr("Run figures"));
     super::describe::heading(&h, 2);
     let Some(run) = app.current().cloned() else {
         if let Some(e) = app.run_error() {
@@ -142,10 +144,10 @@ fn body(app: &mut RideLabApp, ui: &mut Ui) {
     ui.add_space(6.0);
     ui.horizontal(|ui| {
         if app.baseline.is_some() {
-            if ui.button("Unpin baseline").clicked() {
+            if ui.button(tr("Unpin baseline")).clicked() {
                 app.unpin_baseline();
             }
-        } else if ui.button("Pin as baseline").clicked() {
+        } else if ui.button(tr("Pin as baseline")).clicked() {
             app.pin_baseline();
         }
     });
@@ -154,32 +156,44 @@ fn body(app: &mut RideLabApp, ui: &mut Ui) {
         .as_ref()
         .map(|b| (b.label.clone(), b.run.summary.clone()));
     if let Some((label, _)) = &base {
-        ui.label(RichText::new(format!("Baseline: {label} (dashed)")).small());
+        ui.label(RichText::new(trf("Baseline: {label} (dashed)", &[("label", label)])).small());
     }
     let base = base.map(|(_, b)| b);
     ui.add_space(4.0);
-    ui.label(RichText::new("Peaks").strong());
-    figure_grid(ui, "peaks_grid", "peak |value|", FIGURES, s, base.as_ref());
+    ui.label(RichText::new(tr("Peaks")).strong());
+    figure_grid(
+        ui,
+        "peaks_grid",
+        tr("peak |value|"),
+        FIGURES,
+        s,
+        base.as_ref(),
+    );
     ui.add_space(6.0);
-    ui.label(RichText::new("Seat comfort figures").strong());
+    ui.label(RichText::new(tr("Seat comfort figures")).strong());
     figure_grid(
         ui,
         "comfort_grid",
-        "seat, whole run",
+        tr("seat, whole run"),
         COMFORT,
         s,
         base.as_ref(),
     );
     ui.add_space(6.0);
-    ui.label(RichText::new("Natural frequencies (undamped)").strong());
+    ui.label(RichText::new(tr("Natural frequencies (undamped)")).strong());
     for m in &run.modes.modes {
         ui.label(
-            RichText::new(format!("{} Hz {}", format_sig(m.frequency_hz, 3), m.label)).monospace(),
+            RichText::new(format!(
+                "{} Hz {}",
+                num(&format_sig(m.frequency_hz, 3)),
+                m.label
+            ))
+            .monospace(),
         );
     }
     if !s.warnings.is_empty() {
         ui.add_space(6.0);
-        ui.label(RichText::new("Warnings").strong().color(theme::WARN));
+        ui.label(RichText::new(tr("Warnings")).strong().color(theme::WARN));
         for w in &s.warnings {
             ui.add(egui::Label::new(RichText::new(w.as_str()).color(theme::WARN)).wrap());
         }
@@ -189,19 +203,26 @@ fn body(app: &mut RideLabApp, ui: &mut Ui) {
 /// "paper1 at 60 km/h · dt 2.09 ms (auto) · 1650 steps · 1.2 ms".
 fn run_line(run: &super::runs::RunData) -> String {
     let sc = &run.settings.scenario;
-    format!(
-        "{} at {} km/h · dt {} ms{} · {} steps{}",
-        sc.road.name(),
-        format_sig(sc.speed_kmh, 4),
-        format_sig(run.plan.dt * 1000.0, 3),
-        if run.plan.auto_dt { " (auto)" } else { "" },
-        run.plan.steps,
-        if run.ms > 0.0 {
-            format!(" · {} ms", format_sig(run.ms, 2))
-        } else {
-            String::new()
-        }
-    )
+    let speed = num(&format_sig(sc.speed_kmh, 4));
+    let dt = num(&format_sig(run.plan.dt * 1000.0, 3));
+    let args: &[(&str, &dyn std::fmt::Display)] = &[
+        ("road", &sc.road.name()),
+        ("speed", &speed),
+        ("dt", &dt),
+        ("steps", &run.plan.steps),
+    ];
+    let mut line = if run.plan.auto_dt {
+        trf(
+            "{road} at {speed} km/h · dt {dt} ms (auto) · {steps} steps",
+            args,
+        )
+    } else {
+        trf("{road} at {speed} km/h · dt {dt} ms · {steps} steps", args)
+    };
+    if run.ms > 0.0 {
+        line += &format!(" · {} ms", num(&format_sig(run.ms, 2)));
+    }
+    line
 }
 
 /// The comfort class, colour-coded, with the paper's peak reading beside it.
@@ -211,29 +232,33 @@ fn comfort_frame(ui: &mut Ui, c: &crate::analysis::comfort::Comfort) {
         .inner_margin(8.0)
         .corner_radius(6.0)
         .show(ui, |ui| {
-            ui.label(RichText::new("Seat comfort (ISO 2631-1, Wk)").strong());
+            ui.label(RichText::new(tr("Seat comfort (ISO 2631-1, Wk)")).strong());
             ui.label(
-                RichText::new(format!(
-                    "a_w = {} m/s² — {}",
-                    format_sig(c.aw_rms, 3),
-                    c.class.label()
+                RichText::new(trf(
+                    "a_w = {aw} m/s² — {class}",
+                    &[
+                        ("aw", &num(&format_sig(c.aw_rms, 3))),
+                        ("class", &tr(c.class.label())),
+                    ],
                 ))
                 .size(20.0)
                 .strong()
                 .color(theme::class_color(c.class)),
             );
             ui.label(
-                RichText::new(format!(
-                    "Paper's reading (peak unweighted |a| = {} m/s²): {}",
-                    format_sig(c.peak, 3),
-                    c.peak_class.label()
+                RichText::new(trf(
+                    "Paper's reading (peak unweighted |a| = {peak} m/s²): {class}",
+                    &[
+                        ("peak", &num(&format_sig(c.peak, 3))),
+                        ("class", &tr(c.peak_class.label())),
+                    ],
                 ))
                 .color(theme::class_color(c.peak_class)),
             )
-            .on_hover_text(
+            .on_hover_text(tr(
                 "The paper classed the peak unweighted acceleration on the ISO bands; \
                  ISO 2631-1 classes the weighted r.m.s. a_w (above).",
-            );
+            ));
         });
 }
 
@@ -254,13 +279,15 @@ fn figure_grid(
             ui.label(RichText::new(header).small());
             ui.label("");
             if base.is_some() {
-                ui.label(RichText::new("Δ vs baseline").small());
+                ui.label(RichText::new(tr("Δ vs baseline")).small());
             }
             ui.end_row();
             for f in figs {
                 let v = (f.get)(s);
-                ui.label(f.label);
-                ui.label(RichText::new(format!("{} {}", format_sig(v, 4), f.unit)).monospace());
+                ui.label((f.label)());
+                ui.label(
+                    RichText::new(format!("{} {}", num(&format_sig(v, 4)), f.unit)).monospace(),
+                );
                 if let Some(b) = base {
                     ui.label(RichText::new(delta(v, (f.get)(b))).monospace());
                 }
@@ -269,9 +296,14 @@ fn figure_grid(
         });
 }
 
-/// The main peaks of the condensed strip (indices in [`FIGURES`]): seat and body
-/// displacement, pitch, seat acceleration.
-const MAIN_PEAKS: [usize; 4] = [0, 1, 2, 6];
+/// The main peaks of the condensed strip (indices in [`FIGURES`]) and their short names: seat
+/// and body displacement, pitch, seat acceleration.
+const MAIN_PEAKS: [(usize, fn() -> &'static str); 4] = [
+    (0, || tr("seat")),
+    (1, || tr("body")),
+    (2, || tr("pitch")),
+    (6, || tr("seat acc.")),
+];
 
 /// A label kept whole: a wrapping row moves it to the next line rather than breaking it,
 /// unless it is wider than the whole row.
@@ -315,17 +347,19 @@ pub(super) fn strip(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
         ui.painter().rect_filled(rect, 2.0, color);
         whole(
             ui,
-            RichText::new(format!(
-                "a_w {} m/s² — {}",
-                format_sig(c.aw_rms, 3),
-                c.class.label()
+            RichText::new(trf(
+                "a_w {aw} m/s² — {class}",
+                &[
+                    ("aw", &num(&format_sig(c.aw_rms, 3))),
+                    ("class", &tr(c.class.label())),
+                ],
             ))
             .strong()
             .color(color),
         );
         whole(
             ui,
-            RichText::new(format!("VDV {} m/s^1.75", format_sig(c.vdv, 3))).strong(),
+            RichText::new(format!("VDV {} m/s^1.75", num(&format_sig(c.vdv, 3)))).strong(),
         );
     });
     ui.horizontal_wrapped(|ui| {
@@ -333,37 +367,34 @@ pub(super) fn strip(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
         let sc = &run.settings.scenario;
         whole(
             ui,
-            RichText::new(format!("{} km/h:", format_sig(sc.speed_kmh, 4))).small(),
+            RichText::new(format!("{} km/h:", num(&format_sig(sc.speed_kmh, 4)))).small(),
         );
-        for i in MAIN_PEAKS {
+        for (i, name) in MAIN_PEAKS {
             let f = &FIGURES[i];
-            let name = f
-                .label
-                .replace(" displacement", "")
-                .replace(" acceleration", " acc.");
+            let value = num(&format_sig((f.get)(s), 3));
             whole(
                 ui,
-                RichText::new(format!("{name} {} {}", format_sig((f.get)(s), 3), f.unit)).small(),
+                RichText::new(format!("{} {value} {}", name(), f.unit)).small(),
             );
         }
         if !s.warnings.is_empty() {
             let n = s.warnings.len();
-            whole(
-                ui,
-                RichText::new(format!("{n} warning{}", if n == 1 { "" } else { "s" }))
-                    .small()
-                    .color(theme::WARN),
-            );
+            let text = if n == 1 {
+                tr("1 warning").to_owned()
+            } else {
+                trf("{n} warnings", &[("n", &n)])
+            };
+            whole(ui, RichText::new(text).small().color(theme::WARN));
         }
         let more = if mode == Mode::Phone {
-            "All figures"
+            tr("All figures")
         } else {
-            "Readout panel"
+            tr("Readout panel")
         };
         ui.spacing_mut().interact_size.y = button_h;
         if ui
             .button(more)
-            .on_hover_text("Every peak, comfort figure and natural frequency")
+            .on_hover_text(tr("Every peak, comfort figure and natural frequency"))
             .clicked()
         {
             app.set_readout_open(true);
@@ -386,10 +417,12 @@ pub(super) fn comfort_line(app: &mut RideLabApp, ui: &mut Ui) {
     ui.horizontal_wrapped(|ui| {
         whole(
             ui,
-            RichText::new(format!(
-                "Seat: a_w = {} m/s² — {}",
-                format_sig(c.aw_rms, 3),
-                c.class.label()
+            RichText::new(trf(
+                "Seat: a_w = {aw} m/s² — {class}",
+                &[
+                    ("aw", &num(&format_sig(c.aw_rms, 3))),
+                    ("class", &tr(c.class.label())),
+                ],
             ))
             .size(big)
             .strong()
@@ -397,14 +430,17 @@ pub(super) fn comfort_line(app: &mut RideLabApp, ui: &mut Ui) {
         );
         whole(
             ui,
-            RichText::new(format!("VDV {} m/s^1.75", format_sig(c.vdv, 3)))
+            RichText::new(format!("VDV {} m/s^1.75", num(&format_sig(c.vdv, 3))))
                 .size(big * 0.85)
                 .strong(),
         );
         whole(
             ui,
-            RichText::new(format!("(paper's peak reading: {})", c.peak_class.label()))
-                .color(theme::class_color(c.peak_class)),
+            RichText::new(trf(
+                "(paper's peak reading: {class})",
+                &[("class", &tr(c.peak_class.label()))],
+            ))
+            .color(theme::class_color(c.peak_class)),
         );
     });
 }
@@ -418,5 +454,5 @@ pub fn delta(now: f64, before: f64) -> String {
         String::new()
     };
     let sign = if d >= 0.0 { "+" } else { "" };
-    format!("Δ {sign}{}{pct}", format_sig(d, 3))
+    num(&format!("Δ {sign}{}{pct}", format_sig(d, 3)))
 }

@@ -10,12 +10,20 @@ use egui::{Context, RichText, Ui, UiBuilder};
 
 use super::RideLabApp;
 use super::format::{format_sig, text_width};
+use super::i18n::{num, tr, trf};
 use super::view::{PANELS, column_of};
 use crate::pipeline::response::RunSummary;
 use crate::pipeline::simulate::COLUMNS;
 
-/// The table's accessible name (and its window's title).
-pub const TITLE: &str = "Figures behind the plots";
+/// The table's accessible name (and its window's title), in the page's language.
+pub fn title() -> &'static str {
+    tr("Figures behind the plots")
+}
+
+/// `v` to [`SIG`] significant digits with the page's decimal mark.
+fn n(v: f64) -> String {
+    num(&format_sig(v, SIG))
+}
 
 /// Significant digits of the figures (as the plots' descriptions give them).
 const SIG: usize = 3;
@@ -37,31 +45,38 @@ fn row(app: &RideLabApp, name: String, s: &RunSummary) -> Vec<String> {
         let (col, scale, _) = column_of(app.view, dof);
         match s.peaks.get(COLUMNS[col]) {
             Some(p) => {
-                cells.push(format_sig(scale * p.value, SIG));
-                cells.push(format_sig(p.time, SIG));
+                cells.push(n(scale * p.value));
+                cells.push(n(p.time));
             }
             None => cells.extend(["—".to_owned(), "—".to_owned()]),
         }
     }
     let c = &s.seat_comfort;
-    cells.push(format_sig(c.aw_rms, SIG));
-    cells.push(format_sig(c.vdv, SIG));
-    cells.push(c.class.label().to_owned());
+    cells.push(n(c.aw_rms));
+    cells.push(n(c.vdv));
+    cells.push(tr(c.class.label()).to_owned());
     cells
 }
 
 /// The figures of what the plots show now: the five speeds (as computed so far) when the
 /// paper study is on, the run shown (unless it is one of the five), the baseline.
 pub fn figures(app: &RideLabApp) -> Figures {
-    let mut headers = vec!["Run".to_owned()];
+    let mut headers = vec![tr("Run").to_owned()];
     for (title, dof, _) in PANELS {
         let (col, _, unit) = column_of(app.view, dof);
-        headers.push(format!("{title} {} peak [{unit}]", COLUMNS[col]));
-        headers.push(format!("{title} peak time [s]"));
+        headers.push(trf(
+            "{title} {quantity} peak [{unit}]",
+            &[
+                ("title", &title()),
+                ("quantity", &COLUMNS[col]),
+                ("unit", &unit),
+            ],
+        ));
+        headers.push(trf("{title} peak time [s]", &[("title", &title())]));
     }
-    headers.push("Seat a_w [m/s²]".to_owned());
-    headers.push("Seat VDV [m/s^1.75]".to_owned());
-    headers.push("Seat comfort (ISO 2631-1)".to_owned());
+    headers.push(tr("Seat a_w [m/s²]").to_owned());
+    headers.push(tr("Seat VDV [m/s^1.75]").to_owned());
+    headers.push(tr("Seat comfort (ISO 2631-1)").to_owned());
     let mut rows = Vec::new();
     let now = app.settings.scenario.speed_kmh;
     let mut shown_listed = false;
@@ -70,19 +85,25 @@ pub fn figures(app: &RideLabApp) -> Figures {
             let Ok(s) = r else { continue };
             let shown = (v - now).abs() < 1e-9;
             shown_listed |= shown;
-            let name = format!(
-                "{} km/h{}",
-                format_sig(v, 4),
-                if shown { " (shown)" } else { "" }
-            );
+            let speed = num(&format_sig(v, 4));
+            let name = if shown {
+                trf("{speed} km/h (shown)", &[("speed", &speed)])
+            } else {
+                format!("{speed} km/h")
+            };
             rows.push(row(app, name, &s));
         }
     }
     if !shown_listed && let Some(s) = app.summary() {
-        rows.push(row(app, format!("{} km/h (shown)", format_sig(now, 4)), s));
+        let name = trf(
+            "{speed} km/h (shown)",
+            &[("speed", &num(&format_sig(now, 4)))],
+        );
+        rows.push(row(app, name, s));
     }
     if let Some(b) = &app.baseline {
-        rows.push(row(app, format!("baseline ({})", b.label), &b.run.summary));
+        let name = trf("baseline ({label})", &[("label", &b.label)]);
+        rows.push(row(app, name, &b.run.summary));
     }
     Figures { headers, rows }
 }
@@ -90,10 +111,10 @@ pub fn figures(app: &RideLabApp) -> Figures {
 /// The "Data table" button (above the plots).
 pub(super) fn button(app: &mut RideLabApp, ui: &mut Ui) {
     if ui
-        .button("Data table")
-        .on_hover_text(
+        .button(tr("Data table"))
+        .on_hover_text(tr(
             "The figures behind the plots as a table: peaks, their times, a_w, VDV (also T)",
-        )
+        ))
         .clicked()
     {
         app.table_open = true;
@@ -106,11 +127,13 @@ pub(super) fn window(app: &mut RideLabApp, ctx: &Context) {
         return;
     }
     let figures = figures(app);
-    let view = app.view.label().to_lowercase();
+    let view = app.view.in_sentence();
     let progress = app.study_progress().filter(|(done, all)| done < all);
     let mut open = true;
     let mut close = false;
-    egui::Window::new(TITLE)
+    egui::Window::new(title())
+        // The id of the English title (as `Window::new` makes it), whatever the language.
+        .id(egui::Id::unique(Some("Figures behind the plots")))
         .open(&mut open)
         .collapsible(false)
         .resizable(true)
@@ -119,23 +142,28 @@ pub(super) fn window(app: &mut RideLabApp, ctx: &Context) {
         .max_height(ctx.content_rect().height() - 16.0)
         .scroll([true, true])
         .show(ctx, |ui| {
-            let mut note = format!(
+            let mut note = trf(
                 "Each panel's peak |value| and its time ({view} view); the seat's ISO 2631-1 \
-                 weighted r.m.s. a_w, vibration dose value VDV and comfort class."
+                 weighted r.m.s. a_w, vibration dose value VDV and comfort class.",
+                &[("view", &view)],
             );
             if let Some((done, all)) = progress {
-                note += &format!(" Paper study: {done} of {all} speeds computed so far.");
+                note += " ";
+                note += &trf(
+                    "Paper study: {done} of {all} speeds computed so far.",
+                    &[("done", &done), ("all", &all)],
+                );
             }
             ui.add(egui::Label::new(note).wrap());
             if figures.rows.is_empty() {
                 ui.label(match app.run_error() {
-                    Some(e) => format!("No run: {e}"),
-                    None => "No run yet.".to_owned(),
+                    Some(e) => super::announce::refusal_sentence(e),
+                    None => tr("No run yet.").to_owned(),
                 });
             } else {
                 grid(ui, &figures);
             }
-            if ui.button("Close").clicked() {
+            if ui.button(tr("Close")).clicked() {
                 close = true;
             }
         });
@@ -161,7 +189,7 @@ fn grid(ui: &mut Ui, f: &Figures) {
     let table = UiBuilder::new()
         .id_salt("ridelab_table")
         .accessibility_role(Role::Table)
-        .accessibility_label(TITLE);
+        .accessibility_label(title());
     ui.scope_builder(table, |ui| {
         let line = |ui: &mut Ui, n: usize, cells: &[String], header: bool| {
             let row = UiBuilder::new()

@@ -28,7 +28,11 @@ pub fn notice_frame() -> egui::Frame {
 pub fn refusal(ui: &mut egui::Ui, e: &crate::InputError) {
     ui.add(
         egui::Label::new(
-            egui::RichText::new(format!("The engine refused this run — {e}")).color(ERROR),
+            egui::RichText::new(super::i18n::trf(
+                "The engine refused this run — {error}",
+                &[("error", e)],
+            ))
+            .color(ERROR),
         )
         .wrap(),
     );

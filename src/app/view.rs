@@ -1,6 +1,7 @@
 //! What the central plots show: displacements, velocities, accelerations or forces (the view
 //! selector), the four panels, and the column and unit each panel reads in each view.
 
+use super::i18n::tr;
 use crate::pipeline::simulate::{COL_A, COL_F, COL_V, COL_X};
 
 /// What the central plots show.
@@ -25,23 +26,37 @@ impl View {
         View::Force,
     ];
 
-    /// The selector label.
+    /// The selector label, in the page's language.
     pub fn label(self) -> &'static str {
         match self {
-            View::Displacement => "Displacement",
-            View::Velocity => "Velocity",
-            View::Acceleration => "Acceleration",
-            View::Force => "Force",
+            View::Displacement => tr("Displacement"),
+            View::Velocity => tr("Velocity"),
+            View::Acceleration => tr("Acceleration"),
+            View::Force => tr("Force"),
+        }
+    }
+
+    /// The view named inside a sentence ("… its time (displacement view)"), in the page's
+    /// language.
+    pub fn in_sentence(self) -> &'static str {
+        match self {
+            View::Displacement => tr("displacement"),
+            View::Velocity => tr("velocity"),
+            View::Acceleration => tr("acceleration"),
+            View::Force => tr("force"),
         }
     }
 }
 
+/// A panel's title in the page's language.
+pub(crate) type Title = fn() -> &'static str;
+
 /// One of the four panels: title, DOF index (0 seat … 3 roll), whether angular.
-pub(crate) const PANELS: [(&str, usize, bool); 4] = [
-    ("Seat vertical", 0, false),
-    ("Body vertical", 1, false),
-    ("Pitch", 2, true),
-    ("Roll", 3, true),
+pub(crate) const PANELS: [(Title, usize, bool); 4] = [
+    (|| tr("Seat vertical"), 0, false),
+    (|| tr("Body vertical"), 1, false),
+    (|| tr("Pitch"), 2, true),
+    (|| tr("Roll"), 3, true),
 ];
 
 /// Column, scale to display units and unit of panel `dof` in `view`.

@@ -143,8 +143,10 @@ fn show_error(message: &str) {
     }
     if let Some(error_box) = document.get_element_by_id(ERROR_ID) {
         // `text_content` (not inner HTML): the message is shown verbatim, never parsed as markup.
-        let text =
-            format!("RideLab stopped with an error. Reload the page to start again.\n\n{message}");
+        let text = crate::app::i18n::trf(
+            "RideLab stopped with an error. Reload the page to start again.\n\n{message}",
+            &[("message", &message)],
+        );
         error_box.set_text_content(Some(&text));
         let _ = error_box.remove_attribute("hidden");
     }

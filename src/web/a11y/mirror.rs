@@ -343,7 +343,7 @@ impl Mirror {
                 .label()
                 .map(str::to_owned)
                 .or_else(|| self.labelled_text(&e.node))
-                .unwrap_or_else(|| "Text field".to_owned());
+                .unwrap_or_else(|| crate::app::i18n::tr("Text field").to_owned());
             return FocusMove::Text(name);
         }
         FocusMove::Control(focus)

@@ -70,7 +70,7 @@ pub fn install(ctx: &egui::Context, canvas: &HtmlElement) -> Result<(), String> 
     let text_agent = text_agent(&document, &container);
     if let Some(input) = &text_agent {
         input
-            .set_attribute("aria-label", "Text entry")
+            .set_attribute("aria-label", crate::app::i18n::tr("Text entry"))
             .map_err(|e| format!("text agent label: {e:?}"))?;
     }
     // The canvas is a picture of what the mirror says: out of the Tab order and hidden from
