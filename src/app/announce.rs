@@ -60,3 +60,53 @@ pub fn run_sentence(s: &RunSummary) -> String {
 pub fn refusal_sentence(e: &InputError) -> String {
     trf("No run: {error}", &[("error", e)])
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::app::i18n::{Lang, install, set_current};
+    use crate::settings::Settings;
+
+    /// The number after `word ` in `text` ("a_w 0.29 m/s²" → "0.29").
+    fn after<'a>(text: &'a str, word: &str) -> &'a str {
+        let rest = &text[text.find(word).unwrap() + word.len()..];
+        rest.split(' ').next().unwrap()
+    }
+
+    #[test]
+    fn the_run_sentence_is_one_text_its_language_reorders_with_its_decimal_mark() {
+        let run = super::super::runs::compute(1, &Settings::default(), None).unwrap();
+        let en = run_sentence(&run.summary);
+        assert!(en.starts_with("Road 1, 60 km/h: seat peak "), "{en}");
+        let (peak, time, aw) = (
+            after(&en, "seat peak "),
+            after(&en, " mm at "),
+            after(&en, "a_w "),
+        );
+        assert!(peak.contains('.') && aw.contains('.'), "{en}");
+        // The holes in another order, and every comfort class one word.
+        let classes = crate::app::i18n::dynamic_keys()
+            .into_iter()
+            .filter(|k| k.ends_with("uncomfortable"))
+            .map(|k| format!("{k:?}: \"KLASSE\""))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let table = format!(
+            "{{\"Road {{road}}, {{speed}} km/h: seat peak {{peak}} mm at {{time}} s, a_w {{aw}} \
+             m/s², {{class}}.\": \"Straße {{road}} bei {{speed}} km/h: a_w {{aw}} m/s², \
+             {{class}}; Sitzspitze {{peak}} mm bei {{time}} s.\", {classes}}}"
+        );
+        install(Lang::De, &table).unwrap();
+        set_current(Lang::De);
+        let de = run_sentence(&run.summary);
+        set_current(Lang::En);
+        let comma = |s: &str| s.replace('.', ",");
+        let want = format!(
+            "Straße 1 bei 60 km/h: a_w {} m/s², KLASSE; Sitzspitze {} mm bei {} s.",
+            comma(aw),
+            comma(peak),
+            comma(time)
+        );
+        assert!(de.starts_with(&want), "{de}\nwanted {want}");
+    }
+}

@@ -12,10 +12,13 @@ use super::mode::Mode;
 use super::{RideLabApp, theme};
 use crate::pipeline::response::RunSummary;
 
+/// A text in the page's language, made when shown.
+type Words = fn() -> &'static str;
+
 /// A figure of the readout: label (in the page's language), unit, and how to read it from a
 /// summary.
 struct Figure {
-    label: fn() -> &'static str,
+    label: Words,
     unit: &'static str,
     get: fn(&RunSummary) -> f64,
 }
@@ -298,7 +301,7 @@ fn figure_grid(
 
 /// The main peaks of the condensed strip (indices in [`FIGURES`]) and their short names: seat
 /// and body displacement, pitch, seat acceleration.
-const MAIN_PEAKS: [(usize, fn() -> &'static str); 4] = [
+const MAIN_PEAKS: [(usize, Words); 4] = [
     (0, || tr("seat")),
     (1, || tr("body")),
     (2, || tr("pitch")),
