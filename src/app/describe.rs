@@ -114,7 +114,8 @@ pub(super) fn comfort_lines(run: &RunData, edges: &[f64]) -> String {
     let list: Vec<String> = edges.iter().map(|e| n(*e, 3)).collect();
     let c = &run.summary.seat_comfort;
     trf(
-        "ISO 2631-1 comfort lines at ±{edges} m/s²; the seat's weighted a_w is {aw} m/s², {class}",
+        "ISO 2631-1 comfort lines at ±{edges} m/s²; the seat's weighted a_w is {aw} m/s², \
+         {class}",
         &[
             ("edges", &list.join(", ")),
             ("aw", &n(c.aw_rms, 2)),
