@@ -193,8 +193,8 @@ fn a_tablet_gives_the_plots_most_of_the_width_and_opens_the_panels_on_demand() {
         "controls on the left"
     );
     // Squeezed below 560 px the panels go one under the other (a scrolling column).
-    let seat = h.get_by_label("Seat vertical — x_seat [mm]").rect();
-    let body = h.get_by_label("Body vertical — x_body [mm]").rect();
+    let seat = h.get_by_label("Seat displacement — x_seat [mm]").rect();
+    let body = h.get_by_label("Body displacement — x_body [mm]").rect();
     assert!(
         body.min.y > seat.max.y + 100.0,
         "seat {seat:?}, body {body:?}"
@@ -259,7 +259,7 @@ fn legends_are_shared_above_the_plots_and_none_is_inside_one() {
     let mut h = harness_at(1280.0, 720.0, RideLabApp::default());
     h.run_steps(10);
     assert_eq!(h.state().study_progress(), Some((5, 5)));
-    let title = h.get_by_label("Seat vertical — x_seat [mm]").rect();
+    let title = h.get_by_label("Seat displacement — x_seat [mm]").rect();
     for v in [60, 90, 120, 150, 180] {
         // Exactly one label per speed: egui_plot's own legend would add one per panel.
         let labels: Vec<Rect> = h
@@ -562,7 +562,7 @@ fn on_a_phone_the_linear_tyres_notice_is_short_and_comes_under_the_seat() {
     let mut h = phone_with_the_sheet_open();
     let controls = h.state().regions().controls.expect("the sheet is open");
     // The seat's panel comes first, above the sheet, and the notice under it.
-    let seat = h.get_by_label_contains("Seat vertical").rect();
+    let seat = h.get_by_label_contains("Seat displacement").rect();
     assert!(
         seat.max.y <= controls.min.y,
         "seat title {seat:?}, sheet {controls:?}"

@@ -240,14 +240,13 @@ fn road_title(ui: &mut Ui, run: &RunData) {
     });
 }
 
-/// The panel's title: `Seat vertical — x_seat [mm]`.
+/// The panel's title in words, then its column and unit: `Seat displacement — x_seat [mm]`.
 fn panel_title(app: &RideLabApp, ui: &mut Ui, dof: usize) {
-    let (title, _, _) = PANELS[dof];
     let (_, _, unit) = column_of(app.view, dof);
     ui.label(
         RichText::new(format!(
             "{} — {} [{unit}]",
-            title(),
+            super::view::quantity_words(app.view, dof),
             quantity(app.view, dof)
         ))
         .strong(),

@@ -59,6 +59,28 @@ pub(crate) const PANELS: [(Title, usize, bool); 4] = [
     (|| tr("Roll"), 3, true),
 ];
 
+/// What panel `dof` shows in `view`, in words ("Seat displacement", "Pitch moment").
+pub fn quantity_words(view: View, dof: usize) -> &'static str {
+    match (view, dof) {
+        (View::Displacement, 0) => tr("Seat displacement"),
+        (View::Displacement, 1) => tr("Body displacement"),
+        (View::Displacement, 2) => tr("Pitch angle"),
+        (View::Displacement, _) => tr("Roll angle"),
+        (View::Velocity, 0) => tr("Seat velocity"),
+        (View::Velocity, 1) => tr("Body velocity"),
+        (View::Velocity, 2) => tr("Pitch rate"),
+        (View::Velocity, _) => tr("Roll rate"),
+        (View::Acceleration, 0) => tr("Seat acceleration"),
+        (View::Acceleration, 1) => tr("Body acceleration"),
+        (View::Acceleration, 2) => tr("Pitch acceleration"),
+        (View::Acceleration, _) => tr("Roll acceleration"),
+        (View::Force, 0) => tr("Seat force"),
+        (View::Force, 1) => tr("Body force"),
+        (View::Force, 2) => tr("Pitch moment"),
+        (View::Force, _) => tr("Roll moment"),
+    }
+}
+
 /// Column, scale to display units and unit of panel `dof` in `view`.
 pub fn column_of(view: View, dof: usize) -> (usize, f64, &'static str) {
     let angular = dof >= 2;
