@@ -1,5 +1,7 @@
 //! The central tabs and their titles at three widths (full, medium, a phone's).
 
+use super::i18n::tr;
+
 /// The central tabs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Tab {
@@ -31,8 +33,8 @@ impl Tab {
         Tab::About,
     ];
 
-    /// The tab's title.
-    pub fn label(self) -> &'static str {
+    /// The tab's English title, never translated (the JS handle's `layout()` JSON).
+    pub fn name(self) -> &'static str {
         match self {
             Tab::TimeHistories => "Time histories",
             Tab::Record => "Record",
@@ -44,11 +46,24 @@ impl Tab {
         }
     }
 
+    /// The tab's title, in the page's language.
+    pub fn label(self) -> &'static str {
+        match self {
+            Tab::TimeHistories => tr("Time histories"),
+            Tab::Record => tr("Record"),
+            Tab::TuningMap => tr("Seat tuning map"),
+            Tab::FrequencyResponse => tr("Frequency response"),
+            Tab::Modes => tr("Modes"),
+            Tab::Animation => tr("Animation"),
+            Tab::About => tr("About the model"),
+        }
+    }
+
     /// The tab's title where the full ones do not fit on one row (the full title on hover).
     pub fn medium_label(self) -> &'static str {
         match self {
-            Tab::TuningMap => "Tuning map",
-            Tab::About => "About",
+            Tab::TuningMap => tr("Tuning map"),
+            Tab::About => tr("About"),
             other => other.label(),
         }
     }
@@ -56,13 +71,13 @@ impl Tab {
     /// The tab's title on a phone (the full title on hover).
     pub fn short_label(self) -> &'static str {
         match self {
-            Tab::TimeHistories => "Time",
-            Tab::TuningMap => "Tuning",
-            Tab::FrequencyResponse => "FRF",
-            Tab::Modes => "Modes",
-            Tab::Animation => "Animate",
-            Tab::Record => "Record",
-            Tab::About => "About",
+            Tab::TimeHistories => tr("Time"),
+            Tab::TuningMap => tr("Tuning"),
+            Tab::FrequencyResponse => tr("FRF"),
+            Tab::Modes => tr("Modes"),
+            Tab::Animation => tr("Animate"),
+            Tab::Record => tr("Record"),
+            Tab::About => tr("About"),
         }
     }
 }

@@ -5,6 +5,7 @@
 use egui::Ui;
 
 use super::extras::{Extras, ExtrasAction};
+use super::i18n::trf;
 use super::{RideLabApp, Tab, theme};
 
 /// State of the extra views.
@@ -24,7 +25,7 @@ pub(super) fn show(app: &mut RideLabApp, tab: Tab, ui: &mut Ui) {
                     ExtrasAction::SetVehicle { param, value } => {
                         let key = crate::settings::Key::Param(param);
                         if let Err(e) = app.set(key, crate::settings::Value::Number(value)) {
-                            app.notice(format!("Tuning map: {e}"));
+                            app.notice(trf("Tuning map: {error}", &[("error", &e)]));
                         }
                     }
                 }
@@ -42,7 +43,7 @@ pub(super) fn show(app: &mut RideLabApp, tab: Tab, ui: &mut Ui) {
             None => {
                 let msg = app
                     .run_error()
-                    .map(|e| format!("No run to animate — {e}"))
+                    .map(|e| trf("No run to animate — {error}", &[("error", &e)]))
                     .unwrap_or_default();
                 ui.colored_label(theme::ERROR, msg);
             }

@@ -5,6 +5,7 @@ use egui::{Align2, FontId, Rect, vec2};
 
 use super::car_drawing::{CarCanvas, Palette, draw_rear, draw_side};
 use super::car_pose::{CarPose, ContactMarks, car_pose};
+use crate::app::i18n::{num, tr, trf};
 use crate::model::vehicle::Vehicle;
 use crate::pipeline::response::Response;
 use crate::pipeline::simulate::COL_ROAD;
@@ -51,7 +52,7 @@ impl CarView {
         time_s: &mut f64,
     ) {
         if response.is_empty() {
-            ui.label("No response yet: run a simulation to animate the car.");
+            ui.label(tr("No response yet: run a simulation to animate the car."));
             self.last_pose = None;
             return;
         }
@@ -61,16 +62,20 @@ impl CarView {
         }
         *time_s = time_s.clamp(0.0, duration);
         ui.horizontal_wrapped(|ui| {
-            let label = if self.playing { "Pause" } else { "Play" };
+            let label = if self.playing {
+                tr("Pause")
+            } else {
+                tr("Play")
+            };
             if ui.button(label).clicked() {
                 self.playing = !self.playing;
                 if self.playing && *time_s >= duration {
                     *time_s = 0.0;
                 }
             }
-            ui.label("speed:");
+            ui.label(tr("speed:"));
             for (rate, text) in [(1.0, "×1"), (0.25, "×0.25"), (0.1, "×0.1")] {
-                ui.selectable_value(&mut self.rate, rate, text);
+                ui.selectable_value(&mut self.rate, rate, num(text));
             }
         });
         // The sliders on their own lines, their rails as long as a phone's width allows.
@@ -79,11 +84,11 @@ impl CarView {
             ui.add(
                 egui::Slider::new(&mut self.exaggeration, 1.0..=100.0)
                     .logarithmic(true)
-                    .text("exaggeration"),
+                    .text(tr("exaggeration")),
             );
             ui.add(
                 egui::Slider::new(time_s, 0.0..=duration)
-                    .text("time (s)")
+                    .text(tr("time (s)"))
                     .max_decimals(3),
             );
         });
@@ -124,8 +129,10 @@ impl CarView {
             if let Some(h) = response.value_at(COL_ROAD, tf) {
                 return h * e;
             }
-            let tr = t + (s + wheelbase) / v;
-            response.value_at(COL_ROAD + 1, tr).map_or(0.0, |h| h * e)
+            let t_rear = t + (s + wheelbase) / v;
+            response
+                .value_at(COL_ROAD + 1, t_rear)
+                .map_or(0.0, |h| h * e)
         };
         draw_side(&painter, side, vehicle, &pose, &road, &pal);
         draw_rear(&painter, rear, vehicle, &pose, &pal);
@@ -150,7 +157,7 @@ fn view_labels(
     painter.text(
         rect.left_top() + vec2(8.0, 6.0),
         Align2::LEFT_TOP,
-        format!("motions × {}", fmt_factor(e)),
+        trf("motions × {factor}", &[("factor", &num(&fmt_factor(e)))]),
         font.clone(),
         pal.line,
     );
@@ -158,21 +165,21 @@ fn view_labels(
     painter.text(
         rect.left_top() + vec2(8.0, 24.0),
         Align2::LEFT_TOP,
-        format!("t = {t:.3} s{speed_txt}"),
+        num(&format!("t = {t:.3} s{speed_txt}")),
         font.clone(),
         pal.line,
     );
     painter.text(
         side.center_top() + vec2(0.0, 2.0),
         Align2::CENTER_TOP,
-        "side (from the left)",
+        tr("side (from the left)"),
         FontId::proportional(11.0),
         pal.line,
     );
     painter.text(
         rear.center_top() + vec2(0.0, 2.0),
         Align2::CENTER_TOP,
-        "rear (rear axle)",
+        tr("rear (rear axle)"),
         FontId::proportional(11.0),
         pal.line,
     );

@@ -6,6 +6,7 @@ use egui::{
 };
 
 use super::car_pose::{CarPose, FLOOR_BELOW_G, WHEEL_RADIUS};
+use crate::app::i18n::tr;
 use crate::model::vehicle::Vehicle;
 
 /// World (x right, z up, metres) to screen, same scale on both axes, centred in `rect`.
@@ -306,7 +307,7 @@ fn side_wheel(
         painter.text(
             c + vec2(0.0, fr.len(WHEEL_RADIUS) + 4.0),
             Align2::CENTER_TOP,
-            "in the air",
+            tr("in the air"),
             FontId::proportional(12.0),
             pal.alert,
         );
@@ -358,7 +359,7 @@ fn side_seat(
         painter.text(
             cushion_rect.right_center() + vec2(6.0, 0.0),
             Align2::LEFT_CENTER,
-            "seat at its stop",
+            tr("seat at its stop"),
             FontId::proportional(12.0),
             pal.alert,
         );

@@ -6,6 +6,7 @@ use egui_plot::{
     GridInput, GridMark, HoverPosition, Line, LineStyle, Plot, PlotPoints, Text, VLine,
 };
 
+use crate::app::i18n::{num, tr, trf};
 use crate::app::legend::{LegendEntry, legend};
 
 use crate::analysis::frf::{FrequencyResponse, frequency_response};
@@ -62,25 +63,27 @@ fn hz_label(mark: GridMark) -> String {
     if f >= 1.0 {
         format!("{f:.0} Hz")
     } else {
-        format!("{f:.1} Hz")
+        num(&format!("{f:.1} Hz"))
     }
 }
 
-/// Hover text: the frequency in Hz (not its log) and the value.
+/// Hover text: the frequency in Hz (not its log) and the value (`unit` after it, already in
+/// the page's language).
 fn hover_label(hover: &HoverPosition<'_>, unit: &str) -> Option<String> {
+    let figures = |position: &egui_plot::PlotPoint| {
+        num(&format!(
+            "{:.3} Hz\n{:.4}",
+            10f64.powf(position.x),
+            position.y
+        ))
+    };
     Some(match hover {
         HoverPosition::NearDataPoint {
             plot_name,
             position,
             ..
-        } => format!(
-            "{plot_name}\n{:.3} Hz\n{:.4}{unit}",
-            10f64.powf(position.x),
-            position.y
-        ),
-        HoverPosition::Elsewhere { position } => {
-            format!("{:.3} Hz\n{:.4}{unit}", 10f64.powf(position.x), position.y)
-        }
+        } => format!("{plot_name}\n{}{unit}", figures(position)),
+        HoverPosition::Elsewhere { position } => format!("{}{unit}", figures(position)),
     })
 }
 
@@ -112,18 +115,20 @@ impl FrfView {
     pub fn ui(&mut self, ui: &mut egui::Ui, vehicle: &Vehicle, scenario: &Scenario) {
         self.refresh(vehicle, scenario.speed_kmh);
         ui.horizontal_wrapped(|ui| {
-            ui.label(format!(
-                "Steady-state response to a sinusoidal road of unit amplitude, both tracks alike, rear axle delayed by the wheelbase at {:.0} km/h.",
-                scenario.speed_kmh
+            ui.label(trf(
+                "Steady-state response to a sinusoidal road of unit amplitude, both tracks alike, rear axle delayed by the wheelbase at {speed} km/h.",
+                &[("speed", &num(&format!("{:.0}", scenario.speed_kmh)))],
             ));
-            ui.checkbox(&mut self.show_wk, "overlay |Wk|");
+            ui.checkbox(&mut self.show_wk, tr("overlay |Wk|"));
         });
         if !vehicle.contact.is_linear() {
             ui.colored_label(
                 ui.visuals().warn_fg_color,
-                "The frequency response is that of the linear model (the paper's tyres, no end \
+                tr(
+                    "The frequency response is that of the linear model (the paper's tyres, no end \
                  stops): lift-off and end stops are not linear, so it leaves them out. The time \
                  histories include them.",
+                ),
             );
         }
         let (fr, modes) = match &self.data {
@@ -149,12 +154,12 @@ impl FrfView {
         };
         let (said_t, said_w) = crate::app::describe::frf(fr, marks.modes);
         let t = transmissibility_plot(ui, fr, &marks, h, self.show_wk);
-        crate::app::describe::expose(ui, t, "Plot of the transmissibility", &said_t);
+        crate::app::describe::expose(ui, t, tr("Plot of the transmissibility"), &said_t);
         let w = weighted_plot(ui, fr, &marks, h, self.show_wk);
         crate::app::describe::expose(
             ui,
             w,
-            "Plot of the seat's Wk-weighted acceleration per metre of road",
+            tr("Plot of the seat's Wk-weighted acceleration per metre of road"),
             &said_w,
         );
     }
@@ -199,7 +204,7 @@ fn mode_items(plot: &mut egui_plot::PlotUi<'_>, marks: &Marks<'_>, y_top: f64) {
     for (n, (f, label)) in marks.modes.iter().enumerate() {
         let x = f.log10();
         plot.vline(
-            VLine::new("natural frequencies", x)
+            VLine::new(tr("natural frequencies"), x)
                 .style(LineStyle::dashed_loose())
                 .color(MODE_C),
         );
@@ -208,9 +213,13 @@ fn mode_items(plot: &mut egui_plot::PlotUi<'_>, marks: &Marks<'_>, y_top: f64) {
         }
         let y = y_top * (1.0 - 0.07 * (n % 4) as f64);
         plot.text(Text::new(
-            "natural frequencies",
+            tr("natural frequencies"),
             egui_plot::PlotPoint::new(x, y),
-            format!("{label} {f:.2} Hz"),
+            format!(
+                "{} {}",
+                super::modes::mode_label(label),
+                num(&format!("{f:.2} Hz"))
+            ),
         ));
     }
 }
@@ -239,32 +248,35 @@ fn transmissibility_plot(
         .copied()
         .filter(|v| v.is_finite())
         .fold(1.0f64, f64::max);
-    ui.label("Transmissibility");
+    ui.label(tr("Transmissibility"));
     let mut entries = vec![
-        entry("seat |z_seat/z_road|", SEAT_C, false),
-        entry("body |z_body/z_road|", BODY_C, false),
-        entry("pitch |θ/z_road| (rad/m)", PITCH_C, false),
+        entry(tr("seat |z_seat/z_road|"), SEAT_C, false),
+        entry(tr("body |z_body/z_road|"), BODY_C, false),
+        entry(tr("pitch |θ/z_road| (rad/m)"), PITCH_C, false),
     ];
     if show_wk {
         entries.push(entry("|Wk| (1)", WK_C, true));
     }
-    entries.push(entry("natural frequencies", MODE_C, true));
+    entries.push(entry(tr("natural frequencies"), MODE_C, true));
     legend(ui, &entries);
     Plot::new("extras_frf_transmissibility")
         .height(h)
         .x_grid_spacer(log_axis_marks)
         .x_axis_formatter(|m, _| hz_label(m))
-        .x_axis_label("frequency")
-        .y_axis_label("|z / z_road| (1), pitch (rad/m)")
+        .x_axis_label(tr("frequency"))
+        .y_axis_label(tr("|z / z_road| (1), pitch (rad/m)"))
         .include_y(0.0)
         .include_y(top * 1.15)
         .label_formatter(|hover| hover_label(hover, ""))
         .show(ui, |plot| {
-            plot.line(Line::new("seat |z_seat/z_road|", series(fr, &fr.seat)).color(SEAT_C));
-            plot.line(Line::new("body |z_body/z_road|", series(fr, &fr.body)).color(BODY_C));
+            plot.line(Line::new(tr("seat |z_seat/z_road|"), series(fr, &fr.seat)).color(SEAT_C));
+            plot.line(Line::new(tr("body |z_body/z_road|"), series(fr, &fr.body)).color(BODY_C));
             plot.line(
-                Line::new("pitch |θ/z_road| (rad/m)", series(fr, &fr.pitch_rad_per_m))
-                    .color(PITCH_C),
+                Line::new(
+                    tr("pitch |θ/z_road| (rad/m)"),
+                    series(fr, &fr.pitch_rad_per_m),
+                )
+                .color(PITCH_C),
             );
             if show_wk {
                 plot.line(
@@ -293,26 +305,28 @@ fn weighted_plot(
         .copied()
         .filter(|v| v.is_finite())
         .fold(0.0f64, f64::max);
-    ui.label("Seat acceleration, Wk-weighted: |Wk|·ω²·|z_seat/z_road| (m/s² per m of road)");
-    let mut entries = vec![entry("seat, Wk-weighted acceleration", SEAT_C, false)];
+    ui.label(tr(
+        "Seat acceleration, Wk-weighted: |Wk|·ω²·|z_seat/z_road| (m/s² per m of road)",
+    ));
+    let mut entries = vec![entry(tr("seat, Wk-weighted acceleration"), SEAT_C, false)];
     if show_wk && peak_w > 0.0 {
-        entries.push(entry("|Wk| (scaled to the peak)", WK_C, true));
+        entries.push(entry(tr("|Wk| (scaled to the peak)"), WK_C, true));
     }
-    entries.push(entry("natural frequencies", MODE_C, true));
+    entries.push(entry(tr("natural frequencies"), MODE_C, true));
     legend(ui, &entries);
     Plot::new("extras_frf_weighted")
         .height(h)
         .x_grid_spacer(log_axis_marks)
         .x_axis_formatter(|m, _| hz_label(m))
-        .x_axis_label("frequency")
-        .y_axis_label("m/s² per m")
+        .x_axis_label(tr("frequency"))
+        .y_axis_label(tr("m/s² per m"))
         .include_y(0.0)
         .include_y(peak_w * 1.15)
-        .label_formatter(|hover| hover_label(hover, " m/s² per m"))
+        .label_formatter(|hover| hover_label(hover, &format!(" {}", tr("m/s² per m"))))
         .show(ui, |plot| {
             plot.line(
                 Line::new(
-                    "seat, Wk-weighted acceleration",
+                    tr("seat, Wk-weighted acceleration"),
                     series(fr, &fr.seat_weighted_accel),
                 )
                 .color(SEAT_C),
@@ -320,7 +334,7 @@ fn weighted_plot(
             if show_wk && peak_w > 0.0 {
                 plot.line(
                     Line::new(
-                        "|Wk| (scaled to the peak)",
+                        tr("|Wk| (scaled to the peak)"),
                         series(fr, &wk_line(fr, peak_w)),
                     )
                     .style(LineStyle::dashed_dense())

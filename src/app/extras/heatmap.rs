@@ -8,6 +8,7 @@ use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Shape, Stroke, StrokeKind
 use super::{ExtrasAction, colour_scale, log_ticks, short_number};
 use crate::analysis::contour::contour_segments;
 use crate::analysis::tune::{Best, Metric, TuneMap};
+use crate::app::i18n::{num, tr, trf};
 use crate::model::vehicle::{Param, Vehicle};
 
 /// The cell `(i, j)` (i along k_seat, left to right; j along c_seat, bottom to top) of a
@@ -34,9 +35,9 @@ pub fn cell_at(map_rect: Rect, grid: usize, pos: Pos2) -> Option<(usize, usize)>
 pub(super) fn metric_label(m: Metric) -> &'static str {
     match m {
         Metric::Vdv => "VDV",
-        Metric::Aw => "a_w (r.m.s.)",
+        Metric::Aw => tr("a_w (r.m.s.)"),
         Metric::Mtvv => "MTVV",
-        Metric::Peak => "peak acceleration",
+        Metric::Peak => tr("peak acceleration"),
     }
 }
 
@@ -98,7 +99,7 @@ impl Heatmap<'_> {
             self.best.as_ref(),
             (vehicle.k_seat, vehicle.c_seat),
         );
-        crate::app::describe::expose(ui, response.id, "Seat tuning map", &said);
+        crate::app::describe::expose(ui, response.id, tr("Seat tuning map"), &said);
         (g.rect, interact(response, &painter, &g, map, label))
     }
 }
@@ -266,7 +267,7 @@ fn draw_axes(painter: &egui::Painter, g: &MapGeometry, ink: &Ink) {
         painter.text(
             pos2(x, r.bottom() + 6.0),
             Align2::CENTER_TOP,
-            short_number(k),
+            num(&short_number(k)),
             ink.font.clone(),
             ink.text,
         );
@@ -277,7 +278,7 @@ fn draw_axes(painter: &egui::Painter, g: &MapGeometry, ink: &Ink) {
         painter.text(
             pos2(r.left() - 7.0, y),
             Align2::RIGHT_CENTER,
-            short_number(c),
+            num(&short_number(c)),
             ink.font.clone(),
             ink.text,
         );
@@ -285,14 +286,14 @@ fn draw_axes(painter: &egui::Painter, g: &MapGeometry, ink: &Ink) {
     painter.text(
         pos2(r.center().x, r.bottom() + 22.0),
         Align2::CENTER_TOP,
-        "seat stiffness k_seat (N/m), log scale",
+        tr("seat stiffness k_seat (N/m), log scale"),
         FontId::proportional(12.0),
         ink.text,
     );
     painter.text(
         pos2(r.left() - 56.0, r.top() - 6.0),
         Align2::LEFT_BOTTOM,
-        "seat damping c_seat (N·s/m), log scale",
+        tr("seat damping c_seat (N·s/m), log scale"),
         FontId::proportional(12.0),
         ink.text,
     );
@@ -333,7 +334,7 @@ fn draw_colour_legend(
             painter.text(
                 pos2(bar.right() + 6.0, y),
                 Align2::LEFT_CENTER,
-                format!("{:.3}", scale.at(t)),
+                num(&format!("{:.3}", scale.at(t))),
                 ink.font.clone(),
                 ink.text,
             );
@@ -349,9 +350,9 @@ fn draw_colour_legend(
     painter.text(
         pos2(g.rect.center().x, g.rect.bottom() + 40.0),
         Align2::CENTER_TOP,
-        format!(
-            "hatched: travel > {:.0} mm; white line: travel = limit",
-            limit * 1000.0
+        trf(
+            "hatched: travel > {limit} mm; white line: travel = limit",
+            &[("limit", &num(&format!("{:.0}", limit * 1000.0)))],
         ),
         ink.font.clone(),
         ink.text,
@@ -380,7 +381,7 @@ fn draw_markers(
         painter.text(
             g.rect.left_top() + vec2(4.0, 4.0),
             Align2::LEFT_TOP,
-            "current setting is outside the map",
+            tr("current setting is outside the map"),
             ink.font.clone(),
             Color32::WHITE,
         );
@@ -421,15 +422,18 @@ fn interact(
             map.travel[i][j],
         );
         response = response.on_hover_ui_at_pointer(|ui| {
-            ui.label(format!("k_seat = {k:.0} N/m"));
-            ui.label(format!("c_seat = {c:.0} N·s/m"));
+            ui.label(num(&format!("k_seat = {k:.0} N/m")));
+            ui.label(num(&format!("c_seat = {c:.0} N·s/m")));
             if v.is_finite() {
-                ui.label(format!("{name} = {v:.4} {unit}"));
-                ui.label(format!("seat travel = {:.1} mm", t * 1000.0));
+                ui.label(format!("{name} = {} {unit}", num(&format!("{v:.4}"))));
+                ui.label(trf(
+                    "seat travel = {travel} mm",
+                    &[("travel", &num(&format!("{:.1}", t * 1000.0)))],
+                ));
             } else {
-                ui.label("not computed yet");
+                ui.label(tr("not computed yet"));
             }
-            ui.weak("click to use this setting");
+            ui.weak(tr("click to use this setting"));
         });
     }
     if response.clicked()

@@ -6,6 +6,7 @@ use egui::{Align2, FontId, vec2};
 use super::car_drawing::{CarCanvas, draw_rear, draw_side};
 use super::car_pose::CarPose;
 use crate::analysis::modes::Modes;
+use crate::app::i18n::{num, tr, trf};
 use crate::model::assembly::Assembly;
 use crate::model::vehicle::{NDOF, Vehicle};
 
@@ -34,6 +35,22 @@ impl Default for ModesView {
             key: None,
             modes: None,
         }
+    }
+}
+
+/// A mode's name (`crate::analysis::modes::label`: "body bounce", "wheel hop front", …) in
+/// the page's language; a name the list does not know is shown as it is.
+pub fn mode_label(label: &str) -> &str {
+    match label {
+        "seat" => tr("seat"),
+        "body bounce" => tr("body bounce"),
+        "pitch" => tr("pitch"),
+        "roll" => tr("roll"),
+        "wheel hop front" => tr("wheel hop front"),
+        "wheel hop rear" => tr("wheel hop rear"),
+        "wheel tramp front" => tr("wheel tramp front"),
+        "wheel tramp rear" => tr("wheel tramp rear"),
+        other => other,
     }
 }
 
@@ -78,13 +95,13 @@ impl ModesView {
         let Some(modes) = self.modes.as_ref() else {
             return;
         };
-        ui.label("Undamped modes (K φ = ω² M φ) and damped poles of the full model. Click a row to animate its shape.");
+        ui.label(tr("Undamped modes (K φ = ω² M φ) and damped poles of the full model. Click a row to animate its shape."));
         let mut clicked = None;
         egui::Grid::new("extras_modes_table")
             .striped(true)
             .num_columns(5)
             .show(ui, |ui| {
-                for h in ["#", "motion", "f (Hz)", "f_d (Hz)", "ζ"] {
+                for h in ["#", tr("motion"), "f (Hz)", "f_d (Hz)", "ζ"] {
                     ui.strong(h);
                 }
                 ui.end_row();
@@ -93,16 +110,16 @@ impl ModesView {
                     if ui.selectable_label(sel, format!("{}", i + 1)).clicked() {
                         clicked = Some(i);
                     }
-                    if ui.selectable_label(sel, &m.label).clicked() {
+                    if ui.selectable_label(sel, mode_label(&m.label)).clicked() {
                         clicked = Some(i);
                     }
-                    ui.label(format!("{:.3}", m.frequency_hz));
+                    ui.label(num(&format!("{:.3}", m.frequency_hz)));
                     ui.label(if m.damped_frequency_hz > 0.0 {
-                        format!("{:.3}", m.damped_frequency_hz)
+                        num(&format!("{:.3}", m.damped_frequency_hz))
                     } else {
-                        "overdamped".to_owned()
+                        tr("overdamped").to_owned()
                     });
-                    ui.label(format!("{:.3}", m.damping_ratio));
+                    ui.label(num(&format!("{:.3}", m.damping_ratio)));
                     ui.end_row();
                 }
             });
@@ -116,10 +133,10 @@ impl ModesView {
         ui.horizontal_wrapped(|ui| {
             ui.add(
                 egui::Slider::new(&mut self.amplitude, 0.02..=0.5)
-                    .text("drawn amplitude (m)")
+                    .text(tr("drawn amplitude (m)"))
                     .max_decimals(2),
             );
-            ui.checkbox(&mut self.animate, "animate");
+            ui.checkbox(&mut self.animate, tr("animate"));
         });
 
         let sel = self.selected.filter(|&i| i < modes.modes.len());
@@ -135,16 +152,22 @@ impl ModesView {
                 let s = normalised_shape(vehicle, &m.shape);
                 (
                     s.map(|x| x * self.amplitude * phase),
-                    format!(
-                        "mode {}: {} at {:.2} Hz (ζ = {:.2}), shown slowed to {ANIMATION_HZ} cycles/s",
-                        i + 1,
-                        m.label,
-                        m.frequency_hz,
-                        m.damping_ratio
+                    trf(
+                        "mode {n}: {motion} at {f} Hz (ζ = {zeta}), shown slowed to {rate} cycles/s",
+                        &[
+                            ("n", &(i + 1)),
+                            ("motion", &mode_label(&m.label)),
+                            ("f", &num(&format!("{:.2}", m.frequency_hz))),
+                            ("zeta", &num(&format!("{:.2}", m.damping_ratio))),
+                            ("rate", &num(&ANIMATION_HZ.to_string())),
+                        ],
                     ),
                 )
             }
-            None => ([0.0; NDOF], "no mode selected: the car at rest".to_owned()),
+            None => (
+                [0.0; NDOF],
+                tr("no mode selected: the car at rest").to_owned(),
+            ),
         };
         let pose = CarPose::from_dofs(&q, &[0.0; 4], 1.0, 0.0);
         let CarCanvas {
@@ -156,7 +179,7 @@ impl ModesView {
             pal,
         } = CarCanvas::allocate(ui, 0.34, 160.0, 340.0);
         let said = crate::app::describe::modes(modes, sel, self.animate);
-        crate::app::describe::expose(ui, id, "Drawing of the mode shape", &said);
+        crate::app::describe::expose(ui, id, tr("Drawing of the mode shape"), &said);
         draw_side(&painter, side, vehicle, &pose, &|_| 0.0, &pal);
         draw_rear(&painter, rear, vehicle, &pose, &pal);
         painter.text(

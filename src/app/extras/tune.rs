@@ -8,7 +8,8 @@ use egui::Rect;
 
 use super::ExtrasAction;
 use super::heatmap::{Heatmap, metric_label, metric_unit};
-use crate::analysis::tune::{Best, Combine, Metric, TuneMap, TuneSettings};
+use crate::analysis::tune::{Best, Combine, Edges, Metric, TuneMap, TuneSettings};
+use crate::app::i18n::{num, tr, trf};
 use crate::app::tune_request::{RowRunner, TuneRequest};
 use crate::model::vehicle::Vehicle;
 use crate::pipeline::scenario::{PAPER_SPEEDS_KMH, Scenario};
@@ -196,8 +197,9 @@ impl TuneView {
 
     fn fall_back(&mut self, reason: &str) {
         self.remote = None;
-        self.notice = Some(format!(
-            "The map is computed on the page's thread (slower): the workers did not run ({reason})."
+        self.notice = Some(trf(
+            "The map is computed on the page's thread (slower): the workers did not run ({reason}).",
+            &[("reason", &reason)],
         ));
     }
 
@@ -296,7 +298,7 @@ impl TuneView {
 
     fn controls(&mut self, ui: &mut egui::Ui, scenario: &Scenario) {
         ui.horizontal_wrapped(|ui| {
-            let name = ui.label("metric:").id;
+            let name = ui.label(tr("metric:")).id;
             egui::ComboBox::from_id_salt("extras_tune_metric")
                 .selected_text(metric_label(self.settings.metric))
                 .show_ui(ui, |ui| {
@@ -310,16 +312,26 @@ impl TuneView {
             ui.radio_value(
                 &mut self.all_speeds,
                 false,
-                format!("{} at {:.0} km/h", scenario.road.name(), scenario.speed_kmh),
+                trf(
+                    "{road} at {speed} km/h",
+                    &[
+                        ("road", &scenario.road.name()),
+                        ("speed", &num(&format!("{:.0}", scenario.speed_kmh))),
+                    ],
+                ),
             );
-            ui.radio_value(&mut self.all_speeds, true, "the paper's five speeds");
+            ui.radio_value(&mut self.all_speeds, true, tr("the paper's five speeds"));
             if self.all_speeds {
-                ui.selectable_value(&mut self.settings.combine, Combine::Worst, "worst");
-                ui.selectable_value(&mut self.settings.combine, Combine::Mean, "mean");
+                ui.selectable_value(&mut self.settings.combine, Combine::Worst, tr("worst"));
+                ui.selectable_value(&mut self.settings.combine, Combine::Mean, tr("mean"));
             }
         });
         ui.horizontal_wrapped(|ui| {
-            travel_limit_field(ui, "seat travel limit:", &mut self.settings.travel_limit);
+            travel_limit_field(
+                ui,
+                tr("seat travel limit:"),
+                &mut self.settings.travel_limit,
+            );
             ui.separator();
             grid_picker(
                 ui,
@@ -336,33 +348,33 @@ impl TuneView {
                     .range(100.0..=k1 * 0.99)
                     .speed(50.0),
             )
-            .accessible_name("k_seat from (N/m)");
+            .accessible_name(tr("k_seat from (N/m)"));
             ui.label("–");
             ui.add(
                 egui::DragValue::new(&mut k1)
                     .range(k0 * 1.01..=1e7)
                     .speed(50.0),
             )
-            .accessible_name("k_seat to (N/m)");
+            .accessible_name(tr("k_seat to (N/m)"));
             ui.label("N/m   c:");
             ui.add(
                 egui::DragValue::new(&mut c0)
                     .range(1.0..=c1 * 0.99)
                     .speed(10.0),
             )
-            .accessible_name("c_seat from (N·s/m)");
+            .accessible_name(tr("c_seat from (N·s/m)"));
             ui.label("–");
             ui.add(
                 egui::DragValue::new(&mut c1)
                     .range(c0 * 1.01..=1e6)
                     .speed(10.0),
             )
-            .accessible_name("c_seat to (N·s/m)");
+            .accessible_name(tr("c_seat to (N·s/m)"));
             ui.label("N·s/m");
             self.settings.k_range = (k0, k1);
             self.settings.c_range = (c0, c1);
             ui.separator();
-            ui.checkbox(&mut self.log_colours, "log colours");
+            ui.checkbox(&mut self.log_colours, tr("log colours"));
         });
     }
 
@@ -370,32 +382,35 @@ impl TuneView {
         ui.horizontal_wrapped(|ui| {
             let done = self.is_done();
             let p = self.progress() as f32;
+            let percent = num(&format!("{:.0}", p * 100.0));
             let text = if done {
-                "map complete".to_owned()
+                tr("map complete").to_owned()
             } else if self.running {
-                let on = match (&self.remote, &self.runner) {
-                    (Some(_), Some(r)) => format!(" on {} workers", r.workers()),
-                    _ => String::new(),
-                };
-                format!("computing{on}… {:.0} %", p * 100.0)
+                match (&self.remote, &self.runner) {
+                    (Some(_), Some(r)) => trf(
+                        "computing on {workers} workers… {percent} %",
+                        &[("workers", &r.workers()), ("percent", &percent)],
+                    ),
+                    _ => trf("computing… {percent} %", &[("percent", &percent)]),
+                }
             } else {
-                format!("cancelled at {:.0} %", p * 100.0)
+                trf("cancelled at {percent} %", &[("percent", &percent)])
             };
             let bar_w = ui.available_width().min(260.0);
             ui.add(egui::ProgressBar::new(p).text(text).desired_width(bar_w));
-            if ui.button("Restart").clicked()
+            if ui.button(tr("Restart")).clicked()
                 && let Some(key) = self.key.clone()
             {
                 self.restart(key);
             }
             if self.running {
-                if ui.button("Cancel").clicked() {
+                if ui.button(tr("Cancel")).clicked() {
                     self.running = false;
                     if let (Some((id, _)), Some(r)) = (&self.remote, self.runner.as_mut()) {
                         r.cancel(*id);
                     }
                 }
-            } else if !done && self.job.is_some() && ui.button("Resume").clicked() {
+            } else if !done && self.job.is_some() && ui.button(tr("Resume")).clicked() {
                 self.running = true;
                 self.hand_out(None);
                 ui.ctx().request_repaint();
@@ -411,31 +426,36 @@ impl TuneView {
         let unit = metric_unit(job.map().metric);
         let limit_mm = self.settings.travel_limit * 1000.0;
         if !job.is_done() {
-            ui.label("The best cell is marked when the map is complete.");
+            ui.label(tr("The best cell is marked when the map is complete."));
         } else if let Some(b) = self.best() {
-            ui.label(format!(
-                "Best (star) within {limit_mm:.0} mm of travel: k_seat = {:.0} N/m, c_seat = {:.0} N·s/m: {} = {:.4} {unit}, travel {:.1} mm. Click a cell to use it.",
-                b.k_seat,
-                b.c_seat,
-                metric_label(job.map().metric),
-                b.value,
-                b.travel * 1000.0
+            ui.label(trf(
+                "Best (star) within {limit} mm of travel: k_seat = {k} N/m, c_seat = {c} N·s/m: {metric} = {value} {unit}, travel {travel} mm. Click a cell to use it.",
+                &[
+                    ("limit", &num(&format!("{limit_mm:.0}"))),
+                    ("k", &num(&format!("{:.0}", b.k_seat))),
+                    ("c", &num(&format!("{:.0}", b.c_seat))),
+                    ("metric", &metric_label(job.map().metric)),
+                    ("value", &num(&format!("{:.4}", b.value))),
+                    ("unit", &unit),
+                    ("travel", &num(&format!("{:.1}", b.travel * 1000.0))),
+                ],
             ));
             if b.on_edge {
                 ui.colored_label(
                     ui.visuals().warn_fg_color,
-                    format!(
-                        "The best cell lies on the edge of the grid: {}, so the optimum may lie \
+                    trf(
+                        "The best cell lies on the edge of the grid: {edges}, so the optimum may lie \
                          outside the ranges searched; widen that range. (A softer seat travels \
                          further: the travel limit and end stops, seat_stroke, are what hold it \
                          back.)",
-                        b.edges.describe()
+                        &[("edges", &edges_in_words(&b.edges))],
                     ),
                 );
             }
         } else {
-            ui.label(format!(
-                "No cell keeps the seat travel within {limit_mm:.0} mm."
+            ui.label(trf(
+                "No cell keeps the seat travel within {limit} mm.",
+                &[("limit", &num(&format!("{limit_mm:.0}")))],
             ));
         }
     }
@@ -456,10 +476,35 @@ impl TuneView {
     }
 }
 
+/// The edges of the grid a best cell lies on, in the page's words (what
+/// [`Edges::describe`] says in English): "k_seat is at the low end of its range and c_seat is
+/// at the high end of its range"; empty inside the grid.
+pub(crate) fn edges_in_words(e: &Edges) -> String {
+    let k = if e.k_seat_low {
+        Some(tr("k_seat is at the low end of its range"))
+    } else if e.k_seat_high {
+        Some(tr("k_seat is at the high end of its range"))
+    } else {
+        None
+    };
+    let c = if e.c_seat_low {
+        Some(tr("c_seat is at the low end of its range"))
+    } else if e.c_seat_high {
+        Some(tr("c_seat is at the high end of its range"))
+    } else {
+        None
+    };
+    match (k, c) {
+        (Some(k), Some(c)) => trf("{first} and {second}", &[("first", &k), ("second", &c)]),
+        (Some(one), None) | (None, Some(one)) => one.to_owned(),
+        (None, None) => String::new(),
+    }
+}
+
 /// The "grid:" choice of a tuning map (n × n cells, n from `choices`), labelled for
 /// accessibility; `salt` keeps two maps' pickers apart.
 pub(crate) fn grid_picker(ui: &mut egui::Ui, salt: &str, grid: &mut usize, choices: &[usize]) {
-    let name = ui.label("grid:").id;
+    let name = ui.label(tr("grid:")).id;
     egui::ComboBox::from_id_salt(salt)
         .selected_text(format!("{0} × {0}", *grid))
         .show_ui(ui, |ui| {
