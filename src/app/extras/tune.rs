@@ -533,3 +533,35 @@ pub(crate) fn travel_limit_field(ui: &mut egui::Ui, label: &str, limit_m: &mut f
         *limit_m = mm / 1000.0;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn edges(k_low: bool, k_high: bool, c_low: bool, c_high: bool) -> Edges {
+        Edges {
+            k_seat_low: k_low,
+            k_seat_high: k_high,
+            c_seat_low: c_low,
+            c_seat_high: c_high,
+        }
+    }
+
+    #[test]
+    fn the_edges_in_english_words_are_the_engines() {
+        assert_eq!(
+            edges_in_words(&edges(true, false, false, true)),
+            "k_seat is at the low end of its range and c_seat is at the high end of its range"
+        );
+        assert_eq!(
+            edges_in_words(&edges(false, false, true, false)),
+            "c_seat is at the low end of its range"
+        );
+        assert_eq!(edges_in_words(&edges(false, false, false, false)), "");
+        // Every combination reads as the engine's own description (the CLI's words).
+        for bits in 0..16u8 {
+            let e = edges(bits & 1 != 0, bits & 2 != 0, bits & 4 != 0, bits & 8 != 0);
+            assert_eq!(edges_in_words(&e), e.describe(), "{e:?}");
+        }
+    }
+}

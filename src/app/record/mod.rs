@@ -23,11 +23,14 @@ mod seat_pair;
 pub(super) use readout::show as readout;
 
 use super::format::format_sig;
+use super::i18n::{num, tr, trf};
 use super::legend::{LegendEntry, legend};
 use super::runs::RunData;
 use super::{RideLabApp, Tab, bands, decimate, theme};
 use crate::analysis::comfort::{Comfort, running_rms, weighted};
-use crate::analysis::record::{self, OpenedRecord, RecordOptions, RecordReport, Role};
+use crate::analysis::record::{
+    self, OpenedRecord, RecordOptions, RecordReport, Role, SourceFormat,
+};
 use crate::analysis::weighting::Weighting;
 use crate::pipeline::simulate::COL_A;
 
@@ -104,10 +107,38 @@ impl AxisLines {
         format!(
             "{} — {} ({})",
             self.axis,
-            self.role.label(),
+            role_label(self.role),
             self.weighting.label()
         )
     }
+}
+
+/// An axis's role ([`Role::label`]) in the page's words.
+pub(super) fn role_label(role: Role) -> &'static str {
+    match role {
+        Role::Vertical => tr("vertical"),
+        Role::ForeAft => tr("fore-aft"),
+        Role::Lateral => tr("lateral"),
+    }
+}
+
+/// A record's format ([`SourceFormat::label`]) as the page shows it: the apps' names as they
+/// are, the others in the page's words.
+pub(super) fn format_label(f: SourceFormat) -> &'static str {
+    match f {
+        SourceFormat::PhysicsToolbox => tr("Physics Toolbox (g-force)"),
+        SourceFormat::Column => tr("named column"),
+        SourceFormat::Phyphox
+        | SourceFormat::SensorLogger
+        | SourceFormat::GenericXyz
+        | SourceFormat::GenericSingle => f.label(),
+    }
+}
+
+/// A figure as shown: `v` to `digits` significant digits ([`format_sig`]), with the page's
+/// decimal mark.
+pub(super) fn sig(v: f64, digits: usize) -> String {
+    num(&format_sig(v, digits))
 }
 
 /// The model's seat: a_seat and its Wk-weighted 1 s running r.m.s., decimated.
@@ -176,14 +207,16 @@ impl RideLabApp {
             Ok(opened) => {
                 let loaded = Loaded::new(name, opened);
                 self.record.seat.record_opened(name, text);
-                self.notice(format!(
-                    "Record loaded from {name} (shown in the Record tab)."
+                self.notice(trf(
+                    "Record loaded from {name} (shown in the Record tab).",
+                    &[("name", &name)],
                 ));
                 self.record.loaded = Some(loaded);
                 self.tab = Tab::Record;
             }
-            Err(e) => self.notice(format!(
-                "Could not open {name} as a record (nothing changed): {e}"
+            Err(e) => self.notice(trf(
+                "Could not open {name} as a record (nothing changed): {error}",
+                &[("name", &name), ("error", &e)],
             )),
         }
     }
@@ -229,7 +262,7 @@ impl RideLabApp {
         }
         let lines = match &self.run {
             Ok(run) => model_lines(run),
-            Err(e) => Err(format!("the engine refused the run — {e}")),
+            Err(e) => Err(trf("the engine refused the run — {error}", &[("error", e)])),
         };
         self.record.model = Some((id, lines));
     }
@@ -250,17 +283,23 @@ fn info_line(l: &Loaded) -> String {
         RecordReport::ThreeAxis(r) => &r.info,
         RecordReport::Single(r) => &r.info,
     };
-    format!(
-        "{} · {} · {} samples at {} Hz · {} s",
-        info.source_format.label(),
-        if l.axes.len() == 3 {
-            "3 axes".to_owned()
-        } else {
-            format!("column {}", l.axes.first().map_or("a", |a| a.axis.as_str()))
-        },
-        info.samples,
-        format_sig(info.sample_rate_hz, 4),
-        format_sig(l.duration_s, 4)
+    let axes = if l.axes.len() == 3 {
+        tr("3 axes").to_owned()
+    } else {
+        trf(
+            "column {name}",
+            &[("name", &l.axes.first().map_or("a", |a| a.axis.as_str()))],
+        )
+    };
+    trf(
+        "{format} · {axes} · {samples} samples at {rate} Hz · {duration} s",
+        &[
+            ("format", &format_label(info.source_format)),
+            ("axes", &axes),
+            ("samples", &info.samples),
+            ("rate", &sig(info.sample_rate_hz, 4)),
+            ("duration", &sig(l.duration_s, 4)),
+        ],
     )
 }
 
@@ -285,7 +324,10 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
         return;
     };
     if let Some(Err(e)) = model {
-        ui.colored_label(theme::ERROR, format!("No model run to compare: {e}"));
+        ui.colored_label(
+            theme::ERROR,
+            trf("No model run to compare: {error}", &[("error", e)]),
+        );
     }
     let n = loaded.axes.len().max(1) as f32;
     let avail = ui.available_size();
@@ -301,9 +343,9 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
                 ui.horizontal(|ui| {
                     ui.label(RichText::new(format!("{} [m/s²]", axis.title())).strong());
                     ui.label(
-                        RichText::new(format!(
-                            "recorded less its mean, {} m/s²",
-                            shown_mean(axis.offset)
+                        RichText::new(trf(
+                            "recorded less its mean, {mean} m/s²",
+                            &[("mean", &shown_mean(axis.offset))],
                         ))
                         .small(),
                     );
@@ -323,7 +365,7 @@ fn shown_mean(v: f64) -> String {
     if v.abs() < 1e-9 {
         "0".to_owned()
     } else {
-        format_sig(v, 4)
+        sig(v, 4)
     }
 }
 
@@ -331,17 +373,17 @@ fn shown_mean(v: f64) -> String {
 fn toolbar(app: &mut RideLabApp, ui: &mut Ui) {
     ui.horizontal_wrapped(|ui| {
         if ui
-            .button("Open record…")
-            .on_hover_text(OPEN_RECORD_HOVER)
+            .button(tr("Open record…"))
+            .on_hover_text(open_record_hover())
             .clicked()
         {
             app.outbox.push(super::PlatformRequest::OpenRecord);
         }
-        ui.toggle_value(&mut app.record.seat.shown, "Seat on this floor")
-            .on_hover_text(
+        ui.toggle_value(&mut app.record.seat.shown, tr("Seat on this floor"))
+            .on_hover_text(tr(
                 "The page's seat driven by this record's vertical axis, or by a standard \
                  seat-test input (EM1 … AG3) without a file",
-            );
+            ));
         if let Some(l) = &app.record.loaded {
             ui.label(RichText::new(&l.name).strong());
             ui.label(RichText::new(info_line(l)).small());
@@ -350,18 +392,21 @@ fn toolbar(app: &mut RideLabApp, ui: &mut Ui) {
     if app.record.loaded.is_none() || app.record.seat.shown {
         return;
     }
-    let speed = format_sig(app.settings.scenario.speed_kmh, 4);
+    let speed = sig(app.settings.scenario.speed_kmh, 4);
     ui.horizontal_wrapped(|ui| {
         ui.checkbox(
             &mut app.record.compare,
-            format!("Compare with the model (seat at {speed} km/h, the current speed)"),
+            trf(
+                "Compare with the model (seat at {speed} km/h, the current speed)",
+                &[("speed", &speed)],
+            ),
         )
-        .on_hover_text(
+        .on_hover_text(tr(
             "Overlay the current run's a_seat and its Wk-weighted 1 s running r.m.s. on the \
              record's vertical axis, both starting at t = 0 (shift below)",
-        );
+        ));
         if app.record.compare {
-            ui.label("model starts at");
+            ui.label(tr("model starts at"));
             ui.add(
                 egui::DragValue::new(&mut app.record.shift_s)
                     .speed(0.05)
@@ -372,7 +417,15 @@ fn toolbar(app: &mut RideLabApp, ui: &mut Ui) {
     });
 }
 
-/// The hover text of "Open record…" buttons.
+/// The hover text of "Open record…" buttons, in the page's language (in English:
+/// [`OPEN_RECORD_HOVER`]).
+pub(super) fn open_record_hover() -> &'static str {
+    tr("An accelerometer record: phyphox \"Raw Data.csv\", \
+     Sensor Logger Accelerometer.csv / TotalAcceleration.csv, Physics Toolbox, or a CSV t,x,y,z \
+     or t,a (s, m/s²). Or drop the file on the page.")
+}
+
+/// The hover text of "Open record…" buttons, in English (the key of [`open_record_hover`]).
 pub(super) const OPEN_RECORD_HOVER: &str = "An accelerometer record: phyphox \"Raw Data.csv\", \
      Sensor Logger Accelerometer.csv / TotalAcceleration.csv, Physics Toolbox, or a CSV t,x,y,z \
      or t,a (s, m/s²). Or drop the file on the page.";
@@ -380,13 +433,13 @@ pub(super) const OPEN_RECORD_HOVER: &str = "An accelerometer record: phyphox \"R
 fn empty_state(_app: &RideLabApp, ui: &mut Ui) {
     ui.add_space(12.0);
     ui.add(
-        egui::Label::new(
+        egui::Label::new(tr(
             "No record open. Bring your own ride: record the seat with a phone (phyphox \
              \"Acceleration (without g)\" or \"with g\", Sensor Logger, Physics Toolbox), then \
              open the CSV with \"Open record…\" or drop it on the page. RideLab gives its \
              ISO 2631-1 figures on three axes — the same as `ridelab comfort FILE` — and can \
              overlay the model's seat at the current speed.",
-        )
+        ))
         .wrap(),
     );
 }
@@ -405,28 +458,35 @@ fn record_legend(model: Option<&ModelLines>) -> Vec<LegendEntry> {
         strong: false,
     };
     let mut e = vec![
-        entry("recorded − mean".to_owned(), RAW_C, false),
+        entry(tr("recorded − mean").to_owned(), RAW_C, false),
         entry(
-            "weighted (Wd on x, y; Wk on z)".to_owned(),
+            tr("weighted (Wd on x, y; Wk on z)").to_owned(),
             theme::LIVE,
             false,
         ),
-        entry("1 s running r.m.s.".to_owned(), theme::TEXT, false),
+        entry(tr("1 s running r.m.s.").to_owned(), theme::TEXT, false),
     ];
     if let Some(m) = model {
-        let speed = format_sig(m.speed_kmh, 4);
-        e.push(entry(
-            format!("model a_seat at {speed} km/h"),
-            MODEL_C,
-            false,
-        ));
-        e.push(entry(
-            format!("model 1 s r.m.s. (Wk) at {speed} km/h"),
-            MODEL_RMS_C,
-            true,
-        ));
+        e.push(entry(model_seat_name(m), MODEL_C, false));
+        e.push(entry(model_rms_name(m), MODEL_RMS_C, true));
     }
     e
+}
+
+/// The name of the model's seat acceleration (legend and curve).
+fn model_seat_name(m: &ModelLines) -> String {
+    trf(
+        "model a_seat at {speed} km/h",
+        &[("speed", &sig(m.speed_kmh, 4))],
+    )
+}
+
+/// The name of the model's running r.m.s. (legend and curve).
+fn model_rms_name(m: &ModelLines) -> String {
+    trf(
+        "model 1 s r.m.s. (Wk) at {speed} km/h",
+        &[("speed", &sig(m.speed_kmh, 4))],
+    )
 }
 
 /// One axis: recorded − mean, weighted, running r.m.s., the comfort bands and, on the
@@ -443,35 +503,34 @@ fn axis_plot(
     link: egui::Id,
 ) {
     let mut lines = vec![
-        Line::new("recorded − mean", axis.raw.clone())
+        Line::new(tr("recorded − mean"), axis.raw.clone())
             .color(RAW_C)
             .width(1.0),
         Line::new(
-            format!("weighted ({})", axis.weighting.label()),
+            trf(
+                "weighted ({weighting})",
+                &[("weighting", &axis.weighting.label())],
+            ),
             axis.weighted.clone(),
         )
         .color(theme::LIVE)
         .width(1.4),
-        Line::new("1 s running r.m.s.", axis.rms.clone())
+        Line::new(tr("1 s running r.m.s."), axis.rms.clone())
             .color(theme::TEXT)
             .width(2.4),
     ];
     if let Some(m) = model {
         let moved = |p: &[[f64; 2]]| p.iter().map(|[t, v]| [t + shift, *v]).collect::<Vec<_>>();
-        let speed = format_sig(m.speed_kmh, 4);
         lines.push(
-            Line::new(format!("model a_seat at {speed} km/h"), moved(&m.a_seat))
+            Line::new(model_seat_name(m), moved(&m.a_seat))
                 .color(MODEL_C)
                 .width(1.4),
         );
         lines.push(
-            Line::new(
-                format!("model 1 s r.m.s. (Wk) at {speed} km/h"),
-                moved(&m.rms),
-            )
-            .color(MODEL_RMS_C)
-            .style(LineStyle::dashed_dense())
-            .width(2.4),
+            Line::new(model_rms_name(m), moved(&m.rms))
+                .color(MODEL_RMS_C)
+                .style(LineStyle::dashed_dense())
+                .width(2.4),
         );
     }
     let resp = Plot::new(("ridelab_record", i))
@@ -499,7 +558,10 @@ fn axis_plot(
     bands::labels_above_zero(ui, &resp.transform);
     if let Some(c) = &axis.comfort {
         let said = super::describe::record_axis(c, model.map(|m| (m.speed_kmh, &m.comfort)));
-        let name = format!("Plot of the record's axis {}", axis.title());
+        let name = trf(
+            "Plot of the record's axis {axis}",
+            &[("axis", &axis.title())],
+        );
         super::describe::expose(ui, resp.response.id, &name, &said);
     }
 }
@@ -526,16 +588,27 @@ pub(super) fn drop_hint(ctx: &egui::Context) {
                 .inner_margin(16.0)
                 .show(ui, |ui| {
                     ui.set_max_width(520.0);
-                    ui.label(RichText::new("Drop the file to open it").heading());
+                    ui.label(RichText::new(tr("Drop the file to open it")).heading());
                     ui.add(
-                        egui::Label::new(
+                        egui::Label::new(tr(
                             "An accelerometer record (a CSV with a time column: phyphox, \
                              Sensor Logger, Physics Toolbox, t,x,y,z or t,a) opens in the \
                              Record tab; a road profile x,z_left[,z_right] becomes the \
                              measured road; a JSON file sets the parameters.",
-                        )
+                        ))
                         .wrap(),
                     );
                 });
         });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_open_record_hover_in_english_is_the_constant() {
+        assert_eq!(open_record_hover(), OPEN_RECORD_HOVER);
+        assert!(open_record_hover().starts_with("An accelerometer record: phyphox"));
+    }
 }

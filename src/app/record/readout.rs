@@ -6,11 +6,11 @@
 
 use egui::{RichText, Ui};
 
-use super::{ModelLines, shown_mean};
+use super::{ModelLines, format_label, role_label, shown_mean, sig};
 use crate::analysis::comfort::Comfort;
 use crate::analysis::record::{self, RecordReport, Role, TriaxialReport};
 use crate::analysis::weighting::Weighting;
-use crate::app::format::format_sig;
+use crate::app::i18n::{tr, trf};
 use crate::app::{RideLabApp, theme};
 
 /// The record's figures in the readout panel (while the Record tab is shown); `false` if no
@@ -35,7 +35,7 @@ pub(in crate::app) fn show(app: &mut RideLabApp, ui: &mut Ui) -> bool {
         .auto_shrink([false, false])
         .show(ui, |ui| {
             ui.add_space(4.0);
-            ui.heading("Record readout");
+            ui.heading(tr("Record readout"));
             ui.add(egui::Label::new(RichText::new(&l.name).strong()).wrap());
             record_info(ui, &l.report);
             ui.add_space(6.0);
@@ -53,7 +53,7 @@ pub(in crate::app) fn show(app: &mut RideLabApp, ui: &mut Ui) -> bool {
             let warnings = l.report.warnings();
             if !warnings.is_empty() {
                 ui.add_space(6.0);
-                ui.label(RichText::new("Warnings").strong().color(theme::WARN));
+                ui.label(RichText::new(tr("Warnings")).strong().color(theme::WARN));
                 for w in warnings {
                     ui.add(egui::Label::new(RichText::new(w.as_str()).color(theme::WARN)).wrap());
                 }
@@ -99,28 +99,34 @@ fn record_info(ui: &mut Ui, report: &RecordReport) {
         RecordReport::ThreeAxis(r) => &r.info,
         RecordReport::Single(r) => &r.info,
     };
-    let rate = |hz: f64| format!("{} Hz", format_sig(hz, 4));
+    let rate = |hz: f64| format!("{} Hz", sig(hz, 4));
     let mut rows = vec![
-        ("source format", info.source_format.label().to_owned()),
-        ("samples", info.samples.to_string()),
-        ("sample rate", rate(info.sample_rate_hz)),
-        ("duration", format!("{} s", format_sig(info.duration_s, 4))),
+        (
+            tr("source format"),
+            format_label(info.source_format).to_owned(),
+        ),
+        (tr("samples"), info.samples.to_string()),
+        (tr("sample rate"), rate(info.sample_rate_hz)),
+        (tr("duration"), format!("{} s", sig(info.duration_s, 4))),
     ];
     if info.analysis_rate_hz > info.sample_rate_hz * 1.001 {
-        rows.push(("weighted at (upsampled)", rate(info.analysis_rate_hz)));
+        rows.push((tr("weighted at (upsampled)"), rate(info.analysis_rate_hz)));
     }
     if info.jitter.resampled {
         rows.push((
-            "step jitter (resampled)",
-            format!("{} % r.m.s.", format_sig(info.jitter.rms_percent, 2)),
+            tr("step jitter (resampled)"),
+            trf(
+                "{value} % r.m.s.",
+                &[("value", &sig(info.jitter.rms_percent, 2))],
+            ),
         ));
     }
     rows.push((
-        "gravity",
+        tr("gravity"),
         if info.gravity_removed {
-            "removed with the means"
+            tr("removed with the means")
         } else {
-            "none found"
+            tr("none found")
         }
         .to_owned(),
     ));
@@ -143,20 +149,20 @@ fn totals_frame(ui: &mut Ui, r: &TriaxialReport) {
         .inner_margin(8.0)
         .corner_radius(6.0)
         .show(ui, |ui| {
-            ui.label(RichText::new("Vibration total value (comfort, k = 1, 1, 1)").strong());
+            ui.label(RichText::new(tr("Vibration total value (comfort, k = 1, 1, 1)")).strong());
             ui.label(
                 RichText::new(format!(
                     "a_v = {} m/s² — {}",
-                    format_sig(r.vibration_total_value, 4),
-                    r.class.label()
+                    sig(r.vibration_total_value, 4),
+                    tr(r.class.label())
                 ))
                 .size(20.0)
                 .strong()
                 .color(theme::class_color(r.class)),
             );
-            ui.label(format!(
-                "Health total value (k = 1.4, 1.4, 1): {} m/s²",
-                format_sig(r.health_total_value, 4)
+            ui.label(trf(
+                "Health total value (k = 1.4, 1.4, 1): {value} m/s²",
+                &[("value", &sig(r.health_total_value, 4))],
             ));
         });
 }
@@ -169,10 +175,10 @@ fn axis_table(ui: &mut Ui, axes: &[AxisRow<'_>]) {
             egui::Label::new(
                 RichText::new(format!(
                     "{axis} ({}, {}): a_w = {} m/s² — {}",
-                    role.label(),
+                    role_label(*role),
                     w.label(),
-                    format_sig(c.aw_rms, 4),
-                    c.class.label()
+                    sig(c.aw_rms, 4),
+                    tr(c.class.label())
                 ))
                 .strong()
                 .color(theme::class_color(c.class)),
@@ -182,11 +188,11 @@ fn axis_table(ui: &mut Ui, axes: &[AxisRow<'_>]) {
     }
     ui.add_space(4.0);
     let rows: [(&str, Cell); 5] = [
-        ("VDV [m/s^1.75]", |a| format_sig(a.3.vdv, 4)),
-        ("MTVV (1 s) [m/s²]", |a| format_sig(a.3.mtvv, 4)),
-        ("crest factor", |a| format_sig(a.3.crest_factor, 3)),
-        ("peak |a − mean| [m/s²]", |a| format_sig(a.3.peak, 4)),
-        ("mean removed [m/s²]", |a| shown_mean(a.4)),
+        ("VDV [m/s^1.75]", |a| sig(a.3.vdv, 4)),
+        ("MTVV (1 s) [m/s²]", |a| sig(a.3.mtvv, 4)),
+        (tr("crest factor"), |a| sig(a.3.crest_factor, 3)),
+        (tr("peak |a − mean| [m/s²]"), |a| sig(a.3.peak, 4)),
+        (tr("mean removed [m/s²]"), |a| shown_mean(a.4)),
     ];
     egui::Grid::new("record_axes")
         .num_columns(1 + axes.len())
@@ -218,14 +224,16 @@ fn model_frame(ui: &mut Ui, m: &ModelLines, vertical: Option<&AxisRow<'_>>, reco
         .show(ui, |ui| {
             ui.add(
                 egui::Label::new(
-                    RichText::new(format!(
-                        "Model seat (Wk) at {} km/h, the current speed: a_w = {} m/s² — {}; \
-                         VDV {} m/s^1.75; MTVV {} m/s²",
-                        format_sig(m.speed_kmh, 4),
-                        format_sig(c.aw_rms, 4),
-                        c.class.label(),
-                        format_sig(c.vdv, 4),
-                        format_sig(c.mtvv, 4)
+                    RichText::new(trf(
+                        "Model seat (Wk) at {speed} km/h, the current speed: a_w = {aw} m/s² — \
+                         {class}; VDV {vdv} m/s^1.75; MTVV {mtvv} m/s²",
+                        &[
+                            ("speed", &sig(m.speed_kmh, 4)),
+                            ("aw", &sig(c.aw_rms, 4)),
+                            ("class", &tr(c.class.label())),
+                            ("vdv", &sig(c.vdv, 4)),
+                            ("mtvv", &sig(c.mtvv, 4)),
+                        ],
                     ))
                     .color(theme::class_color(c.class)),
                 )
@@ -234,13 +242,17 @@ fn model_frame(ui: &mut Ui, m: &ModelLines, vertical: Option<&AxisRow<'_>>, reco
             if let Some((axis, _, _, rc, _)) = vertical {
                 ui.add(
                     egui::Label::new(
-                        RichText::new(format!(
-                            "Record, vertical axis {axis}: a_w = {} m/s², VDV {} m/s^1.75 over \
-                             {} s; the model's run lasts {} s (VDV grows with duration)",
-                            format_sig(rc.aw_rms, 4),
-                            format_sig(rc.vdv, 4),
-                            format_sig(record_s, 4),
-                            format_sig(m.duration_s, 3),
+                        RichText::new(trf(
+                            "Record, vertical axis {axis}: a_w = {aw} m/s², VDV {vdv} m/s^1.75 \
+                             over {record} s; the model's run lasts {model} s (VDV grows with \
+                             duration)",
+                            &[
+                                ("axis", axis),
+                                ("aw", &sig(rc.aw_rms, 4)),
+                                ("vdv", &sig(rc.vdv, 4)),
+                                ("record", &sig(record_s, 4)),
+                                ("model", &sig(m.duration_s, 3)),
+                            ],
                         ))
                         .small(),
                     )

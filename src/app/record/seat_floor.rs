@@ -15,8 +15,9 @@ use egui_plot::{Line, Plot};
 
 use super::seat_map::FloorMapView;
 use super::seat_pair::Pair;
+use super::sig;
 use crate::analysis::record::RecordOptions;
-use crate::app::format::format_sig;
+use crate::app::i18n::{tr, trf};
 use crate::app::legend::{LegendEntry, legend};
 use crate::app::{PlatformRequest, RideLabApp, decimate, describe, theme};
 use crate::seat::inputs::{self, CLASSES, InputClass};
@@ -82,8 +83,47 @@ pub(super) struct Built {
     pub(super) id: u64,
     /// The floor, or why it could not be made.
     pub(super) floor: Result<Floor, String>,
-    /// What the floor is ("the record ride.csv, axis z", "EM1, 120 s at 200 Hz, seed 1").
-    pub(super) label: String,
+    /// What the floor is ([`FloorLabel::text`]).
+    pub(super) label: FloorLabel,
+}
+
+/// What a floor is, put in words when shown (in the page's language of the moment).
+#[derive(Debug, Clone, PartialEq)]
+pub(super) enum FloorLabel {
+    /// The record `name`, and its vertical axis when the engine read it.
+    Record {
+        /// The file's name.
+        name: String,
+        /// The vertical axis (channel), if the floor was made.
+        axis: Option<String>,
+    },
+    /// A standard input.
+    Standard(InputChoice),
+}
+
+impl FloorLabel {
+    /// "the record ride.csv, axis z", "EM1, 120 s at 200 Hz, seed 1".
+    pub(super) fn text(&self) -> String {
+        match self {
+            FloorLabel::Record {
+                name,
+                axis: Some(axis),
+            } => trf(
+                "the record {name}, axis {axis}",
+                &[("name", name), ("axis", axis)],
+            ),
+            FloorLabel::Record { name, axis: None } => trf("the record {name}", &[("name", name)]),
+            FloorLabel::Standard(choice) => trf(
+                "{class}, {duration} s at {rate} Hz, seed {seed}",
+                &[
+                    ("class", &choice.name()),
+                    ("duration", &sig(choice.duration_s, 6)),
+                    ("rate", &sig(choice.rate_hz, 6)),
+                    ("seed", &choice.seed),
+                ],
+            ),
+        }
+    }
 }
 
 /// The floor record opened in the tab: its text (the seat record is identified against it).
@@ -128,9 +168,9 @@ impl SeatFloorView {
     pub(super) fn record_opened(&mut self, name: &str, text: &str) {
         let floor = Floor::from_text(text, Some(name), &RecordOptions::default())
             .map_err(|e| e.to_string());
-        let label = match &floor {
-            Ok(f) => format!("the record {name}, axis {}", f.channel),
-            Err(_) => format!("the record {name}"),
+        let label = FloorLabel::Record {
+            name: name.to_owned(),
+            axis: floor.as_ref().ok().map(|f| f.channel.clone()),
         };
         let id = self.new_id();
         self.record_floor = Some(RecordFloor {
@@ -161,13 +201,7 @@ impl SeatFloorView {
         let built = Built {
             id,
             floor: choice.floor(),
-            label: format!(
-                "{}, {} s at {} Hz, seed {}",
-                choice.name(),
-                format_sig(choice.duration_s, 6),
-                format_sig(choice.rate_hz, 6),
-                choice.seed
-            ),
+            label: FloorLabel::Standard(choice),
         };
         self.standard = Some((choice, built));
     }
@@ -254,16 +288,16 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
         .id_salt("ridelab_seat_floor_scroll")
         .auto_shrink([false, false])
         .show(ui, |ui| {
-            let h = ui.heading("The seat on this floor");
+            let h = ui.heading(tr("The seat on this floor"));
             describe::heading(&h, 2);
             ui.add(
                 egui::Label::new(
-                    RichText::new(
+                    RichText::new(tr(
                         "The page's seat (the Seat sliders, seat_stroke, the occupant) driven by \
                          a floor's vertical acceleration: the record opened, or a standard \
                          seat-test input. The figures are in the readout panel; they follow \
                          every slider.",
-                    )
+                    ))
                     .small(),
                 )
                 .wrap(),
@@ -274,26 +308,29 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
                 let has_record = app.record.seat.source == FloorSource::Record
                     && app.record.seat.record_floor.is_some();
                 let open = ui
-                    .add_enabled(has_record, egui::Button::new("Open seat record…"))
-                    .on_hover_text(
+                    .add_enabled(has_record, egui::Button::new(tr("Open seat record…")))
+                    .on_hover_text(tr(
                         "A seat-pan record of the same ride (a second phone on the seat): the \
                          seat's f_n, ζ, k_seat and c_seat identified from the pair",
-                    )
-                    .on_disabled_hover_text("Open the floor record first (\"Open record…\")");
+                    ))
+                    .on_disabled_hover_text(tr("Open the floor record first (\"Open record…\")"));
                 if open.clicked() {
                     app.outbox.push(PlatformRequest::OpenSeatRecord);
                 }
-                ui.toggle_value(&mut app.record.seat.map.on, "Tuning map on this floor")
-                    .on_hover_text("The seat figure over k_seat × c_seat on this floor");
+                ui.toggle_value(&mut app.record.seat.map.on, tr("Tuning map on this floor"))
+                    .on_hover_text(tr("The seat figure over k_seat × c_seat on this floor"));
             });
             ui.add_space(4.0);
             match app.record.seat.lines() {
                 Some(Ok(l)) => history_plot(ui, l),
                 Some(Err(e)) => {
-                    ui.colored_label(theme::ERROR, format!("No prediction on this floor: {e}"));
+                    ui.colored_label(
+                        theme::ERROR,
+                        trf("No prediction on this floor: {error}", &[("error", e)]),
+                    );
                 }
                 None => {
-                    ui.label("Open a record, or choose a standard input.");
+                    ui.label(tr("Open a record, or choose a standard input."));
                 }
             }
             super::seat_pair::show(app, ui);
@@ -305,18 +342,21 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
 fn source_rows(app: &mut RideLabApp, ui: &mut Ui) {
     let view = &mut app.record.seat;
     ui.horizontal_wrapped(|ui| {
-        ui.label("Floor:");
+        ui.label(tr("Floor:"));
         if let Some(name) = view.record_floor.as_ref().map(|r| r.name.clone()) {
             let on = view.source == FloorSource::Record;
             if ui
-                .radio(on, format!("the record's vertical axis ({name})"))
+                .radio(
+                    on,
+                    trf("the record's vertical axis ({name})", &[("name", &name)]),
+                )
                 .clicked()
             {
                 view.source = FloorSource::Record;
             }
         }
         if ui
-            .radio(view.source == FloorSource::Standard, "Standard input")
+            .radio(view.source == FloorSource::Standard, tr("Standard input"))
             .clicked()
         {
             view.source = FloorSource::Standard;
@@ -327,7 +367,7 @@ fn source_rows(app: &mut RideLabApp, ui: &mut Ui) {
     }
     let choice = &mut view.input;
     ui.horizontal_wrapped(|ui| {
-        let name = ui.label("class:").id;
+        let name = ui.label(tr("class:")).id;
         egui::ComboBox::from_id_salt("ridelab_seat_input_class")
             .selected_text(choice.name())
             .show_ui(ui, |ui| {
@@ -341,11 +381,11 @@ fn source_rows(app: &mut RideLabApp, ui: &mut Ui) {
             })
             .response
             .labelled_by(name)
-            .on_hover_text(
+            .on_hover_text(tr(
                 "ISO 7096 earth-moving machinery (EM), EN 13490 industrial trucks (IT), ISO \
                  5007 tractors (AG): the class's PSD, as tabulated by HVLab",
-            );
-        let name = ui.label("duration:").id;
+            ));
+        let name = ui.label(tr("duration:")).id;
         ui.add(
             egui::DragValue::new(&mut choice.duration_s)
                 .range(0.0..=1.0e5)
@@ -353,10 +393,10 @@ fn source_rows(app: &mut RideLabApp, ui: &mut Ui) {
                 .suffix(" s"),
         )
         .labelled_by(name);
-        let name = ui.label("seed:").id;
+        let name = ui.label(tr("seed:")).id;
         ui.add(egui::DragValue::new(&mut choice.seed).speed(1.0))
             .labelled_by(name);
-        let name = ui.label("rate:").id;
+        let name = ui.label(tr("rate:")).id;
         ui.add(
             egui::DragValue::new(&mut choice.rate_hz)
                 .range(1.0..=1.0e5)
@@ -370,19 +410,39 @@ fn source_rows(app: &mut RideLabApp, ui: &mut Ui) {
 /// The seat column in use, in words.
 fn column_line(app: &RideLabApp, ui: &mut Ui) {
     let c = SeatColumn::of(&app.settings.vehicle);
-    let mut text = format!(
-        "Seat: m_seat {} kg, k_seat {} N/m, c_seat {} N·s/m (f_n {} Hz, ζ {}), occupant {}",
-        format_sig(c.m_seat, 4),
-        format_sig(c.k_seat, 5),
-        format_sig(c.c_seat, 5),
-        format_sig(c.natural_frequency_hz(), 3),
-        format_sig(c.damping_ratio(), 3),
-        c.occupant.model.name()
+    let (m, k, cs, f, zeta) = (
+        sig(c.m_seat, 4),
+        sig(c.k_seat, 5),
+        sig(c.c_seat, 5),
+        sig(c.natural_frequency_hz(), 3),
+        sig(c.damping_ratio(), 3),
     );
-    if let Some(s) = c.seat_stroke {
-        text.push_str(&format!(", end stops at ±{} mm", format_sig(s * 1000.0, 4)));
-    }
-    text.push_str(" — change them with the Seat sliders in the controls.");
+    let occupant = c.occupant.model.name();
+    let mut args: Vec<(&str, &dyn std::fmt::Display)> = vec![
+        ("m", &m),
+        ("k", &k),
+        ("c", &cs),
+        ("f", &f),
+        ("zeta", &zeta),
+        ("occupant", &occupant),
+    ];
+    let stroke = c.seat_stroke.map(|s| sig(s * 1000.0, 4));
+    let text = match &stroke {
+        Some(stroke) => {
+            args.push(("stroke", stroke));
+            trf(
+                "Seat: m_seat {m} kg, k_seat {k} N/m, c_seat {c} N·s/m (f_n {f} Hz, ζ {zeta}), \
+                 occupant {occupant}, end stops at ±{stroke} mm — change them with the Seat \
+                 sliders in the controls.",
+                &args,
+            )
+        }
+        None => trf(
+            "Seat: m_seat {m} kg, k_seat {k} N/m, c_seat {c} N·s/m (f_n {f} Hz, ζ {zeta}), \
+             occupant {occupant} — change them with the Seat sliders in the controls.",
+            &args,
+        ),
+    };
     ui.add(egui::Label::new(RichText::new(text).small()).wrap());
 }
 
@@ -400,8 +460,8 @@ fn history_plot(ui: &mut Ui, l: &Lines) {
     legend(
         ui,
         &[
-            entry("floor a_f (measured or standard)", FLOOR_C),
-            entry("predicted seat pan a_s", SEAT_C),
+            entry(tr("floor a_f (measured or standard)"), FLOOR_C),
+            entry(tr("predicted seat pan a_s"), SEAT_C),
         ],
     );
     let h = (ui.available_height() * 0.5).clamp(180.0, 360.0);
@@ -413,12 +473,12 @@ fn history_plot(ui: &mut Ui, l: &Lines) {
         .y_axis_min_width(48.0)
         .show(ui, |p| {
             p.line(
-                Line::new("floor a_f", l.floor.clone())
+                Line::new(tr("floor a_f"), l.floor.clone())
                     .color(FLOOR_C)
                     .width(1.0),
             );
             p.line(
-                Line::new("predicted seat a_s", l.seat.clone())
+                Line::new(tr("predicted seat a_s"), l.seat.clone())
                     .color(SEAT_C)
                     .width(1.4),
             );
@@ -427,14 +487,17 @@ fn history_plot(ui: &mut Ui, l: &Lines) {
     describe::expose(
         ui,
         resp.response.id,
-        "Plot of the predicted seat acceleration over the floor's",
-        &format!(
-            "floor a_w {} m/s², peak {} m/s²; seat a_w {} m/s², peak {} m/s²; SEAT {} %",
-            format_sig(r.floor.aw_rms, 4),
-            format_sig(r.floor.peak, 4),
-            format_sig(r.seat.aw_rms, 4),
-            format_sig(r.seat.peak, 4),
-            format_sig(r.seat_percent, 4)
+        tr("Plot of the predicted seat acceleration over the floor's"),
+        &trf(
+            "floor a_w {floor_aw} m/s², peak {floor_peak} m/s²; seat a_w {seat_aw} m/s², peak \
+             {seat_peak} m/s²; SEAT {seat} %",
+            &[
+                ("floor_aw", &sig(r.floor.aw_rms, 4)),
+                ("floor_peak", &sig(r.floor.peak, 4)),
+                ("seat_aw", &sig(r.seat.aw_rms, 4)),
+                ("seat_peak", &sig(r.seat.peak, 4)),
+                ("seat", &sig(r.seat_percent, 4)),
+            ],
         ),
     );
 }
@@ -446,22 +509,26 @@ pub(super) fn readout(app: &mut RideLabApp, ui: &mut Ui) {
         .auto_shrink([false, false])
         .show(ui, |ui| {
             ui.add_space(4.0);
-            let h = ui.heading("Seat on the floor");
+            let h = ui.heading(tr("Seat on the floor"));
             describe::heading(&h, 2);
             let label = app
                 .record
                 .seat
                 .floor()
-                .map(|b| b.label.clone())
-                .unwrap_or_else(|| "no floor".to_owned());
-            ui.add(egui::Label::new(RichText::new(format!("Floor: {label}")).small()).wrap());
+                .map_or_else(|| tr("no floor").to_owned(), |b| b.label.text());
+            ui.add(
+                egui::Label::new(
+                    RichText::new(trf("Floor: {floor}", &[("floor", &label)])).small(),
+                )
+                .wrap(),
+            );
             match app.record.seat.lines() {
                 Some(Ok(l)) => figures(ui, &l.report),
                 Some(Err(e)) => {
                     ui.colored_label(theme::ERROR, e);
                 }
                 None => {
-                    ui.label("Open a record, or choose a standard input.");
+                    ui.label(tr("Open a record, or choose a standard input."));
                 }
             }
             super::seat_pair::readout(app, ui);
@@ -470,39 +537,55 @@ pub(super) fn readout(app: &mut RideLabApp, ui: &mut Ui) {
 
 /// SEAT, the seat's and the floor's a_w and VDV, the travel, the end-stop hits, warnings.
 fn figures(ui: &mut Ui, r: &SeatReport) {
-    let big = RichText::new(format!(
-        "Predicted SEAT: {} % (VDV form {} %)",
-        format_sig(r.seat_percent, 4),
-        format_sig(r.vdv_seat_percent, 4)
+    let big = RichText::new(trf(
+        "Predicted SEAT: {seat} % (VDV form {vdv} %)",
+        &[
+            ("seat", &sig(r.seat_percent, 4)),
+            ("vdv", &sig(r.vdv_seat_percent, 4)),
+        ],
     ))
     .size(18.0)
     .strong()
     .color(theme::class_color(r.seat.class));
     ui.add(egui::Label::new(big).wrap());
     let rows = [
-        format!(
-            "Seat a_w: {} m/s² — {}",
-            format_sig(r.seat.aw_rms, 4),
-            r.seat.class.label()
+        trf(
+            "Seat a_w: {value} m/s² — {class}",
+            &[
+                ("value", &sig(r.seat.aw_rms, 4)),
+                ("class", &tr(r.seat.class.label())),
+            ],
         ),
-        format!("Seat VDV: {} m/s^1.75", format_sig(r.seat.vdv, 4)),
-        format!("Seat MTVV: {} m/s²", format_sig(r.seat.mtvv, 4)),
-        format!("Floor a_w: {} m/s²", format_sig(r.floor.aw_rms, 4)),
-        format!("Floor VDV: {} m/s^1.75", format_sig(r.floor.vdv, 4)),
-        format!(
-            "Largest seat travel: {} mm",
-            format_sig(r.travel_max_m * 1000.0, 4)
+        trf(
+            "Seat VDV: {value} m/s^1.75",
+            &[("value", &sig(r.seat.vdv, 4))],
         ),
-        format!("End-stop hits: {}", r.end_stop_hits),
+        trf(
+            "Seat MTVV: {value} m/s²",
+            &[("value", &sig(r.seat.mtvv, 4))],
+        ),
+        trf(
+            "Floor a_w: {value} m/s²",
+            &[("value", &sig(r.floor.aw_rms, 4))],
+        ),
+        trf(
+            "Floor VDV: {value} m/s^1.75",
+            &[("value", &sig(r.floor.vdv, 4))],
+        ),
+        trf(
+            "Largest seat travel: {value} mm",
+            &[("value", &sig(r.travel_max_m * 1000.0, 4))],
+        ),
+        trf("End-stop hits: {n}", &[("n", &r.end_stop_hits)]),
     ];
     for row in rows {
         ui.add(egui::Label::new(RichText::new(row).monospace()).wrap());
     }
     ui.label(
-        RichText::new(
+        RichText::new(tr(
             "SEAT = 100·a_w,seat / a_w,floor (ISO 10326-1): below 100 % the seat isolates, \
              above it amplifies.",
-        )
+        ))
         .small(),
     );
     for w in &r.warnings {

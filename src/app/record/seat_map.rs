@@ -10,8 +10,9 @@
 use egui::Ui;
 
 use crate::analysis::tune::TuneSettings;
-use crate::app::extras::tune::{grid_picker, travel_limit_field};
+use crate::app::extras::tune::{edges_in_words, grid_picker, travel_limit_field};
 use crate::app::extras::{ExtrasAction, Heatmap};
+use crate::app::i18n::{num, tr, trf};
 use crate::app::{RideLabApp, describe};
 use crate::seat::SeatColumn;
 use crate::seat::tune::{Domain, FloorMetric, FloorTuneJob};
@@ -59,8 +60,8 @@ impl Default for FloorMapView {
 
 fn metric_text(m: FloorMetric) -> (&'static str, &'static str) {
     match m {
-        FloorMetric::Aw => ("seat a_w", "m/s²"),
-        FloorMetric::Vdv => ("seat VDV", "m/s^1.75"),
+        FloorMetric::Aw => (tr("seat a_w"), "m/s²"),
+        FloorMetric::Vdv => (tr("seat VDV"), "m/s^1.75"),
         FloorMetric::Seat => ("SEAT", "%"),
     }
 }
@@ -98,7 +99,7 @@ impl RideLabApp {
                 .record
                 .seat
                 .floor()
-                .map_or_else(|| Err("no floor".to_owned()), |b| b.floor.clone());
+                .map_or_else(|| Err(tr("no floor").to_owned()), |b| b.floor.clone());
             let job = floor.and_then(|f| {
                 // A linear seat's a_w and SEAT in the frequency domain (one inverse FFT a cell).
                 let domain = Domain::fastest(&column, key.metric);
@@ -142,7 +143,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
         return;
     }
     ui.add_space(6.0);
-    let h = ui.heading("The seat tuning map on this floor");
+    let h = ui.heading(tr("The seat tuning map on this floor"));
     describe::heading(&h, 3);
     controls(app, ui);
     app.advance_floor_map(ui);
@@ -159,13 +160,19 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
     let done = job.is_done();
     let p = job.progress() as f32;
     let domain = match job.map().domain {
-        Domain::Frequency => "frequency domain",
-        Domain::Time => "time domain",
+        Domain::Frequency => tr("frequency domain"),
+        Domain::Time => tr("time domain"),
     };
     let text = if done {
-        format!("map complete ({domain})")
+        trf("map complete ({domain})", &[("domain", &domain)])
     } else {
-        format!("computing… {:.0} % ({domain})", p * 100.0)
+        trf(
+            "computing… {percent} % ({domain})",
+            &[
+                ("percent", &num(&format!("{:.0}", p * 100.0))),
+                ("domain", &domain),
+            ],
+        )
     };
     ui.add(
         egui::ProgressBar::new(p)
@@ -188,11 +195,13 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
     if map.failed_cells > 0 {
         ui.colored_label(
             ui.visuals().warn_fg_color,
-            format!(
-                "{} of {} cells refused (left blank); the first: {}",
-                map.failed_cells,
-                map.k_seat.len() * map.c_seat.len(),
-                map.first_failure.as_deref().unwrap_or("?")
+            trf(
+                "{failed} of {cells} cells refused (left blank); the first: {reason}",
+                &[
+                    ("failed", &map.failed_cells),
+                    ("cells", &(map.k_seat.len() * map.c_seat.len())),
+                    ("reason", &map.first_failure.as_deref().unwrap_or("?")),
+                ],
             ),
         );
     }
@@ -200,38 +209,45 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
     let by = if stroke.is_some() {
         "seat_stroke"
     } else {
-        "the travel limit"
+        tr("the travel limit")
     };
     if !done {
-        ui.label("The best cell is marked when the map is complete.");
+        ui.label(tr("The best cell is marked when the map is complete."));
     } else if let Some(b) = best {
-        ui.label(format!(
-            "Best (star) within {limit_mm:.0} mm of travel ({by}): k_seat = {:.0} N/m, c_seat = \
-             {:.0} N·s/m: {name} = {:.4} {unit}, travel {:.1} mm. Click a cell to use it.",
-            b.k_seat,
-            b.c_seat,
-            b.value,
-            b.travel * 1000.0
+        ui.label(trf(
+            "Best (star) within {limit} mm of travel ({by}): k_seat = {k} N/m, c_seat = \
+             {c} N·s/m: {metric} = {value} {unit}, travel {travel} mm. Click a cell to use it.",
+            &[
+                ("limit", &num(&format!("{limit_mm:.0}"))),
+                ("by", &by),
+                ("k", &num(&format!("{:.0}", b.k_seat))),
+                ("c", &num(&format!("{:.0}", b.c_seat))),
+                ("metric", &name),
+                ("value", &num(&format!("{:.4}", b.value))),
+                ("unit", &unit),
+                ("travel", &num(&format!("{:.1}", b.travel * 1000.0))),
+            ],
         ));
         if b.on_edge {
             ui.colored_label(
                 ui.visuals().warn_fg_color,
-                format!(
-                    "The best cell lies on the edge of the grid: {}; widen that range.",
-                    b.edges.describe()
+                trf(
+                    "The best cell lies on the edge of the grid: {edges}; widen that range.",
+                    &[("edges", &edges_in_words(&b.edges))],
                 ),
             );
         }
     } else {
-        ui.label(format!(
-            "No cell keeps the seat travel within {limit_mm:.0} mm ({by})."
+        ui.label(trf(
+            "No cell keeps the seat travel within {limit} mm ({by}).",
+            &[("limit", &num(&format!("{limit_mm:.0}"))), ("by", &by)],
         ));
     }
     for a in actions {
         match a {
             ExtrasAction::SetVehicle { param, value } => {
                 if let Err(e) = app.set(Key::Param(param), Value::Number(value)) {
-                    app.notice(format!("Tuning map on this floor: {e}"));
+                    app.notice(trf("Tuning map on this floor: {error}", &[("error", &e)]));
                 }
             }
         }
@@ -245,7 +261,7 @@ fn controls(app: &mut RideLabApp, ui: &mut Ui) {
     let view = &mut app.record.seat.map;
     let s = &mut view.settings;
     ui.horizontal_wrapped(|ui| {
-        let name = ui.label("figure:").id;
+        let name = ui.label(tr("figure:")).id;
         egui::ComboBox::from_id_salt("ridelab_seat_map_metric")
             .selected_text(metric_text(view.metric).0)
             .show_ui(ui, |ui| {
@@ -262,7 +278,7 @@ fn controls(app: &mut RideLabApp, ui: &mut Ui) {
             .labelled_by(name);
         grid_picker(ui, "ridelab_seat_map_grid", &mut s.grid, &[8, 16, 24, 32]);
         if !has_stroke {
-            travel_limit_field(ui, "travel limit:", &mut s.travel_limit);
+            travel_limit_field(ui, tr("travel limit:"), &mut s.travel_limit);
         }
     });
 }

@@ -11,8 +11,9 @@
 use egui::{RichText, Ui};
 use egui_plot::{Line, LineStyle, Plot};
 
+use super::sig;
 use crate::analysis::record::RecordOptions;
-use crate::app::format::format_sig;
+use crate::app::i18n::{num, tr, trf};
 use crate::app::legend::{LegendEntry, legend};
 use crate::app::{RideLabApp, Tab, describe, theme};
 use crate::model::vehicle::Param;
@@ -43,9 +44,10 @@ impl RideLabApp {
     /// notice with the engine's reason, and the figures shown before go.
     pub fn seat_record_opened(&mut self, name: &str, text: &str) {
         if self.record.seat.record_floor.is_none() {
-            self.notice(format!(
+            self.notice(trf(
                 "Seat record {name} not used: open the floor record of the same ride first \
-                 (\"Open record…\"), then the seat record."
+                 (\"Open record…\"), then the seat record.",
+                &[("name", &name)],
             ));
             return;
         }
@@ -58,19 +60,25 @@ impl RideLabApp {
         self.tab = Tab::Record;
         match self.refresh_pair() {
             Some(Ok(id)) => {
-                let msg = format!(
-                    "Seat identified from {name}: f_n {} Hz, ζ {} (k_seat {} N/m, c_seat {} \
-                     N·s/m for m_seat {} kg).",
-                    format_sig(id.f_n_hz, 3),
-                    format_sig(id.zeta, 3),
-                    format_sig(id.k_seat, 4),
-                    format_sig(id.c_seat, 4),
-                    format_sig(id.m_seat, 4)
+                let msg = trf(
+                    "Seat identified from {name}: f_n {f} Hz, ζ {zeta} (k_seat {k} N/m, c_seat \
+                     {c} N·s/m for m_seat {m} kg).",
+                    &[
+                        ("name", &name),
+                        ("f", &sig(id.f_n_hz, 3)),
+                        ("zeta", &sig(id.zeta, 3)),
+                        ("k", &sig(id.k_seat, 4)),
+                        ("c", &sig(id.c_seat, 4)),
+                        ("m", &sig(id.m_seat, 4)),
+                    ],
                 );
                 self.notice(msg);
             }
             Some(Err(e)) => {
-                let msg = format!("Could not identify the seat from {name}: {e}");
+                let msg = trf(
+                    "Could not identify the seat from {name}: {error}",
+                    &[("name", &name), ("error", &e)],
+                );
                 self.notice(msg);
             }
             None => {}
@@ -103,7 +111,7 @@ impl RideLabApp {
                     identified,
                     measured,
                 }),
-                _ => Err("the engine gave no identification".to_owned()),
+                _ => Err(tr("the engine gave no identification").to_owned()),
             });
             pair.result = Some((key, result));
         }
@@ -122,7 +130,7 @@ impl RideLabApp {
     fn use_identified(&mut self, k: f64, c: f64) {
         for (param, v) in [(Param::KSeat, k), (Param::CSeat, c)] {
             if let Err(e) = self.set(Key::Param(param), Value::Number(v)) {
-                self.notice(format!("Use these values: {e}"));
+                self.notice(trf("Use these values: {error}", &[("error", &e)]));
                 return;
             }
         }
@@ -148,14 +156,17 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
         .as_ref()
         .map_or("", |p| p.name.as_str());
     ui.add_space(6.0);
-    let h = ui.heading(format!("Seat identified from {name}"));
+    let h = ui.heading(trf("Seat identified from {name}", &[("name", &name)]));
     describe::heading(&h, 3);
     let id = match result {
         Ok(id) => id,
         Err(e) => {
             ui.add(
-                egui::Label::new(RichText::new(format!("Not identified: {e}")).color(theme::ERROR))
-                    .wrap(),
+                egui::Label::new(
+                    RichText::new(trf("Not identified: {error}", &[("error", &e)]))
+                        .color(theme::ERROR),
+                )
+                .wrap(),
             );
             return;
         }
@@ -190,25 +201,25 @@ fn h1_plot(ui: &mut Ui, id: &Identified, h: f32) {
     legend(
         ui,
         &[
-            entry("measured |H1| = |G_fs / G_ff|", MEASURED_C, false),
-            entry("its random-error band", MEASURED_C, true),
-            entry("fitted 1-DOF seat |T|", FITTED_C, false),
+            entry(tr("measured |H1| = |G_fs / G_ff|"), MEASURED_C, false),
+            entry(tr("its random-error band"), MEASURED_C, true),
+            entry(tr("fitted 1-DOF seat |T|"), FITTED_C, false),
         ],
     );
     let resp = Plot::new("ridelab_seat_pair_h1")
         .height(h)
         .x_axis_label("f [Hz]")
-        .y_axis_label("|seat / floor|")
+        .y_axis_label(tr("|seat / floor|"))
         .include_y(0.0)
         .allow_scroll(false)
         .y_axis_min_width(48.0)
         .show(ui, |p| {
             p.line(
-                Line::new("measured |H1|", points(id, &s.h1_abs))
+                Line::new(tr("measured |H1|"), points(id, &s.h1_abs))
                     .color(MEASURED_C)
                     .width(1.4),
             );
-            for (label, y) in [("|H1| low", &s.h1_low), ("|H1| high", &s.h1_high)] {
+            for (label, y) in [(tr("|H1| low"), &s.h1_low), (tr("|H1| high"), &s.h1_high)] {
                 p.line(
                     Line::new(label, points(id, y))
                         .color(MEASURED_C)
@@ -217,7 +228,7 @@ fn h1_plot(ui: &mut Ui, id: &Identified, h: f32) {
                 );
             }
             p.line(
-                Line::new("fitted |T|", points(id, &s.fitted_abs))
+                Line::new(tr("fitted |T|"), points(id, &s.fitted_abs))
                     .color(FITTED_C)
                     .width(2.0),
             );
@@ -225,14 +236,16 @@ fn h1_plot(ui: &mut Ui, id: &Identified, h: f32) {
     describe::expose(
         ui,
         resp.response.id,
-        "Plot of the measured and the fitted seat transmissibility over frequency",
-        &format!(
-            "{} bins from {} to {} Hz; fitted f_n {} Hz, ζ {}",
-            s.f_hz.len(),
-            format_sig(id.band_hz.0, 3),
-            format_sig(id.band_hz.1, 3),
-            format_sig(id.f_n_hz, 3),
-            format_sig(id.zeta, 3)
+        tr("Plot of the measured and the fitted seat transmissibility over frequency"),
+        &trf(
+            "{bins} bins from {from} to {to} Hz; fitted f_n {f} Hz, ζ {zeta}",
+            &[
+                ("bins", &s.f_hz.len()),
+                ("from", &sig(id.band_hz.0, 3)),
+                ("to", &sig(id.band_hz.1, 3)),
+                ("f", &sig(id.f_n_hz, 3)),
+                ("zeta", &sig(id.zeta, 3)),
+            ],
         ),
     );
 }
@@ -242,8 +255,8 @@ fn coherence_plot(ui: &mut Ui, id: &Identified, h: f32) {
     legend(
         ui,
         &[
-            entry("coherence γ²", COHERENCE_C, false),
-            entry("γ² needed to enter the fit", theme::TEXT, true),
+            entry(tr("coherence γ²"), COHERENCE_C, false),
+            entry(tr("γ² needed to enter the fit"), theme::TEXT, true),
         ],
     );
     let resp = Plot::new("ridelab_seat_pair_coherence")
@@ -256,14 +269,14 @@ fn coherence_plot(ui: &mut Ui, id: &Identified, h: f32) {
         .y_axis_min_width(48.0)
         .show(ui, |p| {
             p.line(
-                Line::new("coherence", points(id, &id.spectrum.coherence))
+                Line::new(tr("coherence"), points(id, &id.spectrum.coherence))
                     .color(COHERENCE_C)
                     .width(1.4),
             );
             let f = &id.spectrum.f_hz;
             let ends = [f.first(), f.last()].map(|x| [x.copied().unwrap_or(0.0), MIN_COHERENCE]);
             p.line(
-                Line::new("fit threshold", ends.to_vec())
+                Line::new(tr("fit threshold"), ends.to_vec())
                     .color(theme::TEXT)
                     .style(LineStyle::dashed_dense()),
             );
@@ -271,11 +284,14 @@ fn coherence_plot(ui: &mut Ui, id: &Identified, h: f32) {
     describe::expose(
         ui,
         resp.response.id,
-        "Plot of the coherence between the floor and seat records over frequency",
-        &format!(
-            "mean γ² {} over the fit band; {} bins fitted (γ² ≥ {MIN_COHERENCE})",
-            format_sig(id.coherence_mean, 3),
-            id.bins_fitted
+        tr("Plot of the coherence between the floor and seat records over frequency"),
+        &trf(
+            "mean γ² {mean} over the fit band; {bins} bins fitted (γ² ≥ {min})",
+            &[
+                ("mean", &sig(id.coherence_mean, 3)),
+                ("bins", &id.bins_fitted),
+                ("min", &num(&MIN_COHERENCE.to_string())),
+            ],
         ),
     );
 }
@@ -289,7 +305,7 @@ pub(super) fn readout(app: &mut RideLabApp, ui: &mut Ui) {
         return;
     };
     ui.add_space(8.0);
-    ui.label(RichText::new("Identified from the seat record").strong());
+    ui.label(RichText::new(tr("Identified from the seat record")).strong());
     let id = match result {
         Ok(id) => id,
         Err(e) => {
@@ -306,37 +322,44 @@ pub(super) fn readout(app: &mut RideLabApp, ui: &mut Ui) {
         .and_then(|(_, r)| r.as_ref().ok())
         .map(|i| i.measured.seat_percent);
     let rows = [
-        format!("Identified f_n: {} Hz", format_sig(id.f_n_hz, 4)),
-        format!("Identified ζ: {}", format_sig(id.zeta, 4)),
-        format!(
-            "Identified k_seat: {} N/m (m_seat {} kg)",
-            format_sig(id.k_seat, 5),
-            format_sig(id.m_seat, 4)
+        trf(
+            "Identified f_n: {value} Hz",
+            &[("value", &sig(id.f_n_hz, 4))],
         ),
-        format!("Identified c_seat: {} N·s/m", format_sig(id.c_seat, 5)),
-        format!(
-            "Mean coherence: {} ({} averages, Δf {} Hz)",
-            format_sig(id.coherence_mean, 3),
-            id.averages,
-            format_sig(id.resolution_hz, 3)
+        trf("Identified ζ: {value}", &[("value", &sig(id.zeta, 4))]),
+        trf(
+            "Identified k_seat: {k} N/m (m_seat {m} kg)",
+            &[("k", &sig(id.k_seat, 5)), ("m", &sig(id.m_seat, 4))],
         ),
-        format!(
-            "SEAT measured: {} %",
-            measured.map_or("—".to_owned(), |m| format_sig(m, 4))
+        trf(
+            "Identified c_seat: {value} N·s/m",
+            &[("value", &sig(id.c_seat, 5))],
         ),
-        format!(
-            "SEAT of the fitted seat: {} %",
-            format_sig(id.seat_percent, 4)
+        trf(
+            "Mean coherence: {mean} ({n} averages, Δf {df} Hz)",
+            &[
+                ("mean", &sig(id.coherence_mean, 3)),
+                ("n", &id.averages),
+                ("df", &sig(id.resolution_hz, 3)),
+            ],
+        ),
+        trf(
+            "SEAT measured: {value} %",
+            &[("value", &measured.map_or("—".to_owned(), |m| sig(m, 4)))],
+        ),
+        trf(
+            "SEAT of the fitted seat: {value} %",
+            &[("value", &sig(id.seat_percent, 4))],
         ),
     ];
     for row in rows {
         ui.add(egui::Label::new(RichText::new(row).monospace()).wrap());
     }
     if ui
-        .button("Use these values")
-        .on_hover_text(
+        .button(tr("Use these values"))
+        .on_hover_text(tr(
             "Set k_seat and c_seat to the identified seat's (undo: Paper defaults, or the sliders)",
-        )
+        ))
         .clicked()
     {
         app.use_identified(id.k_seat, id.c_seat);
