@@ -9,7 +9,7 @@
 
 use egui::Ui;
 
-use crate::analysis::tune::TuneSettings;
+use crate::analysis::tune::{Best, TuneSettings};
 use crate::app::extras::tune::{edges_in_words, grid_picker, travel_limit_field};
 use crate::app::extras::{ExtrasAction, Heatmap};
 use crate::app::i18n::{num, tr, trf};
@@ -159,21 +159,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
     };
     let done = job.is_done();
     let p = job.progress() as f32;
-    let domain = match job.map().domain {
-        Domain::Frequency => tr("frequency domain"),
-        Domain::Time => tr("time domain"),
-    };
-    let text = if done {
-        trf("map complete ({domain})", &[("domain", &domain)])
-    } else {
-        trf(
-            "computing… {percent} % ({domain})",
-            &[
-                ("percent", &num(&format!("{:.0}", p * 100.0))),
-                ("domain", &domain),
-            ],
-        )
-    };
+    let text = progress_text(done, p, job.map().domain);
     ui.add(
         egui::ProgressBar::new(p)
             .text(text)
@@ -205,44 +191,12 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
             ),
         );
     }
-    let limit_mm = limit * 1000.0;
     let by = if stroke.is_some() {
         "seat_stroke"
     } else {
         tr("the travel limit")
     };
-    if !done {
-        ui.label(tr("The best cell is marked when the map is complete."));
-    } else if let Some(b) = best {
-        ui.label(trf(
-            "Best (star) within {limit} mm of travel ({by}): k_seat = {k} N/m, c_seat = \
-             {c} N·s/m: {metric} = {value} {unit}, travel {travel} mm. Click a cell to use it.",
-            &[
-                ("limit", &num(&format!("{limit_mm:.0}"))),
-                ("by", &by),
-                ("k", &num(&format!("{:.0}", b.k_seat))),
-                ("c", &num(&format!("{:.0}", b.c_seat))),
-                ("metric", &name),
-                ("value", &num(&format!("{:.4}", b.value))),
-                ("unit", &unit),
-                ("travel", &num(&format!("{:.1}", b.travel * 1000.0))),
-            ],
-        ));
-        if b.on_edge {
-            ui.colored_label(
-                ui.visuals().warn_fg_color,
-                trf(
-                    "The best cell lies on the edge of the grid: {edges}; widen that range.",
-                    &[("edges", &edges_in_words(&b.edges))],
-                ),
-            );
-        }
-    } else {
-        ui.label(trf(
-            "No cell keeps the seat travel within {limit} mm ({by}).",
-            &[("limit", &num(&format!("{limit_mm:.0}"))), ("by", &by)],
-        ));
-    }
+    best_lines(ui, done.then_some(best), limit, by, (name, unit));
     for a in actions {
         match a {
             ExtrasAction::SetVehicle { param, value } => {
@@ -250,6 +204,73 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
                     app.notice(trf("Tuning map on this floor: {error}", &[("error", &e)]));
                 }
             }
+        }
+    }
+}
+
+/// The progress bar's text: done or how far, and in which domain the cells are computed.
+fn progress_text(done: bool, p: f32, domain: Domain) -> String {
+    let domain = match domain {
+        Domain::Frequency => tr("frequency domain"),
+        Domain::Time => tr("time domain"),
+    };
+    if done {
+        trf("map complete ({domain})", &[("domain", &domain)])
+    } else {
+        trf(
+            "computing… {percent} % ({domain})",
+            &[
+                ("percent", &num(&format!("{:.0}", p * 100.0))),
+                ("domain", &domain),
+            ],
+        )
+    }
+}
+
+/// The best cell within `limit` (m) in words, set `by` the seat's stroke or the travel limit;
+/// `best` is `None` until the map is complete.
+fn best_lines(
+    ui: &mut Ui,
+    best: Option<Option<Best>>,
+    limit: f64,
+    by: &str,
+    (name, unit): (&str, &str),
+) {
+    let limit_mm = limit * 1000.0;
+    match best {
+        None => {
+            ui.label(tr("The best cell is marked when the map is complete."));
+        }
+        Some(Some(b)) => {
+            ui.label(trf(
+                "Best (star) within {limit} mm of travel ({by}): k_seat = {k} N/m, c_seat = \
+                 {c} N·s/m: {metric} = {value} {unit}, travel {travel} mm. Click a cell to use it.",
+                &[
+                    ("limit", &num(&format!("{limit_mm:.0}"))),
+                    ("by", &by),
+                    ("k", &num(&format!("{:.0}", b.k_seat))),
+                    ("c", &num(&format!("{:.0}", b.c_seat))),
+                    ("metric", &name),
+                    ("value", &num(&format!("{:.4}", b.value))),
+                    ("unit", &unit),
+                    ("travel", &num(&format!("{:.1}", b.travel * 1000.0))),
+                ],
+            ));
+            if b.on_edge {
+                ui.colored_label(
+                    ui.visuals().warn_fg_color,
+                    trf(
+                        "The best cell lies on the edge of the grid: {edges}; widen that range.",
+                        &[("edges", &edges_in_words(&b.edges))],
+                    ),
+                );
+            }
+        }
+        Some(None) => {
+            ui.label(trf(
+                "No cell keeps the seat travel within {limit} mm ({by}).",
+                &[("limit", &num(&format!("{limit_mm:.0}"))), ("by", &by)],
+            ));
         }
     }
 }
