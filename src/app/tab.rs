@@ -81,3 +81,30 @@ impl Tab {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::app::i18n::{Lang, install, set_current};
+
+    #[test]
+    fn titles_follow_the_language_and_the_name_stays_english() {
+        install(
+            Lang::De,
+            r#"{"Modes": "Eigenformen", "Seat tuning map": "Sitzabstimmung"}"#,
+        )
+        .unwrap();
+        set_current(Lang::De);
+        assert_eq!(Tab::Modes.label(), "Eigenformen");
+        assert_eq!(Tab::Modes.short_label(), "Eigenformen");
+        assert_eq!(Tab::TuningMap.label(), "Sitzabstimmung");
+        // Not in the table: English.
+        assert_eq!(Tab::TuningMap.medium_label(), "Tuning map");
+        assert_eq!(Tab::TuningMap.name(), "Seat tuning map");
+        set_current(Lang::En);
+        assert_eq!(Tab::Modes.label(), "Modes");
+        for t in Tab::ALL {
+            assert_eq!(t.label(), t.name());
+        }
+    }
+}
