@@ -179,7 +179,7 @@ impl RideLabApp {
             "mode": self.layout_mode().name(),
             "present": self.layout.present,
             "touch": self.layout.touch,
-            "tab": self.tab.label(),
+            "tab": self.tab.name(),
             "screen": css(Some(r.screen)),
             "regions": {
                 "controls": css(r.controls),
@@ -514,7 +514,7 @@ fn file_buttons(app: &mut RideLabApp, ui: &mut Ui) {
     }
     if ui
         .button(tr("Open record…"))
-        .on_hover_text(tr(super::record::OPEN_RECORD_HOVER))
+        .on_hover_text(super::record::open_record_hover())
         .clicked()
     {
         app.outbox.push(PlatformRequest::OpenRecord);

@@ -99,6 +99,10 @@ pub fn apply(ctx: &egui::Context, look: Look, applied: &mut Option<Look>) {
     *applied = Some(look);
     let k = if look.present { 1.35 } else { 1.0 };
     ctx.all_styles_mut(|style| {
+        // Slider and drag-value numbers with the page's decimal mark.
+        style.number_formatter = egui::style::NumberFormatter::new(|v, decimals| {
+            super::i18n::num(&egui::emath::format_with_decimals_in_range(v, decimals))
+        });
         style.text_styles = [
             (
                 TextStyle::Heading,

@@ -345,6 +345,7 @@ impl TuneView {
             ui.label("k:");
             ui.add(
                 egui::DragValue::new(&mut k0)
+                    .custom_parser(crate::app::i18n::parse_number)
                     .range(100.0..=k1 * 0.99)
                     .speed(50.0),
             )
@@ -352,6 +353,7 @@ impl TuneView {
             ui.label("–");
             ui.add(
                 egui::DragValue::new(&mut k1)
+                    .custom_parser(crate::app::i18n::parse_number)
                     .range(k0 * 1.01..=1e7)
                     .speed(50.0),
             )
@@ -359,6 +361,7 @@ impl TuneView {
             ui.label("N/m   c:");
             ui.add(
                 egui::DragValue::new(&mut c0)
+                    .custom_parser(crate::app::i18n::parse_number)
                     .range(1.0..=c1 * 0.99)
                     .speed(10.0),
             )
@@ -366,6 +369,7 @@ impl TuneView {
             ui.label("–");
             ui.add(
                 egui::DragValue::new(&mut c1)
+                    .custom_parser(crate::app::i18n::parse_number)
                     .range(c0 * 1.01..=1e6)
                     .speed(10.0),
             )
@@ -523,6 +527,7 @@ pub(crate) fn travel_limit_field(ui: &mut egui::Ui, label: &str, limit_m: &mut f
     if ui
         .add(
             egui::DragValue::new(&mut mm)
+                .custom_parser(crate::app::i18n::parse_number)
                 .range(1.0..=500.0)
                 .speed(0.5)
                 .suffix(" mm"),

@@ -194,6 +194,12 @@ pub fn parse_text(text: &str) -> String {
     }
 }
 
+/// A number typed in a drag value of the page: the point or the language's decimal mark
+/// (`DragValue::custom_parser`).
+pub fn parse_number(text: &str) -> Option<f64> {
+    parse_text(text.trim()).parse().ok()
+}
+
 /// The keys that are not literals in a `tr("…")` call (texts made from the engine's tables:
 /// the parameters' meanings, the roads' descriptions, the comfort classes, …), so the
 /// key list has them.

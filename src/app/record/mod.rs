@@ -409,6 +409,7 @@ fn toolbar(app: &mut RideLabApp, ui: &mut Ui) {
             ui.label(tr("model starts at"));
             ui.add(
                 egui::DragValue::new(&mut app.record.shift_s)
+                    .custom_parser(crate::app::i18n::parse_number)
                     .speed(0.05)
                     .range(-1.0e5..=1.0e5)
                     .suffix(" s"),
@@ -417,18 +418,12 @@ fn toolbar(app: &mut RideLabApp, ui: &mut Ui) {
     });
 }
 
-/// The hover text of "Open record…" buttons, in the page's language (in English:
-/// [`OPEN_RECORD_HOVER`]).
+/// The hover text of "Open record…" buttons, in the page's language.
 pub(super) fn open_record_hover() -> &'static str {
     tr("An accelerometer record: phyphox \"Raw Data.csv\", \
      Sensor Logger Accelerometer.csv / TotalAcceleration.csv, Physics Toolbox, or a CSV t,x,y,z \
      or t,a (s, m/s²). Or drop the file on the page.")
 }
-
-/// The hover text of "Open record…" buttons, in English (the key of [`open_record_hover`]).
-pub(super) const OPEN_RECORD_HOVER: &str = "An accelerometer record: phyphox \"Raw Data.csv\", \
-     Sensor Logger Accelerometer.csv / TotalAcceleration.csv, Physics Toolbox, or a CSV t,x,y,z \
-     or t,a (s, m/s²). Or drop the file on the page.";
 
 fn empty_state(_app: &RideLabApp, ui: &mut Ui) {
     ui.add_space(12.0);
@@ -607,8 +602,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_open_record_hover_in_english_is_the_constant() {
-        assert_eq!(open_record_hover(), OPEN_RECORD_HOVER);
+    fn the_open_record_hover_names_the_formats() {
         assert!(open_record_hover().starts_with("An accelerometer record: phyphox"));
     }
 }

@@ -388,17 +388,23 @@ fn source_rows(app: &mut RideLabApp, ui: &mut Ui) {
         let name = ui.label(tr("duration:")).id;
         ui.add(
             egui::DragValue::new(&mut choice.duration_s)
+                .custom_parser(crate::app::i18n::parse_number)
                 .range(0.0..=1.0e5)
                 .speed(1.0)
                 .suffix(" s"),
         )
         .labelled_by(name);
         let name = ui.label(tr("seed:")).id;
-        ui.add(egui::DragValue::new(&mut choice.seed).speed(1.0))
-            .labelled_by(name);
+        ui.add(
+            egui::DragValue::new(&mut choice.seed)
+                .custom_parser(crate::app::i18n::parse_number)
+                .speed(1.0),
+        )
+        .labelled_by(name);
         let name = ui.label(tr("rate:")).id;
         ui.add(
             egui::DragValue::new(&mut choice.rate_hz)
+                .custom_parser(crate::app::i18n::parse_number)
                 .range(1.0..=1.0e5)
                 .speed(1.0)
                 .suffix(" Hz"),
