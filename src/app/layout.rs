@@ -484,6 +484,7 @@ fn file_buttons(app: &mut RideLabApp, ui: &mut Ui) {
     {
         app.copy_link();
     }
+    super::lessons::button(app, ui);
     if ui
         .button("Download CSV")
         .on_hover_text("The current run, every column of `ridelab run` (SI units, rad)")

@@ -29,6 +29,7 @@ mod keys;
 mod language;
 pub mod layout;
 mod legend;
+mod lessons;
 mod mode;
 mod panel;
 mod plots;
@@ -55,6 +56,7 @@ use crate::pipeline::scenario::Scenario;
 use crate::road::RoadSpec;
 use crate::settings::{Key, Value};
 use format::display_value;
+pub use lessons::{Lesson, lessons};
 pub use record::FileKind;
 pub use runs::UI_MAX_STEPS;
 use runs::{Baseline, RunData, RunResult, Study};
@@ -163,6 +165,8 @@ pub struct RideLabApp {
     lang: i18n::Lang,
     /// Whether a link, the saved settings or the picker chose it.
     lang_chosen: bool,
+    /// The "Lessons" window ([`lessons`]).
+    lessons: lessons::LessonsView,
 }
 
 impl Default for RideLabApp {
@@ -196,6 +200,7 @@ impl Default for RideLabApp {
             single_keys_off: false,
             lang: i18n::Lang::En,
             lang_chosen: false,
+            lessons: lessons::LessonsView::default(),
         }
     }
 }
@@ -213,9 +218,11 @@ impl RideLabApp {
         } else {
             i18n::Lang::En
         });
+        lessons::handle_escape(self, ui.ctx());
         keys::handle(self, ui.ctx());
         layout::show(self, ui);
         keys::window(self, ui.ctx());
+        lessons::window(self, ui.ctx());
         table::window(self, ui.ctx());
         record::drop_hint(ui.ctx());
     }
