@@ -174,6 +174,8 @@ pub(super) struct LessonsView {
     open: bool,
     /// The lesson last opened (index into [`lessons`]).
     active: Option<usize>,
+    /// The lesson whose text the window shows.
+    shown: usize,
 }
 
 impl RideLabApp {
@@ -189,6 +191,7 @@ impl RideLabApp {
         self.view = lesson.view;
         self.study_mode = lesson.study;
         self.lessons.active = Some(index);
+        self.lessons.shown = index;
     }
 
     /// The lesson last opened (index into [`lessons`]), if any.
@@ -230,7 +233,8 @@ pub(super) fn handle_escape(app: &mut RideLabApp, ctx: &Context) {
     }
 }
 
-/// The window, while open: a short introduction, then each lesson (collapsed to its title).
+/// The window, while open: a short introduction, the lessons' titles (one chosen), then the
+/// chosen lesson: goal, question, what to look at, its buttons.
 pub(super) fn window(app: &mut RideLabApp, ctx: &Context) {
     if !app.lessons.open {
         return;
@@ -238,76 +242,87 @@ pub(super) fn window(app: &mut RideLabApp, ctx: &Context) {
     let screen = ctx.content_rect();
     // A phone: nearly the whole width; wider screens: a column at the right.
     let width = (screen.width() - 24.0).clamp(160.0, 520.0);
+    let all = lessons();
+    let shown = app.lessons.shown.min(all.len() - 1);
     let mut open = true;
     let mut close = false;
     let mut chosen = None;
     let mut copy = None;
+    let mut show = shown;
     egui::Window::new(tr("Lessons"))
         .id(egui::Id::unique("ridelab_lessons"))
         .open(&mut open)
         .collapsible(false)
-        .resizable(true)
+        // Not resizable, and its own scroll area below: the window takes the height of the
+        // lesson shown, up to the screen's, and scrolls beyond it (a window's own scrolling
+        // keeps its first height and hides the rest).
+        .resizable(false)
         .default_width(width)
         .max_width(screen.width() - 16.0)
         .max_height(screen.height() - 32.0)
         .pivot(egui::Align2::RIGHT_TOP)
         .default_pos(screen.right_top() + egui::vec2(-12.0, 48.0))
         .constrain(true)
-        .vscroll(true)
         .show(ctx, |ui| {
-            ui.add(
-                egui::Label::new(tr(
-                    "Each lesson opens its settings (its class link) and the right tab. Ask the \
-                     question first, let the class predict, then look.",
-                ))
-                .wrap(),
-            );
-            for (i, lesson) in lessons().iter().enumerate() {
-                ui.separator();
-                let n = i + 1;
-                let title = trf(
-                    "Lesson {n}: {title}",
-                    &[("n", &n), ("title", &lesson.title)],
-                );
-                egui::CollapsingHeader::new(RichText::new(title).strong())
-                    .id_salt(lesson.id)
-                    .default_open(app.lessons.active == Some(i))
-                    .show(ui, |ui| {
-                        section(ui, tr("Goal"), lesson.goal);
-                        section(ui, tr("Predict"), lesson.question);
-                        section(ui, tr("Look at"), lesson.look_at);
-                        ui.horizontal_wrapped(|ui| {
-                            if ui
-                                .button(
-                                    RichText::new(trf("Open lesson {n}", &[("n", &n)])).strong(),
-                                )
-                                .on_hover_text(tr(
-                                    "Apply the lesson's settings (its class link) and show its tab",
-                                ))
-                                .clicked()
-                            {
-                                chosen = Some(i);
-                            }
-                            if ui
-                                .button(trf("Copy the link of lesson {n}", &[("n", &n)]))
-                                .on_hover_text(tr(
-                                    "Copy the lesson's class link, to send to the class",
-                                ))
-                                .clicked()
-                            {
-                                copy = Some(lesson.link);
-                            }
-                        });
-                        if app.lessons.active == Some(i) {
-                            ui.label(RichText::new(tr("Open now.")).italics());
+            egui::ScrollArea::vertical()
+                .id_salt("ridelab_lessons_scroll")
+                .max_height(screen.height() - 120.0)
+                .min_scrolled_height(screen.height() - 120.0)
+                .show(ui, |ui| {
+                    ui.add(
+                        egui::Label::new(tr(
+                            "Each lesson opens its settings (its class link) and the right tab. \
+                             Ask the question first, let the class predict, then look.",
+                        ))
+                        .wrap(),
+                    );
+                    ui.separator();
+                    for (i, lesson) in all.iter().enumerate() {
+                        let n = i + 1;
+                        let title = trf(
+                            "Lesson {n}: {title}",
+                            &[("n", &n), ("title", &lesson.title)],
+                        );
+                        if ui.selectable_label(i == shown, title).clicked() {
+                            show = i;
+                        }
+                    }
+                    ui.separator();
+                    let lesson = &all[shown];
+                    let n = shown + 1;
+                    let h = ui.label(RichText::new(lesson.title).heading());
+                    super::describe::heading(&h, 2);
+                    section(ui, tr("Goal"), lesson.goal);
+                    section(ui, tr("Predict"), lesson.question);
+                    section(ui, tr("Look at"), lesson.look_at);
+                    ui.horizontal_wrapped(|ui| {
+                        if ui
+                            .button(RichText::new(trf("Open lesson {n}", &[("n", &n)])).strong())
+                            .on_hover_text(tr(
+                                "Apply the lesson's settings (its class link) and show its tab",
+                            ))
+                            .clicked()
+                        {
+                            chosen = Some(shown);
+                        }
+                        if ui
+                            .button(trf("Copy the link of lesson {n}", &[("n", &n)]))
+                            .on_hover_text(tr("Copy the lesson's class link, to send to the class"))
+                            .clicked()
+                        {
+                            copy = Some(lesson.link);
                         }
                     });
-            }
-            ui.separator();
-            if ui.button(tr("Close")).clicked() {
-                close = true;
-            }
+                    if app.lessons.active == Some(shown) {
+                        ui.label(RichText::new(tr("This lesson is open.")).italics());
+                    }
+                    ui.separator();
+                    if ui.button(tr("Close")).clicked() {
+                        close = true;
+                    }
+                });
         });
+    app.lessons.shown = show;
     if let Some(i) = chosen {
         app.open_lesson(i);
     }
