@@ -140,6 +140,19 @@ fn opening_a_lesson_from_the_menu_applies_it_and_escape_closes_the_menu() {
     assert_eq!(app.tab(), Tab::TimeHistories);
     assert_eq!(app.view(), View::Displacement);
     assert!(app.notices().is_empty(), "{:?}", app.notices());
+    // "A single bump, 10 cm high and 1 m long".
+    assert_eq!(app.scenario().road.bump_height, 0.10);
+    assert_eq!(app.scenario().road.bump_width, 1.0);
+    // "the notice above the plots says when a real wheel would be off the road", and its
+    // button switches to lift-off, whose notice gives the time in the air.
+    h.get_by_label_contains("The paper's linear tyre pulls the wheels back onto the road");
+    h.get_by_label("Let the wheels leave the road").click();
+    h.run();
+    assert_eq!(
+        h.state().vehicle().contact.tyre_contact,
+        TyreContact::Liftoff
+    );
+    h.get_by_label_contains("Lift-off model: a wheel first leaves the road");
 
     // The tuning-map lesson shows its tab, the record lesson its own.
     h.get_by_label("Lesson 4: A soft or a hard seat").click();
@@ -201,9 +214,16 @@ fn on_a_phone_the_lessons_fit_the_width_and_open_from_more() {
             "{text}: {r:?} is wider than the phone"
         );
     }
+    // The lesson is taller than the phone: the window scrolls to its buttons.
+    h.get_by_label("Open lesson 1").scroll_to_me();
+    h.run();
+    let r = h.get_by_label("Open lesson 1").rect();
+    assert!(r.max.y <= 844.0 && r.max.x <= 390.0, "{r:?}");
     h.get_by_label("Open lesson 1").click();
     h.run();
     assert_eq!(h.state().active_lesson(), Some(0));
+    h.get_by_label("Close").scroll_to_me();
+    h.run();
     h.get_by_label("Close").click();
     h.run();
     assert!(!h.state().lessons_open());
