@@ -486,6 +486,7 @@ fn file_buttons(app: &mut RideLabApp, ui: &mut Ui) {
     {
         app.copy_link();
     }
+    super::lessons::button(app, ui);
     if ui
         .button(tr("Download CSV"))
         .on_hover_text(tr(
