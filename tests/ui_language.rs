@@ -88,8 +88,10 @@ fn a_typed_comma_is_read_in_a_language_that_writes_one() {
     app.language_loaded("fr", Ok(&table_text("fr")));
     let mut h = harness(app);
     h.run();
-    // The typed field of the seat's mass, found by its words in French.
-    let words = &table("fr")["Seat and passenger mass"];
+    // The typed field of the seat's mass (named by its setting name in every language; its
+    // words in French are on screen).
+    assert!(h.query_by_label(&table("fr")["Seat and passenger mass"]).is_some());
+    let words = "m_seat";
     let is_field =
         |n: &egui_kittest::Node<'_>| n.accesskit_node().role() == egui::accesskit::Role::TextInput;
     fn field<'h>(

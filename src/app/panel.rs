@@ -257,7 +257,8 @@ fn slider_widget(
 
 /// A setting in words ("Seat stiffness"), with its canonical name (`k_seat`) in small type
 /// under it, left-aligned in a fixed-width cell; the paper's symbol and the meaning on hover.
-/// The returned label (the words) names the setting's field.
+/// The returned label (the canonical name) names the setting's field, the same in every
+/// language; the field's description says it in words.
 fn name_label(app: &RideLabApp, ui: &mut Ui, key: Key, meaning: &str) -> egui::Response {
     let w = if app.layout.stacked_rows {
         NAME_W_STACKED
@@ -272,10 +273,8 @@ fn name_label(app: &RideLabApp, ui: &mut Ui, key: Key, meaning: &str) -> egui::R
             ui.set_min_width(w);
             ui.vertical(|ui| {
                 ui.spacing_mut().item_spacing.y = 0.0;
-                let words =
-                    ui.add(egui::Label::new(RichText::new(labels::word(key)).strong()).wrap());
-                ui.label(RichText::new(key.name()).monospace().small().weak());
-                words
+                ui.add(egui::Label::new(RichText::new(labels::word(key)).strong()).wrap());
+                ui.label(RichText::new(key.name()).monospace().small().weak())
             })
             .inner
         },
@@ -300,6 +299,8 @@ fn text_field(app: &mut RideLabApp, ui: &mut Ui, key: Key, label: egui::Id, widt
             TextEdit::singleline(&mut text).id_salt(("field", key.name())),
         )
         .labelled_by(label);
+    r.ctx
+        .accesskit_node_builder(r.id, |b| b.set_description(labels::word(key)));
     if r.changed() {
         app.edits.insert(key, text.clone());
     }
