@@ -106,6 +106,9 @@ impl RideLabApp {
                         &[("value", &v)],
                     )),
                 },
+                "controls" | "lock" | "reveal" | "embed" if from == ViewSource::Link => {
+                    errors.extend(self.apply_class_entry(name, v));
+                }
                 _ => {}
             }
         }
@@ -162,6 +165,9 @@ impl RideLabApp {
         }
         if self.language_chosen() {
             push_entry(&mut s, &format!("lang={}", self.language().code()));
+        }
+        for e in self.class_entries() {
+            push_entry(&mut s, &e);
         }
         if s.is_empty() { s } else { format!("#{s}") }
     }
@@ -236,6 +242,9 @@ impl RideLabApp {
         let mut s = self.settings_string();
         if self.language_chosen() {
             push_entry(&mut s, &format!("lang={}", self.language().code()));
+        }
+        for e in self.class_entries() {
+            push_entry(&mut s, &e);
         }
         let hash = if s.is_empty() {
             String::new()

@@ -122,9 +122,12 @@ impl RideLabApp {
 
     /// Whether the controls are shown (side panel, or the sheet on a phone).
     pub fn controls_open(&self) -> bool {
-        self.layout
-            .controls_open
-            .unwrap_or_else(|| !self.layout.present && self.layout_mode().controls_by_default())
+        if !self.any_control_shown() {
+            return false;
+        }
+        self.layout.controls_open.unwrap_or_else(|| {
+            self.embedded() || !self.layout.present && self.layout_mode().controls_by_default()
+        })
     }
 
     /// Shows or hides the controls (on a phone, the sheet; it replaces the full readout).
@@ -157,7 +160,8 @@ impl RideLabApp {
     }
 
     /// `window.ridelab.layout()`: JSON of the last frame's arrangement,
-    /// `{"mode", "present", "touch", "tab", "screen": R, "regions": {"controls": R,
+    /// `{"mode", "present", "touch", "tab", "embed", "reveal", "controls": [names] or null,
+    /// "screen": R, "regions": {"controls": R,
     /// "plots": R, "readout": R}}`, each R `{"x", "y", "width", "height"}` in CSS px from the
     /// canvas's top-left corner (the page's, as the canvas fills it), or `null` when hidden.
     pub fn layout_json(&self) -> String {
@@ -180,6 +184,9 @@ impl RideLabApp {
             "present": self.layout.present,
             "touch": self.layout.touch,
             "tab": self.tab.label(),
+            "embed": self.embedded(),
+            "reveal": self.reveal_mode(),
+            "controls": self.shown_controls(),
             "screen": css(Some(r.screen)),
             "regions": {
                 "controls": css(r.controls),
@@ -240,7 +247,12 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
     app.ensure_run();
     app.step_study(&ctx);
 
-    Panel::top("ridelab_top").show(ui, |ui| top_bar(app, ui, mode));
+    if !app.embedded() {
+        Panel::top("ridelab_top").show(ui, |ui| top_bar(app, ui, mode));
+    } else if !app.notices.is_empty() {
+        // Embedded (`embed=1`): no top bar, the notices still shown.
+        Panel::top("ridelab_top").show(ui, |ui| app.notice_area(ui));
+    }
     let present = app.layout.present;
     if present {
         let r = Panel::top("ridelab_comfort_line")
@@ -484,6 +496,7 @@ fn file_buttons(app: &mut RideLabApp, ui: &mut Ui) {
     {
         app.copy_link();
     }
+    super::share::button(app, ui);
     if ui
         .button("Download CSV")
         .on_hover_text("The current run, every column of `ridelab run` (SI units, rad)")

@@ -15,6 +15,7 @@
 
 mod announce;
 mod bands;
+mod class;
 mod contact_notice;
 #[cfg(test)]
 mod contrast;
@@ -35,6 +36,7 @@ mod plots;
 mod readout;
 mod record;
 mod runs;
+mod share;
 mod tab;
 mod table;
 mod tabs;
@@ -163,6 +165,8 @@ pub struct RideLabApp {
     lang: i18n::Lang,
     /// Whether a link, the saved settings or the picker chose it.
     lang_chosen: bool,
+    /// The class link's view (`controls`, `lock`, `reveal`, `embed`) and "Share with class".
+    class: class::ClassView,
 }
 
 impl Default for RideLabApp {
@@ -196,6 +200,7 @@ impl Default for RideLabApp {
             single_keys_off: false,
             lang: i18n::Lang::En,
             lang_chosen: false,
+            class: class::ClassView::default(),
         }
     }
 }
@@ -213,6 +218,7 @@ impl RideLabApp {
         } else {
             i18n::Lang::En
         });
+        share::window(self, ui.ctx());
         keys::handle(self, ui.ctx());
         layout::show(self, ui);
         keys::window(self, ui.ctx());
@@ -418,6 +424,7 @@ impl RideLabApp {
         self.clamp_time();
         if self.announce {
             let text = match &self.run {
+                Ok(r) if self.answer_hidden() => class::hidden_run_sentence(&r.summary),
                 Ok(r) => announce::run_sentence(&r.summary),
                 Err(e) => announce::refusal_sentence(e),
             };

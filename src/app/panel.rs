@@ -9,6 +9,7 @@
 
 use egui::{CollapsingHeader, RichText, Slider, SliderClamping, TextEdit, Ui};
 
+use super::class::PanelGroup;
 use super::format::{display_value, format_sig};
 use super::{ResetScope, RideLabApp, theme};
 use crate::model::contact::TyreContact;
@@ -58,26 +59,34 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
         .show(ui, |ui| {
             app.layout.stacked_rows = ui.available_width() < GRID_FROM;
             ui.add_space(4.0);
+            let restricted = app.controls_restricted();
             ui.horizontal_wrapped(|ui| {
-                if ui
-                    .button(RichText::new("Paper defaults").strong())
-                    .on_hover_text("Table I of the paper, paper road 1 at 60 km/h, automatic dt")
-                    .clicked()
+                if !restricted
+                    && ui
+                        .button(RichText::new("Paper defaults").strong())
+                        .on_hover_text(
+                            "Table I of the paper, paper road 1 at 60 km/h, automatic dt",
+                        )
+                        .clicked()
                 {
                     app.reset_all();
                 }
                 ui.label(RichText::new("Drag a slider or type a value, then Enter.").small());
             });
             ui.add_space(4.0);
-            CollapsingHeader::new(RichText::new("Speed").strong())
-                .id_salt("speed")
-                .default_open(true)
-                .show(ui, |ui| speed_group(app, ui));
+            if app.group_shown(PanelGroup::Speed) {
+                CollapsingHeader::new(RichText::new("Speed").strong())
+                    .id_salt("speed")
+                    .default_open(true)
+                    .show(ui, |ui| speed_group(app, ui));
+            }
             // The model choice beyond the paper, near the top where it is seen.
-            CollapsingHeader::new(RichText::new("Tyre contact and end stops").strong())
-                .id_salt("contact")
-                .default_open(true)
-                .show(ui, |ui| contact_group(app, ui));
+            if app.group_shown(PanelGroup::Contact) {
+                CollapsingHeader::new(RichText::new("Tyre contact and end stops").strong())
+                    .id_salt("contact")
+                    .default_open(true)
+                    .show(ui, |ui| contact_group(app, ui));
+            }
             let groups = [
                 (Group::Seat, "Seat", true),
                 (Group::Front, "Front suspension", true),
@@ -87,19 +96,27 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
                 (Group::Geometry, "Geometry (where the seat sits)", false),
             ];
             for (group, title, open) in groups {
+                if !app.group_shown(PanelGroup::Vehicle(group)) {
+                    continue;
+                }
                 CollapsingHeader::new(RichText::new(title).strong())
                     .id_salt(title)
-                    .default_open(open)
+                    .default_open(open || restricted)
                     .show(ui, |ui| vehicle_group(app, ui, group));
             }
-            CollapsingHeader::new(RichText::new("Road").strong())
-                .id_salt("road")
-                .default_open(true)
-                .show(ui, |ui| road_group(app, ui));
-            CollapsingHeader::new(RichText::new("Advanced (integrator)").strong())
-                .id_salt("advanced")
-                .default_open(false)
-                .show(ui, |ui| advanced_group(app, ui));
+            if app.group_shown(PanelGroup::Road) {
+                CollapsingHeader::new(RichText::new("Road").strong())
+                    .id_salt("road")
+                    .default_open(true)
+                    .show(ui, |ui| road_group(app, ui));
+            }
+            if app.group_shown(PanelGroup::Advanced) {
+                CollapsingHeader::new(RichText::new("Advanced (integrator)").strong())
+                    .id_salt("advanced")
+                    // (Open when a class link shows only some controls: they are what it is about.)
+                    .default_open(restricted)
+                    .show(ui, |ui| advanced_group(app, ui));
+            }
         });
 }
 
@@ -136,7 +153,7 @@ fn vehicle_group(app: &mut RideLabApp, ui: &mut Ui, group: Group) {
         );
     }
     errors_for(app, ui, &names);
-    if ui.button(format!("Reset {}", group_title(group))).clicked() {
+    if !app.controls_restricted() && ui.button(format!("Reset {}", group_title(group))).clicked() {
         app.reset(ResetScope::Vehicle(group));
     }
 }
@@ -162,6 +179,9 @@ fn number_row(
     meaning: &str,
     slider: Option<((f64, f64), bool)>,
 ) {
+    if !app.control_shown(key) {
+        return;
+    }
     let name = key.name();
     if app.layout.stacked_rows {
         ui.horizontal(|ui| {
@@ -203,7 +223,8 @@ fn slider_widget(
         Some(((lo, hi), log)) if current.is_finite() => {
             let mut v = current;
             let r = ui
-                .add(
+                .add_enabled(
+                    !app.control_locked(key),
                     Slider::new(&mut v, lo..=hi)
                         .logarithmic(log)
                         .clamping(SliderClamping::Never)
@@ -254,11 +275,11 @@ fn text_field(app: &mut RideLabApp, ui: &mut Ui, key: Key, label: egui::Id, widt
         .map(|v| display_value(v, key))
         .unwrap_or_default();
     let mut text = app.edits.get(&key).cloned().unwrap_or(shown);
+    let size = [width, ui.spacing().interact_size.y.max(22.0)];
+    let field = TextEdit::singleline(&mut text).id_salt(("field", key.name()));
     let r = ui
-        .add_sized(
-            [width, ui.spacing().interact_size.y.max(22.0)],
-            TextEdit::singleline(&mut text).id_salt(("field", key.name())),
-        )
+        .add_enabled_ui(!app.control_locked(key), |ui| ui.add_sized(size, field))
+        .inner
         .labelled_by(label);
     if r.changed() {
         app.edits.insert(key, text.clone());
@@ -311,7 +332,14 @@ fn road_setting_info(kind: RoadKind, p: RoadParam) -> Option<((f64, f64), bool, 
 
 fn road_group(app: &mut RideLabApp, ui: &mut Ui) {
     let kind = app.settings.scenario.road.kind;
+    let road_locked = app.control_locked(Key::Road);
     ui.horizontal(|ui| {
+        if !app.control_shown(Key::Road) {
+            return;
+        }
+        if road_locked {
+            ui.disable();
+        }
         let label = ui.label("profile");
         let mut chosen = None;
         egui::ComboBox::from_id_salt("road_kind")
@@ -365,6 +393,9 @@ fn road_group(app: &mut RideLabApp, ui: &mut Ui) {
     keys.push(Key::Road);
     errors_for(app, ui, &keys);
     ui.horizontal(|ui| {
+        if app.controls_restricted() {
+            return;
+        }
         if ui.button("Reset road").clicked() {
             app.reset(ResetScope::Road);
         }
@@ -411,6 +442,9 @@ fn options(key: Key) -> Vec<(Value, &'static str)> {
 /// A row for a setting with a fixed set of values (side, ISO class, coherence) or a
 /// free text (seed).
 fn choice_row(app: &mut RideLabApp, ui: &mut Ui, key: Key) {
+    if !app.control_shown(key) {
+        return;
+    }
     if app.layout.stacked_rows {
         ui.horizontal(|ui| choice_cells(app, ui, key));
     } else {
@@ -440,17 +474,19 @@ fn choice_cells(app: &mut RideLabApp, ui: &mut Ui, key: Key) {
     }
     let shown = current.map(|v| v.text(key)).unwrap_or_default();
     let mut chosen = None;
-    egui::ComboBox::from_id_salt(("choice", name))
-        .selected_text(shown)
-        .show_ui(ui, |ui| {
-            for (v, text) in &options {
-                if ui.selectable_label(Some(*v) == current, *text).clicked() {
-                    chosen = Some(*v);
+    ui.add_enabled_ui(!app.control_locked(key), |ui| {
+        egui::ComboBox::from_id_salt(("choice", name))
+            .selected_text(shown)
+            .show_ui(ui, |ui| {
+                for (v, text) in &options {
+                    if ui.selectable_label(Some(*v) == current, *text).clicked() {
+                        chosen = Some(*v);
+                    }
                 }
-            }
-        })
-        .response
-        .labelled_by(label.id);
+            })
+            .response
+            .labelled_by(label.id)
+    });
     if let Some(v) = chosen
         && Some(v) != current
     {
@@ -463,7 +499,15 @@ fn choice_cells(app: &mut RideLabApp, ui: &mut Ui, key: Key) {
 /// Tyre contact (the paper's linear tyre or lift-off) and the seat and strut end stops.
 fn contact_group(app: &mut RideLabApp, ui: &mut Ui) {
     let current = app.settings.vehicle.contact.tyre_contact;
+    let shown = app.control_shown(Key::TyreContact);
+    let locked = app.control_locked(Key::TyreContact);
     ui.horizontal_wrapped(|ui| {
+        if !shown {
+            return;
+        }
+        if locked {
+            ui.disable();
+        }
         ui.label(RichText::new("Tyre contact:").strong());
         for (v, text) in options(Key::TyreContact) {
             let on = v == Value::TyreContact(current);
@@ -517,7 +561,7 @@ fn contact_group(app: &mut RideLabApp, ui: &mut Ui) {
             Key::KSuspStop,
         ],
     );
-    if ui.button("Reset tyre contact and stops").clicked() {
+    if !app.controls_restricted() && ui.button("Reset tyre contact and stops").clicked() {
         app.reset(ResetScope::Contact);
     }
 }
@@ -534,6 +578,9 @@ fn optional_row(
     word: &str,
     start: f64,
 ) {
+    if !app.control_shown(key) {
+        return;
+    }
     if app.layout.stacked_rows {
         ui.horizontal(|ui| optional_cells(app, ui, key, unit, meaning, word, start));
     } else {
@@ -553,7 +600,13 @@ fn optional_cells(
     let label = name_label(app, ui, key.name(), meaning);
     let unset = app.settings.get(key) == Some(Value::Unset);
     let mut ticked = unset;
-    if ui.checkbox(&mut ticked, word).changed() {
+    if ui
+        .add_enabled(
+            !app.control_locked(key),
+            egui::Checkbox::new(&mut ticked, word),
+        )
+        .changed()
+    {
         let value = if ticked {
             Value::Unset
         } else {
@@ -584,7 +637,7 @@ fn speed_group(app: &mut RideLabApp, ui: &mut Ui) {
         ui.end_row();
     });
     errors_for(app, ui, &[Key::SpeedKmh]);
-    if ui.button("Reset speed").clicked() {
+    if !app.controls_restricted() && ui.button("Reset speed").clicked() {
         app.reset(ResetScope::Speed);
     }
 }
@@ -636,7 +689,7 @@ fn advanced_group(app: &mut RideLabApp, ui: &mut Ui) {
         );
     }
     errors_for(app, ui, &[Key::Dt, Key::Duration, Key::Gamma, Key::Beta]);
-    if ui.button("Reset integrator").clicked() {
+    if !app.controls_restricted() && ui.button("Reset integrator").clicked() {
         app.reset(ResetScope::Advanced);
     }
 }

@@ -427,6 +427,11 @@ fn panel(
             .width(2.0),
         );
     }
+    // Predict-then-reveal: the seat's curves wait for "Reveal".
+    let hidden = dof == 0 && app.answer_hidden();
+    if hidden {
+        lines.clear();
+    }
     let bands = view == View::Acceleration && dof < 2;
     let time_s = app.time_s;
     let resp = base_plot(("ridelab_panel", dof), shape, link, unit).show(ui, |pui| {
@@ -447,13 +452,18 @@ fn panel(
         bands::signed_labels(ui, &resp.transform);
     }
     let (title, _, _) = PANELS[dof];
-    let extra = if bands {
+    // (The comfort lines' description names the seat's a_w: not while it is hidden.)
+    let extra = if bands && !app.answer_hidden() {
         let edges: Vec<f64> = bands::BANDS.iter().map(|b| b.0).collect();
         super::describe::comfort_lines(run, &edges)
     } else {
         String::new()
     };
-    let text = super::describe::curves(app, run, col, scale, unit, &extra);
+    let text = if hidden {
+        super::class::hidden_text().to_owned()
+    } else {
+        super::describe::curves(app, run, col, scale, unit, &extra)
+    };
     // (Worded apart from the title above it, which is its own label.)
     let name = format!(
         "Plot of {}, {} in {unit}",

@@ -138,7 +138,12 @@ fn body(app: &mut RideLabApp, ui: &mut Ui) {
     let s = &run.summary;
     ui.label(RichText::new(run_line(&run)).small());
     ui.add_space(6.0);
-    comfort_frame(ui, &s.seat_comfort);
+    let hidden = app.answer_hidden();
+    if hidden {
+        super::class::reveal_box(app, ui);
+    } else {
+        comfort_frame(ui, &s.seat_comfort);
+    }
     ui.add_space(6.0);
     ui.horizontal(|ui| {
         if app.baseline.is_some() {
@@ -159,18 +164,22 @@ fn body(app: &mut RideLabApp, ui: &mut Ui) {
     let base = base.map(|(_, b)| b);
     ui.add_space(4.0);
     ui.label(RichText::new("Peaks").strong());
-    figure_grid(ui, "peaks_grid", "peak |value|", FIGURES, s, base.as_ref());
+    let figs: Vec<&Figure> = FIGURES.iter().filter(|f| !(hidden && is_seat(f))).collect();
+    figure_grid(ui, "peaks_grid", "peak |value|", &figs, s, base.as_ref());
     ui.add_space(6.0);
-    ui.label(RichText::new("Seat comfort figures").strong());
-    figure_grid(
-        ui,
-        "comfort_grid",
-        "seat, whole run",
-        COMFORT,
-        s,
-        base.as_ref(),
-    );
-    ui.add_space(6.0);
+    if !hidden {
+        ui.label(RichText::new("Seat comfort figures").strong());
+        let figs: Vec<&Figure> = COMFORT.iter().collect();
+        figure_grid(
+            ui,
+            "comfort_grid",
+            "seat, whole run",
+            &figs,
+            s,
+            base.as_ref(),
+        );
+        ui.add_space(6.0);
+    }
     ui.label(RichText::new("Natural frequencies (undamped)").strong());
     for m in &run.modes.modes {
         ui.label(
@@ -242,7 +251,7 @@ fn figure_grid(
     ui: &mut Ui,
     id: &str,
     header: &str,
-    figs: &[Figure],
+    figs: &[&Figure],
     s: &RunSummary,
     base: Option<&RunSummary>,
 ) {
@@ -267,6 +276,11 @@ fn figure_grid(
                 ui.end_row();
             }
         });
+}
+
+/// Whether `f` is a figure of the seat's response (hidden with the answer, `reveal=1`).
+fn is_seat(f: &Figure) -> bool {
+    f.label.starts_with("seat") || f.label == "f_seat"
 }
 
 /// The main peaks of the condensed strip (indices in [`FIGURES`]): seat and body
@@ -309,8 +323,15 @@ pub(super) fn strip(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
     // Rows as high as their text (the button alone keeps its touch-sized height).
     let button_h = ui.spacing().interact_size.y;
     ui.spacing_mut().interact_size.y = 0.0;
+    let hidden = app.answer_hidden();
     ui.horizontal_wrapped(|ui| {
         ui.spacing_mut().item_spacing.y = 2.0;
+        if hidden {
+            whole(ui, RichText::new(super::class::hidden_text()).strong());
+            ui.spacing_mut().interact_size.y = button_h;
+            super::class::reveal_button(app, ui);
+            return;
+        }
         let (rect, _) = ui.allocate_exact_size(egui::vec2(6.0, 20.0), egui::Sense::hover());
         ui.painter().rect_filled(rect, 2.0, color);
         whole(
@@ -337,6 +358,9 @@ pub(super) fn strip(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
         );
         for i in MAIN_PEAKS {
             let f = &FIGURES[i];
+            if hidden && is_seat(f) {
+                continue;
+            }
             let name = f
                 .label
                 .replace(" displacement", "")
@@ -380,6 +404,10 @@ pub(super) fn comfort_line(app: &mut RideLabApp, ui: &mut Ui) {
         }
         return;
     };
+    if app.answer_hidden() {
+        ui.horizontal_wrapped(|ui| super::class::reveal_button(app, ui));
+        return;
+    }
     let c = &run.summary.seat_comfort;
     let color = theme::class_color(c.class);
     let big = ui.text_style_height(&egui::TextStyle::Heading);

@@ -33,7 +33,14 @@ pub struct Figures {
 /// seat's a_w, VDV and comfort class.
 fn row(app: &RideLabApp, name: String, s: &RunSummary) -> Vec<String> {
     let mut cells = vec![name];
+    // Predict-then-reveal: the seat's figures and comfort wait for "Reveal".
+    let hidden = app.answer_hidden();
+    let hide = || super::class::hidden_text().to_owned();
     for (_, dof, _) in PANELS {
+        if hidden && dof == 0 {
+            cells.extend([hide(), hide()]);
+            continue;
+        }
         let (col, scale, _) = column_of(app.view, dof);
         match s.peaks.get(COLUMNS[col]) {
             Some(p) => {
@@ -42,6 +49,10 @@ fn row(app: &RideLabApp, name: String, s: &RunSummary) -> Vec<String> {
             }
             None => cells.extend(["—".to_owned(), "—".to_owned()]),
         }
+    }
+    if hidden {
+        cells.extend([hide(), hide(), hide()]);
+        return cells;
     }
     let c = &s.seat_comfort;
     cells.push(format_sig(c.aw_rms, SIG));
