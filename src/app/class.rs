@@ -259,7 +259,7 @@ impl RideLabApp {
     }
 
     /// Whether the panel shows group `g` (it has a shown control).
-    pub fn group_shown(&self, g: PanelGroup) -> bool {
+    pub(super) fn group_shown(&self, g: PanelGroup) -> bool {
         g.keys(&self.settings)
             .into_iter()
             .any(|k| self.control_shown(k))

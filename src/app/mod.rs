@@ -36,7 +36,7 @@ mod plots;
 mod readout;
 mod record;
 mod runs;
-mod share;
+pub mod share;
 mod tab;
 mod table;
 mod tabs;

@@ -177,14 +177,12 @@ pub(super) fn window(app: &mut RideLabApp, ctx: &Context) {
             ui.horizontal_top(|ui| {
                 ui.vertical(|ui| {
                     ui.set_width(options_w);
+                    link_row(app, ui, &link, &mut close);
+                    ui.separator();
                     egui::ScrollArea::vertical()
                         .id_salt("ridelab_share_options")
-                        .max_height(h - 60.0)
-                        .show(ui, |ui| {
-                            options(app, ui);
-                            ui.separator();
-                            link_row(app, ui, &link, &mut close);
-                        });
+                        .max_height(ui.available_height())
+                        .show(ui, |ui| options(app, ui));
                 });
                 ui.separator();
                 qr_view(ui, &qr, &link, side);
@@ -334,5 +332,7 @@ fn qr_view(ui: &mut Ui, qr: &Result<(usize, Vec<bool>), String>, link: &str, sid
             }
         }
     }
-    super::describe::expose(ui, resp.id, tr("QR code of the class link"), link);
+    let name = tr("QR code of the class link");
+    resp.widget_info(|| egui::WidgetInfo::labeled(egui::WidgetType::Image, true, name));
+    super::describe::expose(ui, resp.id, name, link);
 }
