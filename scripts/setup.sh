@@ -41,14 +41,14 @@ fi
 npm_ok() {
   node -e '
     const lock = require("./package-lock.json").packages;
-    for (const name of ["axe-core", "binaryen", "playwright-core"]) {
+    for (const name of ["axe-core", "binaryen", "jsqr", "playwright-core", "pngjs"]) {
       const want = lock["node_modules/" + name].version;
       const have = require("./node_modules/" + name + "/package.json").version;
       if (want !== have) process.exit(1);
     }' 2>/dev/null
 }
 if ! (cd tests/browser && npm_ok); then
-  say "installing npm tools (axe-core, binaryen, playwright-core) into tests/browser/node_modules"
+  say "installing npm tools (axe-core, binaryen, jsqr, playwright-core, pngjs) into tests/browser/node_modules"
   (cd tests/browser && npm ci --no-audit --no-fund)
 fi
 if [ "$(wasm-opt --version 2>/dev/null | cut -d' ' -f3)" != "132" ]; then

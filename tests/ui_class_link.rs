@@ -79,7 +79,12 @@ fn controls_shows_exactly_the_named_controls() {
 fn the_ordinary_page_has_every_control_and_the_reset_buttons() {
     let mut h = laptop(linked(""));
     h.run();
-    for shown in ["k_seat slider", "k_front slider", "Paper defaults", "Reset seat"] {
+    for shown in [
+        "k_seat slider",
+        "k_front slider",
+        "Paper defaults",
+        "Reset seat",
+    ] {
         h.get_by_label(shown);
     }
     let json: serde_json::Value = serde_json::from_str(&h.state().layout_json()).unwrap();
@@ -107,8 +112,16 @@ fn an_unknown_control_is_named_in_a_notice_and_the_rest_kept() {
 fn a_bad_flag_is_refused_with_a_notice() {
     let app = linked("#reveal=maybe&embed=2");
     let notices = app.notices();
-    assert!(notices.iter().any(|n| n.starts_with("Link: ignored reveal=maybe")));
-    assert!(notices.iter().any(|n| n.starts_with("Link: ignored embed=2")));
+    assert!(
+        notices
+            .iter()
+            .any(|n| n.starts_with("Link: ignored reveal=maybe"))
+    );
+    assert!(
+        notices
+            .iter()
+            .any(|n| n.starts_with("Link: ignored embed=2"))
+    );
     assert!(!app.reveal_mode() && !app.embedded());
 }
 
@@ -117,7 +130,10 @@ fn a_locked_control_is_disabled_and_a_click_changes_nothing() {
     let mut h = laptop(linked("#controls=k_seat,speed_kmh&lock=k_seat"));
     h.run();
     let slider = h.get_by_label("k_seat slider");
-    assert!(slider.accesskit_node().is_disabled(), "k_seat is not locked");
+    assert!(
+        slider.accesskit_node().is_disabled(),
+        "k_seat is not locked"
+    );
     slider.click();
     h.run();
     assert_eq!(h.state().vehicle().k_seat, 8000.0, "the paper's k_seat");
@@ -144,7 +160,10 @@ fn reveal_hides_the_answer_until_reveal_and_a_new_run_hides_it_again() {
     let class = h.state().summary().unwrap().seat_comfort.class.label();
     assert!(h.state().answer_hidden());
     assert!(!shows(&h, "a_w = "), "a_w shown before Reveal");
-    assert!(!shows(&h, &format!("— {class}")), "class shown before Reveal");
+    assert!(
+        !shows(&h, &format!("— {class}")),
+        "class shown before Reveal"
+    );
     assert!(!shows(&h, "MTVV (1 s)"));
     assert!(!shows(&h, "seat displacement"));
     // The seat's plot describes nothing.
@@ -179,7 +198,10 @@ fn reveal_hides_the_answer_until_reveal_and_a_new_run_hides_it_again() {
         })
         .collect();
     assert_eq!(said.len(), 1, "{said:?}");
-    assert!(said[0].contains("90 km/h") && !said[0].contains("a_w"), "{said:?}");
+    assert!(
+        said[0].contains("90 km/h") && !said[0].contains("a_w"),
+        "{said:?}"
+    );
     h.run();
     assert!(h.state().answer_hidden());
     assert!(!shows(&h, "a_w = "), "a_w shown after a new run");
@@ -208,7 +230,10 @@ fn the_view_entries_travel_in_the_address_and_copy_link_but_not_in_the_saved_set
     assert_eq!(saved, "k_seat=9000");
     // A later plain visit (the saved settings, no hash) is the ordinary page; view entries in
     // the saved settings are not restored either.
-    for stored in [saved.as_str(), "k_seat=9000&controls=k_seat&reveal=1&embed=1"] {
+    for stored in [
+        saved.as_str(),
+        "k_seat=9000&controls=k_seat&reveal=1&embed=1",
+    ] {
         let app = RideLabApp::from_settings(Some(stored));
         assert!(!app.controls_restricted(), "{stored}");
         assert!(!app.reveal_mode() && !app.embedded(), "{stored}");
@@ -221,7 +246,10 @@ fn the_view_entries_travel_in_the_address_and_copy_link_but_not_in_the_saved_set
 fn embed_has_no_top_bar_but_the_plots_and_the_controls() {
     let mut h = laptop(linked("#embed=1&controls=k_seat"));
     h.run();
-    assert!(h.query_by_label("Copy link").is_none(), "the top bar is drawn");
+    assert!(
+        h.query_by_label("Copy link").is_none(),
+        "the top bar is drawn"
+    );
     assert!(h.query_by_label("Present").is_none());
     h.get_by_label("k_seat slider");
     let r = h.state().regions();
@@ -275,7 +303,10 @@ fn the_dialog_builds_the_link_and_its_qr_code_decodes_to_it() {
         "https://example.org/ridelab/#k_seat=9000&controls=speed_kmh,k_seat&lock=k_seat&reveal=1"
     );
     let qr = h.get_by_label("QR code of the class link");
-    assert_eq!(qr.accesskit_node().description().as_deref(), Some(link.as_str()));
+    assert_eq!(
+        qr.accesskit_node().description().as_deref(),
+        Some(link.as_str())
+    );
     let side = qr.rect().width();
     assert!(side >= 300.0, "QR code {side} points wide");
     assert!((qr.rect().height() - side).abs() < 1.0, "a square");

@@ -155,7 +155,9 @@ impl RideLab {
         let name = name
             .as_string()
             .ok_or_else(|| JsError::new("ridelab.set(name, value): name must be a string"))?;
-        let value = value_text(&value)?;
+        let value = value_text(&value).ok_or_else(|| {
+            JsError::new("ridelab.set(name, value): value must be a number or a string")
+        })?;
         let (result, requests) = {
             let mut s = self.shared.borrow_mut();
             let result = s.app.handle_set(&name, &value);
@@ -182,17 +184,13 @@ impl RideLab {
     }
 }
 
-/// A setting's value from JS: a number (shortest round-trip text) or a string.
-fn value_text(value: &JsValue) -> Result<String, JsError> {
-    if let Some(v) = value.as_f64() {
-        Ok(v.to_string())
-    } else if let Some(s) = value.as_string() {
-        Ok(s)
-    } else {
-        Err(JsError::new(
-            "ridelab.set(name, value): value must be a number or a string",
-        ))
-    }
+/// A setting's value from JS: a number (shortest round-trip text) or a string; `None` for
+/// anything else (also the rule of the embedding's `ridelab:set`, `embed`).
+pub(super) fn value_text(value: &JsValue) -> Option<String> {
+    value
+        .as_f64()
+        .map(|v| v.to_string())
+        .or_else(|| value.as_string())
 }
 
 /// `study`'s step: a number, a numeric string, `"auto"`, or `null` / `undefined` (automatic).

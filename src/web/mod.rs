@@ -10,6 +10,7 @@
 //! | `pool` | the worker pool: the module compiled once, posted to `navigator.hardwareConcurrency` web workers (`web/ridelab-worker.js`) computing rows of the seat-tuning map |
 //! | `tune_map` | `window.ridelab.tuneMap(options)`: the map as `ridelab tune --json`, on the pool |
 //! | `locator` | `window.ridelab.widgetRect(text)`, the widget locator of the browser tests: only with the cargo feature `test-locator` |
+//! | `embed` | embedding in an `<iframe>`: `ridelab:ready` / `ridelab:run` / `ridelab:error` posted to the parent page, its `ridelab:set` messages applied as `window.ridelab.set` |
 //! | `heap` | `window.ridelab.heapInUse()`, the test build's count of heap bytes in use (a counting allocator): only with `test-locator` |
 //!
 //! Compiled for `wasm32` only (see `lib.rs`). `web/index.html` holds the canvas
@@ -24,6 +25,7 @@
 //! [`PlatformRequest`]: crate::app::PlatformRequest
 
 mod a11y;
+mod embed;
 mod fonts;
 mod handle;
 #[cfg(feature = "test-locator")]
@@ -114,6 +116,8 @@ impl eframe::App for WebApp {
         };
         // Outside the borrow: the platform calls below may run JS synchronously.
         platform::perform(&self.shared, requests);
+        // Embedded: the parent page hears of each new run.
+        embed::after_frame(&self.shared);
         // Files dropped on the canvas: eframe's `drop` listener puts them in this frame's
         // input (once, even if egui runs the frame twice); read them and hand them over on
         // a later frame, routed by content.
@@ -191,6 +195,8 @@ pub fn start() {
 fn restore_app() -> RideLabApp {
     let mut app = RideLabApp::from_settings(platform::saved_settings().as_deref());
     app.set_clock(platform::now_ms);
+    // The class link's QR code starts with the page's own address.
+    app.set_page_address(&platform::page_address());
     app.set_touch_screen(platform::touch_screen());
     app.set_reduced_motion(platform::reduced_motion());
     // Runs, notices and refusals are said in the live region (`a11y`), the link's own too.
@@ -253,6 +259,10 @@ async fn run() -> Result<(), String> {
         .await
         .map_err(|err| format!("could not start the app: {err:?}"))?;
     handle::install(&shared)?;
+    if let Err(e) = embed::install(&shared) {
+        // The page works on its own; say why the parent page hears nothing.
+        web_sys::console::warn_1(&format!("RideLab: no messages to the parent page: {e}").into());
+    }
     platform::listen_for_hash(&shared)?;
     let ctx = shared.borrow().ctx.clone();
     if let Some(ctx) = ctx

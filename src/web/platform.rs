@@ -65,7 +65,7 @@ pub(super) fn current_hash() -> String {
 }
 
 /// The page address without the hash (origin + path + query).
-fn page_address() -> String {
+pub(super) fn page_address() -> String {
     let Some(loc) = window().map(|w| w.location()) else {
         return String::new();
     };

@@ -12,7 +12,8 @@
 // presentation layouts on dist-test/), RIDELAB_SKIP_LINKS=1 (skip links.mjs: bad links and stored settings on dist/),
 // RIDELAB_SKIP_MONKEY=1 (skip monkey.mjs: a warm-up tour and 3 minutes of seeded random input on dist-test/;
 // RIDELAB_MONKEY_SEED, default 1, replays), RIDELAB_SKIP_A11Y=1 (skip a11y.mjs: axe-core, the accessibility
-// tree and the keyboard on dist-test/, about 1.5 minutes).
+// tree and the keyboard on dist-test/, about 1.5 minutes), RIDELAB_SKIP_CLASS=1 (skip class.mjs: class links, embedding
+// and the class link's QR code on dist-test/).
 //
 // Prints one `ok  `/`FAIL` line per check, figures as `figure: …` lines, and finally `N passed, M failed`;
 // exits non-zero on any failure. Screenshots and figures.json land in tests/browser/artifacts/ (gitignored).
@@ -161,6 +162,9 @@ if (process.env.RIDELAB_SKIP_LINKS !== "1") await child("links.mjs", "links", "R
 // tune.mjs: window.ridelab.tuneMap against `ridelab tune --json`, the worker pool (workers 1 vs N, the same JSON), the
 // tuning view on the workers, the one-thread fallback, the no-SIMD message; the map's timings as figures.
 if (process.env.RIDELAB_SKIP_TUNE !== "1") await child("tune.mjs", "tune", "RIDELAB_TUNE_PORT", dist);
+// class.mjs: class links and embedding — a course page on another origin embeds the page (ridelab:ready, :run,
+// :set, :error), a controls=/reveal= link, the "Share with class" QR code read back with jsQR.
+if (process.env.RIDELAB_SKIP_CLASS !== "1") await child("class.mjs", "class", "RIDELAB_CLASS_PORT", dist);
 // a11y.mjs: axe-core, Chromium's accessibility tree and the keyboard alone (the DOM mirror, src/web/a11y).
 if (process.env.RIDELAB_SKIP_A11Y !== "1") await child("a11y.mjs", "a11y", "RIDELAB_A11Y_PORT", dist);
 // monkey.mjs: a warm-up tour, then three minutes of seeded random input and file drops on the test build (it
