@@ -333,6 +333,6 @@ fn qr_view(ui: &mut Ui, qr: &Result<(usize, Vec<bool>), String>, link: &str, sid
         }
     }
     let name = tr("QR code of the class link");
-    resp.widget_info(|| egui::WidgetInfo::labeled(egui::WidgetType::Image, true, name));
+    resp.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, name));
     super::describe::expose(ui, resp.id, name, link);
 }

@@ -12,7 +12,7 @@
 //! | `lastRunMs()` | wall time (ms, `performance.now()`) of the last run of the current scenario |
 //! | `tuneProgress()` | progress of the seat-tuning map, 0 to 1 |
 //! | `tuneMap(options)` | a Promise of the JSON of `ridelab tune --json` for the page's settings with the same options (`grid`, `metric`, `k_seat_range`, `c_seat_range`, `travel_limit`, `paper_speeds`, `combine`) and `workers` (how many web workers, default all; see `tune_map`); rejected with an `Error` naming the option |
-//! | `layout()` | JSON string of the last frame's arrangement: `{mode, present, touch, tab, screen, regions: {controls, plots, readout}}`, each region `{x, y, width, height}` in CSS px or `null` when hidden ([`crate::app::RideLabApp::layout_json`]) |
+//! | `layout()` | JSON string of the last frame's arrangement: `{mode, present, touch, tab, embed, reveal, controls, screen, regions: {controls, plots, readout}}`, each region `{x, y, width, height}` in CSS px or `null` when hidden ([`crate::app::RideLabApp::layout_json`]) |
 //! | `assessRecord(csvText)` | JSON string of the ISO 2631-1 report of an accelerometer record, exactly `ridelab comfort FILE --json`; throws an `Error` naming the line and column; changes nothing on the page |
 //! | `seatOnFloor(floorCsv, seatCsv?)` | JSON string of the seat of the page's vehicle on the floor record (and, with `seatCsv`, the seat identified from the pair), exactly `ridelab seat --floor FLOOR [--seat SEAT] --json` with the page's settings; throws an `Error` naming the file (`floorCsv` / `seatCsv`), the line and the column; changes nothing on the page |
 //! | `recordSummary()` | JSON string of the record open in the Record tab (`{name, shown, report}`), or `null` |

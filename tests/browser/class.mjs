@@ -1,6 +1,6 @@
 // RideLab browser test: class links and embedding (the test build dist-test/ in headless Debian Chromium).
-// A course page on another origin (served here by node on its own port) embeds RideLab in an <iframe> with
-// #embed=1: it receives ridelab:ready and ridelab:run (the summary as an object), a ridelab:set message changes
+// The README's example course page ("Class links and embedding"), served here by node on another origin with its
+// iframe pointed at the test server, embeds RideLab with #embed=1&controls=k_seat,c_seat&reveal=1: it receives ridelab:ready and ridelab:run (the summary as an object), a ridelab:set message changes
 // the run (a new ridelab:run at the new speed), a refused or malformed ridelab:* message posts ridelab:error, and a
 // message of another type is ignored. Then a #controls=…&reveal=1 link through the real page (layout(), the
 // widget locator, "Reveal"), and the "Share with class" dialog: its QR code, read from a screenshot with jsQR
@@ -10,7 +10,7 @@
 // its checks). Env: RIDELAB_DIST (default dist-test), RIDELAB_CLASS_PORT (default: a free port), CHROMIUM
 // (default /usr/bin/chromium). Prints one `ok  `/`FAIL` line per check.
 import { spawn } from "node:child_process";
-import { mkdirSync, mkdtempSync, rmSync } from "node:fs";
+import { mkdirSync, mkdtempSync, readFileSync, rmSync } from "node:fs";
 import { createServer as httpServer } from "node:http";
 import { createServer } from "node:net";
 import { tmpdir } from "node:os";
@@ -52,19 +52,13 @@ await new Promise((ok, fail) => {
   server.once("exit", (code) => fail(new Error(`server exited ${code}`)));
 });
 const base = `http://127.0.0.1:${port}/`;
-const coursePage = `<!doctype html>
-<meta charset="utf-8">
-<title>Course page</title>
-<iframe id="ridelab" src="${base}index.html#embed=1" width="1000" height="640"></iframe>
-<script>
-  window.messages = [];
-  window.foreign = [];
-  addEventListener("message", (e) => {
-    if (e.source !== document.getElementById("ridelab").contentWindow) return window.foreign.push(e.data);
-    window.messages.push(e.data);
-  });
-  window.send = (m) => document.getElementById("ridelab").contentWindow.postMessage(m, "*");
-</script>`;
+// The README's example page, as written but for the address of the iframe.
+const readme = readFileSync(join(root, "README.md"), "utf8");
+const example = readme.split("\n### Class links and embedding\n")[1]?.split("```html\n")[2]?.split("\n```")[0] || "";
+const coursePage = example.replaceAll("https://example.org/ridelab/", base);
+// The messages the page keeps (its `messages`) and a raw postMessage to the iframe (the README's `send` makes
+// only good ridelab:set messages).
+const post = (page, m) => page.evaluate((m) => document.getElementById("ridelab").contentWindow.postMessage(m, "*"), m);
 const course = httpServer((req, res) => {
   res.writeHead(200, { "content-type": "text/html; charset=utf-8", "cache-control": "no-cache" });
   res.end(coursePage);
@@ -104,11 +98,11 @@ async function click(page, text) {
 /// The course page's messages of `type` (waits up to `ms` for `count` of them).
 async function messages(page, type, count = 1, ms = 30000) {
   try {
-    await page.waitForFunction(([t, n]) => window.messages.filter((m) => m && m.type === t).length >= n, [type, count], { timeout: ms });
+    await page.waitForFunction(([t, n]) => messages.filter((m) => m && m.type === t).length >= n, [type, count], { timeout: ms });
   } catch {
     // (fewer: the checks below say so)
   }
-  return page.evaluate((t) => window.messages.filter((m) => m && m.type === t), type);
+  return page.evaluate((t) => messages.filter((m) => m && m.type === t), type);
 }
 
 try {
@@ -116,6 +110,7 @@ try {
   {
     const page = await context.newPage();
     page.on("pageerror", (e) => pageErrors.push(e.message));
+    check("the README has the example course page", example.includes("<iframe") && example.includes("ridelab:set"), `${example.length} characters`);
     await page.goto(`http://localhost:${coursePort}/course.html`, { waitUntil: "load" });
     const ready = await messages(page, "ridelab:ready");
     check("embedded: ridelab:ready is posted once with the version", ready.length === 1 && typeof ready[0].version === "string" && ready[0].version.length > 0, JSON.stringify(ready));
@@ -128,36 +123,41 @@ try {
     );
     const frame = page.frames().find((f) => f.url().startsWith(base));
     const layout = frame ? J(await frame.evaluate(() => window.ridelab.layout())) : {};
-    check("embedded: the #embed=1 page reports embed in layout()", layout.embed === true, JSON.stringify(layout).slice(0, 200));
+    check(
+      "embedded: the README's link is applied (layout(): embed, reveal, controls k_seat, c_seat)",
+      layout.embed === true && layout.reveal === true && JSON.stringify(layout.controls) === JSON.stringify(["k_seat", "c_seat"]),
+      JSON.stringify(layout).slice(0, 200),
+    );
     const copyLink = frame ? await frame.evaluate(() => window.ridelab.widgetRect("Copy link")) : "no frame";
     check("embedded: no top bar (no \"Copy link\" button)", copyLink === null, JSON.stringify(copyLink));
 
     const before = runs.length;
-    await page.evaluate(() => window.send({ type: "ridelab:set", name: "speed_kmh", value: 90 }));
+    // The README's buttons: "120 km/h" sends a ridelab:set.
+    await page.click("button[data-speed='120']");
     const after = await messages(page, "ridelab:run", before + 1);
     const last = after[after.length - 1]?.summary;
-    check("ridelab:set speed_kmh 90: a new ridelab:run at 90 km/h", after.length === before + 1 && last?.speed_kmh === 90, `${after.length} runs, last at ${last?.speed_kmh}`);
+    check("ridelab:set speed_kmh 120: a new ridelab:run at 120 km/h", after.length === before + 1 && last?.speed_kmh === 120, `${after.length} runs, last at ${last?.speed_kmh}`);
+    const logged = await page.evaluate(() => document.getElementById("log").textContent);
+    check("the README page logs ready and both runs", /is ready/.test(logged) && /60 km\/h: seat a_w/.test(logged) && /120 km\/h: seat a_w/.test(logged), JSON.stringify(logged));
     const inFrame = frame ? J(await frame.evaluate(() => window.ridelab.summary())) : {};
-    check("… and the page's own summary() is that run", inFrame.speed_kmh === 90 && inFrame.peaks?.x_seat?.value === last?.peaks?.x_seat?.value);
+    check("… and the page's own summary() is that run", inFrame.speed_kmh === 120 && inFrame.peaks?.x_seat?.value === last?.peaks?.x_seat?.value);
 
-    await page.evaluate(() => window.send({ type: "ridelab:set", name: "speed_kmh", value: 1e308 }));
+    await post(page, { type: "ridelab:set", name: "speed_kmh", value: 1e308 });
     let errors = await messages(page, "ridelab:error", 1);
     check("a refused ridelab:set posts ridelab:error naming the field", errors.length === 1 && errors[0].message.includes("speed_kmh"), JSON.stringify(errors));
-    await page.evaluate(() => window.send({ type: "ridelab:set", value: 1 }));
+    await post(page, { type: "ridelab:set", value: 1 });
     errors = await messages(page, "ridelab:error", 2);
     check("a ridelab:set without a name posts ridelab:error", errors.length === 2 && /name/.test(errors[1].message), JSON.stringify(errors[1]));
-    await page.evaluate(() => window.send({ type: "ridelab:reload" }));
+    await post(page, { type: "ridelab:reload" });
     errors = await messages(page, "ridelab:error", 3);
     check("an unknown ridelab:* type posts ridelab:error naming it", errors.length === 3 && errors[2].message.includes("ridelab:reload"), JSON.stringify(errors[2]));
-    const count = await page.evaluate(() => window.messages.length);
-    await page.evaluate(() => {
-      window.send({ type: "someone-else", name: "speed_kmh", value: 120 });
-      window.send("ridelab:set");
-    });
+    const count = await page.evaluate(() => messages.length);
+    await post(page, { type: "someone-else", name: "speed_kmh", value: 90 });
+    await post(page, "ridelab:set");
     await page.waitForTimeout(1000);
-    const now = await page.evaluate(() => window.messages.length);
+    const now = await page.evaluate(() => messages.length);
     const speed = frame ? J(await frame.evaluate(() => window.ridelab.summary())).speed_kmh : null;
-    check("messages of other types are ignored (no answer, no change)", now === count && speed === 90, `${now - count} answers, speed ${speed}`);
+    check("messages of other types are ignored (no answer, no change)", now === count && speed === 120, `${now - count} answers, speed ${speed}`);
     const runsAtEnd = await messages(page, "ridelab:run", 0, 10);
     check("no refused message posts a run", runsAtEnd.length === before + 1, `${runsAtEnd.length} runs`);
     await page.close();
