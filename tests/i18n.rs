@@ -86,7 +86,7 @@ fn source_keys() -> BTreeSet<String> {
         } else {
             text.as_str()
         };
-        for call in ["tr(\"", "trf(\""] {
+        for call in ["tr(", "trf("] {
             let mut from = 0;
             while let Some(i) = text[from..].find(call) {
                 let at = from + i;
@@ -95,7 +95,11 @@ fn source_keys() -> BTreeSet<String> {
                 if before.is_some_and(|c| c.is_alphanumeric() || c == '_') {
                     continue; // attr(", …
                 }
-                let lit = &text[at + call.len() - 1..];
+                // The literal may be on the next line (rustfmt breaks a long call after `(`).
+                let lit = text[from..].trim_start();
+                if !lit.starts_with('"') {
+                    continue; // not a literal (a `fn tr(key: &str)`, a variable)
+                }
                 let (key, _) = string_literal(lit)
                     .unwrap_or_else(|| panic!("{}: unterminated literal", f.display()));
                 keys.insert(key);

@@ -156,8 +156,10 @@ impl RideLabApp {
         s
     }
 
-    /// The page address's hash: the settings, `present=1` while presenting, and `lang=xx`
-    /// once a language was chosen (`""` for the defaults in the ordinary view).
+    /// The page address's hash: the settings, `present=1` while presenting, `lang=xx` once a
+    /// language was chosen, then a class link's view entries (`controls`, `lock`, `reveal`,
+    /// `embed`: `class`) so that a reload keeps them (`""` for the defaults in the ordinary
+    /// view).
     pub fn address_hash(&self) -> String {
         let mut s = self.settings_string();
         if self.present() {
@@ -237,7 +239,7 @@ impl RideLabApp {
 
     /// "Copy link": the hash of the current settings, for the platform to prefix with the
     /// page address. Presentation mode stays out: students following the teacher's link get
-    /// the ordinary view.
+    /// the ordinary view; a class link's view entries (`class`) stay in.
     pub(super) fn copy_link(&mut self) {
         let mut s = self.settings_string();
         if self.language_chosen() {
