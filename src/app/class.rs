@@ -31,8 +31,6 @@ pub struct ClassView {
     embed: bool,
     /// The page's address without its hash (set by the platform), for the class link's QR code.
     page_address: String,
-    /// The "Share with class" dialog.
-    pub(super) share: super::share::ShareDialog,
 }
 
 /// A group of the controls panel, in the panel's order.

@@ -167,6 +167,8 @@ pub struct RideLabApp {
     lang_chosen: bool,
     /// The class link's view (`controls`, `lock`, `reveal`, `embed`) and "Share with class".
     class: class::ClassView,
+    /// The "Share with class" dialog.
+    share: share::ShareDialog,
 }
 
 impl Default for RideLabApp {
@@ -201,6 +203,7 @@ impl Default for RideLabApp {
             lang: i18n::Lang::En,
             lang_chosen: false,
             class: class::ClassView::default(),
+            share: share::ShareDialog::default(),
         }
     }
 }

@@ -277,10 +277,14 @@ fn text_field(app: &mut RideLabApp, ui: &mut Ui, key: Key, label: egui::Id, widt
     let mut text = app.edits.get(&key).cloned().unwrap_or(shown);
     let size = [width, ui.spacing().interact_size.y.max(22.0)];
     let field = TextEdit::singleline(&mut text).id_salt(("field", key.name()));
-    let r = ui
-        .add_enabled_ui(!app.control_locked(key), |ui| ui.add_sized(size, field))
-        .inner
-        .labelled_by(label);
+    // (A locked control in a disabled scope; the ordinary one as before, no scope in the grid.)
+    let r = if app.control_locked(key) {
+        ui.add_enabled_ui(false, |ui| ui.add_sized(size, field))
+            .inner
+    } else {
+        ui.add_sized(size, field)
+    }
+    .labelled_by(label);
     if r.changed() {
         app.edits.insert(key, text.clone());
     }
@@ -474,7 +478,7 @@ fn choice_cells(app: &mut RideLabApp, ui: &mut Ui, key: Key) {
     }
     let shown = current.map(|v| v.text(key)).unwrap_or_default();
     let mut chosen = None;
-    ui.add_enabled_ui(!app.control_locked(key), |ui| {
+    let combo = |ui: &mut Ui| {
         egui::ComboBox::from_id_salt(("choice", name))
             .selected_text(shown)
             .show_ui(ui, |ui| {
@@ -486,7 +490,12 @@ fn choice_cells(app: &mut RideLabApp, ui: &mut Ui, key: Key) {
             })
             .response
             .labelled_by(label.id)
-    });
+    };
+    if app.control_locked(key) {
+        ui.add_enabled_ui(false, combo);
+    } else {
+        combo(ui);
+    }
     if let Some(v) = chosen
         && Some(v) != current
     {

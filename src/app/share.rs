@@ -56,7 +56,7 @@ impl RideLabApp {
             .copied()
             .filter(|k| self.control_locked(*k))
             .collect();
-        self.class.share = ShareDialog {
+        self.share = ShareDialog {
             open: true,
             shown,
             locked,
@@ -68,12 +68,12 @@ impl RideLabApp {
 
     /// Whether the "Share with class" dialog is open.
     pub fn share_open(&self) -> bool {
-        self.class.share.open
+        self.share.open
     }
 
     /// Closes the dialog.
     pub fn close_share(&mut self) {
-        self.class.share.open = false;
+        self.share.open = false;
     }
 
     /// Every control the panel has now, in its order.
@@ -87,7 +87,7 @@ impl RideLabApp {
     /// The hash of the dialog's link: the settings, then `present`, `lang`, `controls`, `lock`,
     /// `reveal`, `embed` as chosen (`""` when there is nothing to carry).
     pub fn share_hash(&self) -> String {
-        let d = &self.class.share;
+        let d = &self.share;
         let all = self.panel_keys();
         let shown: Vec<Key> = all
             .iter()
@@ -126,7 +126,7 @@ impl RideLabApp {
 
     /// Ticks or unticks control `key` in the dialog (`shown`, or `lock` when `lock`).
     pub fn share_choose(&mut self, key: Key, lock: bool, on: bool) {
-        let d = &mut self.class.share;
+        let d = &mut self.share;
         let list = if lock { &mut d.locked } else { &mut d.shown };
         list.retain(|k| *k != key);
         if on {
@@ -151,7 +151,7 @@ pub(super) fn button(app: &mut RideLabApp, ui: &mut Ui) {
 
 /// The dialog, while open.
 pub(super) fn window(app: &mut RideLabApp, ctx: &Context) {
-    if !app.class.share.open {
+    if !app.share.open {
         return;
     }
     // Escape closes the dialog (and nothing else this frame).
@@ -239,7 +239,7 @@ fn options(app: &mut RideLabApp, ui: &mut Ui) {
         ))
         .wrap(),
     );
-    let d = &mut app.class.share;
+    let d = &mut app.share;
     ui.checkbox(
         &mut d.reveal,
         tr("Predict, then reveal: hide the comfort figures and the seat's curve until Reveal"),
@@ -253,16 +253,16 @@ fn options(app: &mut RideLabApp, ui: &mut Ui) {
     ui.horizontal(|ui| {
         ui.label(RichText::new(tr("Controls to show")).strong());
         if ui.small_button(tr("All")).clicked() {
-            app.class.share.shown = app.panel_keys();
+            app.share.shown = app.panel_keys();
         }
         if ui.small_button(tr("None")).clicked() {
-            app.class.share.shown.clear();
+            app.share.shown.clear();
         }
     });
     for g in PanelGroup::ALL {
         ui.label(RichText::new(g.title()).strong().small());
         for key in g.keys(&app.settings) {
-            let d = &app.class.share;
+            let d = &app.share;
             let mut shown = d.shown.contains(&key);
             let mut locked = d.locked.contains(&key);
             let (show_changed, lock_changed) = ui
