@@ -356,3 +356,16 @@ fn a_qr_code_decodes_at_every_size_and_a_too_long_link_is_refused() {
     let e = qr_modules(&long).unwrap_err();
     assert!(e.contains("too long for a QR code"), "{e}");
 }
+
+#[test]
+fn an_empty_controls_list_leaves_the_plots_alone() {
+    let mut h = laptop(linked("#controls=&embed=1"));
+    h.run();
+    let app = h.state();
+    assert_eq!(app.shown_controls(), Some(vec![]));
+    assert!(!app.controls_open(), "an empty controls panel is drawn");
+    assert!(app.regions().controls.is_none());
+    assert!(app.regions().plots.is_some());
+    assert!(h.query_by_label("speed_kmh slider").is_none());
+    assert_eq!(app.address_hash(), "#controls=&embed=1");
+}
