@@ -287,7 +287,7 @@ fn the_dialog_builds_the_link_and_its_qr_code_decodes_to_it() {
     h.run();
     assert!(h.state().share_open());
     // Show only the seat's stiffness and the speed, lock the stiffness, reveal.
-    h.get_by_label("None").click();
+    h.get_by_label("Show none").click();
     h.run();
     h.get_by_label("Show k_seat").click();
     h.run();

@@ -252,10 +252,10 @@ fn options(app: &mut RideLabApp, ui: &mut Ui) {
     ui.add_space(4.0);
     ui.horizontal(|ui| {
         ui.label(RichText::new(tr("Controls to show")).strong());
-        if ui.small_button(tr("All")).clicked() {
+        if ui.small_button(tr("Show all")).clicked() {
             app.share.shown = app.panel_keys();
         }
-        if ui.small_button(tr("None")).clicked() {
+        if ui.small_button(tr("Show none")).clicked() {
             app.share.shown.clear();
         }
     });
