@@ -279,6 +279,62 @@ fn decode(n: usize, modules: &[bool], px: usize) -> String {
     grids[0].decode().expect("the code decodes").1
 }
 
+/// Every filled rectangle (rect, colour) of the last frame's shapes.
+fn painted_rects(h: &Harness<'_, RideLabApp>) -> Vec<(egui::Rect, egui::Color32)> {
+    fn walk(shape: &egui::Shape, out: &mut Vec<(egui::Rect, egui::Color32)>) {
+        match shape {
+            egui::Shape::Rect(r) => out.push((r.rect, r.fill)),
+            egui::Shape::Vec(v) => v.iter().for_each(|s| walk(s, out)),
+            _ => {}
+        }
+    }
+    let mut out = Vec::new();
+    for c in &h.output().shapes {
+        walk(&c.shape, &mut out);
+    }
+    out
+}
+
+/// Decodes the QR code the dialog painted in `area`: a white square with black rectangles on
+/// it, rasterised at one pixel per point.
+fn decode_painted(h: &Harness<'_, RideLabApp>, area: egui::Rect) -> String {
+    let rects = painted_rects(h);
+    assert!(
+        rects
+            .iter()
+            .any(|(r, c)| *c == egui::Color32::WHITE && (r.width() - area.width()).abs() < 1.0),
+        "no white square under the code"
+    );
+    let dark: Vec<egui::Rect> = rects
+        .iter()
+        .filter(|(r, c)| *c == egui::Color32::BLACK && area.expand(0.5).contains_rect(*r))
+        .map(|(r, _)| *r)
+        .collect();
+    assert!(dark.len() > 50, "{} dark modules painted", dark.len());
+    let side = area.width().round() as usize;
+    let mut image = vec![255u8; side * side];
+    for r in &dark {
+        let (x0, y0) = (
+            (r.min.x - area.min.x).round(),
+            (r.min.y - area.min.y).round(),
+        );
+        let (x1, y1) = (
+            (r.max.x - area.min.x).round(),
+            (r.max.y - area.min.y).round(),
+        );
+        for y in (y0 as usize)..(y1 as usize).min(side) {
+            for x in (x0 as usize)..(x1 as usize).min(side) {
+                image[y * side + x] = 0;
+            }
+        }
+    }
+    let mut prepared =
+        rqrr::PreparedImage::prepare_from_greyscale(side, side, |x, y| image[y * side + x]);
+    let grids = prepared.detect_grids();
+    assert_eq!(grids.len(), 1, "one QR code in the painted square");
+    grids[0].decode().expect("the painted code decodes").1
+}
+
 #[test]
 fn the_dialog_builds_the_link_and_its_qr_code_decodes_to_it() {
     let mut h = laptop(linked("#k_seat=9000"));
@@ -310,7 +366,9 @@ fn the_dialog_builds_the_link_and_its_qr_code_decodes_to_it() {
     let side = qr.rect().width();
     assert!(side >= 300.0, "QR code {side} points wide");
     assert!((qr.rect().height() - side).abs() < 1.0, "a square");
-    // The code the dialog paints is the link's.
+    // The code the dialog paints is the link's: its black rectangles on the white square, as
+    // drawn in the last frame, rasterised and decoded.
+    assert_eq!(decode_painted(&h, qr.rect()), link);
     let (n, modules) = qr_modules(&link).unwrap();
     assert_eq!(decode(n, &modules, 4), link);
     // "Copy link" in the dialog copies the class link's hash.
