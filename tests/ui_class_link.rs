@@ -345,9 +345,9 @@ fn the_dialog_builds_the_link_and_its_qr_code_decodes_to_it() {
     // Show only the seat's stiffness and the speed, lock the stiffness, reveal.
     h.get_by_label("Show none").click();
     h.run();
-    h.get_by_label("Show k_seat").click();
+    h.get_by_label("Show Seat stiffness (k_seat)").click();
     h.run();
-    h.get_by_label("Show speed_kmh").click();
+    h.get_by_label("Show Speed (speed_kmh)").click();
     h.run();
     h.get_by_label("Lock k_seat").click();
     h.run();

@@ -275,7 +275,10 @@ fn options(app: &mut RideLabApp, ui: &mut Ui) {
                                 &[("word", &word(key)), ("name", &key.name())],
                             ),
                         )
-                        .accessible_name(trf("Show {name}", &[("name", &key.name())]))
+                        .accessible_name(trf(
+                            "Show {word} ({name})",
+                            &[("word", &word(key)), ("name", &key.name())],
+                        ))
                         .changed();
                     let l = ui
                         .add_enabled(shown, egui::Checkbox::new(&mut locked, tr("lock")))
