@@ -427,3 +427,24 @@ fn an_empty_controls_list_leaves_the_plots_alone() {
     assert!(h.query_by_label("speed_kmh slider").is_none());
     assert_eq!(app.address_hash(), "#controls=&embed=1");
 }
+
+#[test]
+fn an_embedded_phone_can_open_its_controls_again() {
+    let mut h = Harness::builder()
+        .with_size(vec2(390.0, 844.0))
+        .build_ui_state(
+            |ui, app: &mut RideLabApp| app.ui(ui),
+            linked("#embed=1&controls=k_seat"),
+        );
+    h.run();
+    assert!(h.state().controls_open(), "the chosen controls are shown");
+    h.get_by_label("k_seat slider");
+    h.get_by_label("Close controls").click();
+    h.run();
+    assert!(!h.state().controls_open());
+    assert!(h.query_by_label("More").is_none(), "the top bar is drawn");
+    h.get_by_label("Controls").click();
+    h.run();
+    assert!(h.state().controls_open());
+    h.get_by_label("k_seat slider");
+}

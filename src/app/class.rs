@@ -318,6 +318,22 @@ impl RideLabApp {
     }
 }
 
+/// Embedded (`embed=1`): instead of the top bar, the notices, and on a phone whose controls
+/// sheet was closed a button to open it again (nothing when there is neither).
+pub(super) fn embedded_bar(app: &mut RideLabApp, ui: &mut Ui, mode: super::mode::Mode) {
+    let reopen =
+        mode == super::mode::Mode::Phone && app.any_control_shown() && !app.controls_open();
+    if !reopen && app.notices.is_empty() {
+        return;
+    }
+    egui::Panel::top("ridelab_top").show(ui, |ui| {
+        if reopen && ui.button(RichText::new(tr("Controls")).strong()).clicked() {
+            app.set_controls_open(true);
+        }
+        app.notice_area(ui);
+    });
+}
+
 /// The live region's sentence for a run whose answer is hidden.
 pub(super) fn hidden_run_sentence(s: &RunSummary) -> String {
     trf(

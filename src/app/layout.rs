@@ -247,11 +247,10 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
     app.ensure_run();
     app.step_study(&ctx);
 
-    if !app.embedded() {
+    if app.embedded() {
+        super::class::embedded_bar(app, ui, mode);
+    } else {
         Panel::top("ridelab_top").show(ui, |ui| top_bar(app, ui, mode));
-    } else if !app.notices.is_empty() {
-        // Embedded (`embed=1`): no top bar, the notices still shown.
-        Panel::top("ridelab_top").show(ui, |ui| app.notice_area(ui));
     }
     let present = app.layout.present;
     if present {
