@@ -15,6 +15,7 @@
 
 mod announce;
 mod bands;
+mod class;
 mod contact_notice;
 #[cfg(test)]
 mod contrast;
@@ -36,6 +37,7 @@ mod plots;
 mod readout;
 mod record;
 mod runs;
+pub mod share;
 mod tab;
 mod table;
 mod tabs;
@@ -167,6 +169,10 @@ pub struct RideLabApp {
     lang_chosen: bool,
     /// The "Lessons" window ([`lessons`]).
     lessons: lessons::LessonsView,
+    /// The class link's view (`controls`, `lock`, `reveal`, `embed`) and "Share with class".
+    class: class::ClassView,
+    /// The "Share with class" dialog.
+    share: share::ShareDialog,
 }
 
 impl Default for RideLabApp {
@@ -201,6 +207,8 @@ impl Default for RideLabApp {
             lang: i18n::Lang::En,
             lang_chosen: false,
             lessons: lessons::LessonsView::default(),
+            class: class::ClassView::default(),
+            share: share::ShareDialog::default(),
         }
     }
 }
@@ -219,6 +227,7 @@ impl RideLabApp {
             i18n::Lang::En
         });
         lessons::handle_escape(self, ui.ctx());
+        share::window(self, ui.ctx());
         keys::handle(self, ui.ctx());
         layout::show(self, ui);
         keys::window(self, ui.ctx());
@@ -436,6 +445,7 @@ impl RideLabApp {
         self.clamp_time();
         if self.announce {
             let text = match &self.run {
+                Ok(r) if self.answer_hidden() => class::hidden_run_sentence(&r.summary),
                 Ok(r) => announce::run_sentence(&r.summary),
                 Err(e) => announce::refusal_sentence(e),
             };

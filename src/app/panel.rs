@@ -9,6 +9,7 @@
 
 use egui::{CollapsingHeader, RichText, Slider, SliderClamping, TextEdit, Ui};
 
+use super::class::PanelGroup;
 use super::format::{display_value, format_sig};
 use super::i18n::{labels, num, parse_text, tr, trf};
 use super::{ResetScope, RideLabApp, theme};
@@ -59,28 +60,34 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
         .show(ui, |ui| {
             app.layout.stacked_rows = ui.available_width() < GRID_FROM;
             ui.add_space(4.0);
+            let restricted = app.controls_restricted();
             ui.horizontal_wrapped(|ui| {
-                if ui
-                    .button(RichText::new(tr("Paper defaults")).strong())
-                    .on_hover_text(tr(
-                        "Table I of the paper, paper road 1 at 60 km/h, automatic dt",
-                    ))
-                    .clicked()
+                if !restricted
+                    && ui
+                        .button(RichText::new(tr("Paper defaults")).strong())
+                        .on_hover_text(tr(
+                            "Table I of the paper, paper road 1 at 60 km/h, automatic dt",
+                        ))
+                        .clicked()
                 {
                     app.reset_all();
                 }
                 ui.label(RichText::new(tr("Drag a slider or type a value, then Enter.")).small());
             });
             ui.add_space(4.0);
-            CollapsingHeader::new(RichText::new(tr("Speed")).strong())
-                .id_salt("speed")
-                .default_open(true)
-                .show(ui, |ui| speed_group(app, ui));
+            if app.group_shown(PanelGroup::Speed) {
+                CollapsingHeader::new(RichText::new(tr("Speed")).strong())
+                    .id_salt("speed")
+                    .default_open(true)
+                    .show(ui, |ui| speed_group(app, ui));
+            }
             // The model choice beyond the paper, near the top where it is seen.
-            CollapsingHeader::new(RichText::new(tr("Tyre contact and end stops")).strong())
-                .id_salt("contact")
-                .default_open(true)
-                .show(ui, |ui| contact_group(app, ui));
+            if app.group_shown(PanelGroup::Contact) {
+                CollapsingHeader::new(RichText::new(tr("Tyre contact and end stops")).strong())
+                    .id_salt("contact")
+                    .default_open(true)
+                    .show(ui, |ui| contact_group(app, ui));
+            }
             let groups = [
                 (Group::Seat, "Seat", tr("Seat"), true),
                 (
@@ -105,19 +112,27 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
                 ),
             ];
             for (group, salt, title, open) in groups {
+                if !app.group_shown(PanelGroup::Vehicle(group)) {
+                    continue;
+                }
                 CollapsingHeader::new(RichText::new(title).strong())
                     .id_salt(salt)
-                    .default_open(open)
+                    .default_open(open || restricted)
                     .show(ui, |ui| vehicle_group(app, ui, group));
             }
-            CollapsingHeader::new(RichText::new(tr("Road")).strong())
-                .id_salt("road")
-                .default_open(true)
-                .show(ui, |ui| road_group(app, ui));
-            CollapsingHeader::new(RichText::new(tr("Advanced (integrator)")).strong())
-                .id_salt("advanced")
-                .default_open(false)
-                .show(ui, |ui| advanced_group(app, ui));
+            if app.group_shown(PanelGroup::Road) {
+                CollapsingHeader::new(RichText::new(tr("Road")).strong())
+                    .id_salt("road")
+                    .default_open(true)
+                    .show(ui, |ui| road_group(app, ui));
+            }
+            if app.group_shown(PanelGroup::Advanced) {
+                CollapsingHeader::new(RichText::new(tr("Advanced (integrator)")).strong())
+                    .id_salt("advanced")
+                    // (Open when a class link shows only some controls: they are what it is about.)
+                    .default_open(restricted)
+                    .show(ui, |ui| advanced_group(app, ui));
+            }
         });
 }
 
@@ -156,7 +171,7 @@ fn vehicle_group(app: &mut RideLabApp, ui: &mut Ui, group: Group) {
         );
     }
     errors_for(app, ui, &names);
-    if ui.button(group_reset(group)).clicked() {
+    if !app.controls_restricted() && ui.button(group_reset(group)).clicked() {
         app.reset(ResetScope::Vehicle(group));
     }
 }
@@ -182,6 +197,9 @@ fn number_row(
     meaning: &str,
     slider: Option<((f64, f64), bool)>,
 ) {
+    if !app.control_shown(key) {
+        return;
+    }
     if app.layout.stacked_rows {
         ui.horizontal(|ui| {
             let label = name_label(app, ui, key, meaning);
@@ -222,7 +240,8 @@ fn slider_widget(
         Some(((lo, hi), log)) if current.is_finite() => {
             let mut v = current;
             let r = ui
-                .add(
+                .add_enabled(
+                    !app.control_locked(key),
                     Slider::new(&mut v, lo..=hi)
                         .logarithmic(log)
                         .clamping(SliderClamping::Never)
@@ -293,12 +312,16 @@ fn text_field(app: &mut RideLabApp, ui: &mut Ui, key: Key, label: egui::Id, widt
         .map(|v| num(&display_value(v, key)))
         .unwrap_or_default();
     let mut text = app.edits.get(&key).cloned().unwrap_or(shown);
-    let r = ui
-        .add_sized(
-            [width, ui.spacing().interact_size.y.max(22.0)],
-            TextEdit::singleline(&mut text).id_salt(("field", key.name())),
-        )
-        .labelled_by(label);
+    let size = [width, ui.spacing().interact_size.y.max(22.0)];
+    let field = TextEdit::singleline(&mut text).id_salt(("field", key.name()));
+    // (A locked control in a disabled scope; the ordinary one as before, no scope in the grid.)
+    let r = if app.control_locked(key) {
+        ui.add_enabled_ui(false, |ui| ui.add_sized(size, field))
+            .inner
+    } else {
+        ui.add_sized(size, field)
+    }
+    .labelled_by(label);
     r.ctx
         .accesskit_node_builder(r.id, |b| b.set_description(labels::word(key)));
     if r.changed() {
@@ -356,7 +379,14 @@ fn road_setting_info(kind: RoadKind, p: RoadParam) -> Option<((f64, f64), bool, 
 
 fn road_group(app: &mut RideLabApp, ui: &mut Ui) {
     let kind = app.settings.scenario.road.kind;
+    let road_locked = app.control_locked(Key::Road);
     ui.horizontal(|ui| {
+        if !app.control_shown(Key::Road) {
+            return;
+        }
+        if road_locked {
+            ui.disable();
+        }
         let label = ui.label(tr("profile"));
         let mut chosen = None;
         egui::ComboBox::from_id_salt("road_kind")
@@ -413,6 +443,9 @@ fn road_group(app: &mut RideLabApp, ui: &mut Ui) {
     keys.push(Key::Road);
     errors_for(app, ui, &keys);
     ui.horizontal(|ui| {
+        if app.controls_restricted() {
+            return;
+        }
         if ui.button(tr("Reset road")).clicked() {
             app.reset(ResetScope::Road);
         }
@@ -459,6 +492,9 @@ fn options(key: Key) -> Vec<(Value, &'static str)> {
 /// A row for a setting with a fixed set of values (side, ISO class, coherence) or a
 /// free text (seed).
 fn choice_row(app: &mut RideLabApp, ui: &mut Ui, key: Key) {
+    if !app.control_shown(key) {
+        return;
+    }
     if app.layout.stacked_rows {
         ui.horizontal(|ui| choice_cells(app, ui, key));
     } else {
@@ -490,17 +526,24 @@ fn choice_cells(app: &mut RideLabApp, ui: &mut Ui, key: Key) {
     }
     let shown = current.map(|v| v.text(key)).unwrap_or_default();
     let mut chosen = None;
-    egui::ComboBox::from_id_salt(("choice", name))
-        .selected_text(shown)
-        .show_ui(ui, |ui| {
-            for (v, text) in &options {
-                if ui.selectable_label(Some(*v) == current, *text).clicked() {
-                    chosen = Some(*v);
+    let combo = |ui: &mut Ui| {
+        egui::ComboBox::from_id_salt(("choice", name))
+            .selected_text(shown)
+            .show_ui(ui, |ui| {
+                for (v, text) in &options {
+                    if ui.selectable_label(Some(*v) == current, *text).clicked() {
+                        chosen = Some(*v);
+                    }
                 }
-            }
-        })
-        .response
-        .labelled_by(label.id);
+            })
+            .response
+            .labelled_by(label.id)
+    };
+    if app.control_locked(key) {
+        ui.add_enabled_ui(false, combo);
+    } else {
+        combo(ui);
+    }
     if let Some(v) = chosen
         && Some(v) != current
     {
@@ -513,7 +556,15 @@ fn choice_cells(app: &mut RideLabApp, ui: &mut Ui, key: Key) {
 /// Tyre contact (the paper's linear tyre or lift-off) and the seat and strut end stops.
 fn contact_group(app: &mut RideLabApp, ui: &mut Ui) {
     let current = app.settings.vehicle.contact.tyre_contact;
+    let shown = app.control_shown(Key::TyreContact);
+    let locked = app.control_locked(Key::TyreContact);
     ui.horizontal_wrapped(|ui| {
+        if !shown {
+            return;
+        }
+        if locked {
+            ui.disable();
+        }
         ui.label(RichText::new(tr("Tyre contact:")).strong());
         for (v, text) in options(Key::TyreContact) {
             let on = v == Value::TyreContact(current);
@@ -562,7 +613,7 @@ fn contact_group(app: &mut RideLabApp, ui: &mut Ui) {
             Key::KSuspStop,
         ],
     );
-    if ui.button(tr("Reset tyre contact and stops")).clicked() {
+    if !app.controls_restricted() && ui.button(tr("Reset tyre contact and stops")).clicked() {
         app.reset(ResetScope::Contact);
     }
 }
@@ -579,6 +630,9 @@ fn optional_row(
     word: &str,
     start: f64,
 ) {
+    if !app.control_shown(key) {
+        return;
+    }
     if app.layout.stacked_rows {
         ui.horizontal(|ui| optional_cells(app, ui, key, unit, meaning, word, start));
     } else {
@@ -603,7 +657,13 @@ fn optional_cells(
         "none" => tr("none"),
         other => other,
     };
-    if ui.checkbox(&mut ticked, shown_word).changed() {
+    if ui
+        .add_enabled(
+            !app.control_locked(key),
+            egui::Checkbox::new(&mut ticked, shown_word),
+        )
+        .changed()
+    {
         let value = if ticked {
             Value::Unset
         } else {
@@ -634,7 +694,7 @@ fn speed_group(app: &mut RideLabApp, ui: &mut Ui) {
         ui.end_row();
     });
     errors_for(app, ui, &[Key::SpeedKmh]);
-    if ui.button(tr("Reset speed")).clicked() {
+    if !app.controls_restricted() && ui.button(tr("Reset speed")).clicked() {
         app.reset(ResetScope::Speed);
     }
 }
@@ -698,7 +758,7 @@ fn advanced_group(app: &mut RideLabApp, ui: &mut Ui) {
         );
     }
     errors_for(app, ui, &[Key::Dt, Key::Duration, Key::Gamma, Key::Beta]);
-    if ui.button(tr("Reset integrator")).clicked() {
+    if !app.controls_restricted() && ui.button(tr("Reset integrator")).clicked() {
         app.reset(ResetScope::Advanced);
     }
 }

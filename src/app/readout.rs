@@ -21,6 +21,8 @@ struct Figure {
     label: Words,
     unit: &'static str,
     get: fn(&RunSummary) -> f64,
+    /// A figure of the seat's response (hidden with the answer, `reveal=1`).
+    seat: bool,
 }
 
 fn peak(s: &RunSummary, name: &str) -> f64 {
@@ -34,66 +36,79 @@ const FIGURES: &[Figure] = &[
         label: || tr("seat displacement"),
         unit: "mm",
         get: |s| 1000.0 * peak(s, "x_seat"),
+        seat: true,
     },
     Figure {
         label: || tr("body displacement"),
         unit: "mm",
         get: |s| 1000.0 * peak(s, "x_body"),
+        seat: false,
     },
     Figure {
         label: || tr("pitch"),
         unit: "deg",
         get: |s| DEG * peak(s, "x_pitch"),
+        seat: false,
     },
     Figure {
         label: || tr("roll"),
         unit: "deg",
         get: |s| DEG * peak(s, "x_roll"),
+        seat: false,
     },
     Figure {
         label: || tr("seat velocity"),
         unit: "mm/s",
         get: |s| 1000.0 * peak(s, "v_seat"),
+        seat: true,
     },
     Figure {
         label: || tr("body velocity"),
         unit: "mm/s",
         get: |s| 1000.0 * peak(s, "v_body"),
+        seat: false,
     },
     Figure {
         label: || tr("seat acceleration"),
         unit: "m/s²",
         get: |s| peak(s, "a_seat"),
+        seat: true,
     },
     Figure {
         label: || tr("body acceleration"),
         unit: "m/s²",
         get: |s| peak(s, "a_body"),
+        seat: false,
     },
     Figure {
         label: || "f_seat",
         unit: "N",
         get: |s| peak(s, "f_seat"),
+        seat: true,
     },
     Figure {
         label: || "f_body",
         unit: "N",
         get: |s| peak(s, "f_body"),
+        seat: false,
     },
     Figure {
         label: || "m_pitch",
         unit: "N·m",
         get: |s| peak(s, "m_pitch"),
+        seat: false,
     },
     Figure {
         label: || "m_roll",
         unit: "N·m",
         get: |s| peak(s, "m_roll"),
+        seat: false,
     },
     Figure {
         label: || tr("seat travel"),
         unit: "mm",
         get: |s| 1000.0 * s.seat_travel,
+        seat: true,
     },
 ];
 
@@ -102,21 +117,25 @@ const COMFORT: &[Figure] = &[
         label: || tr("a_w (r.m.s., Wk)"),
         unit: "m/s²",
         get: |s| s.seat_comfort.aw_rms,
+        seat: false,
     },
     Figure {
         label: || "VDV",
         unit: "m/s^1.75",
         get: |s| s.seat_comfort.vdv,
+        seat: false,
     },
     Figure {
         label: || tr("MTVV (1 s)"),
         unit: "m/s²",
         get: |s| s.seat_comfort.mtvv,
+        seat: false,
     },
     Figure {
         label: || tr("crest factor"),
         unit: "",
         get: |s| s.seat_comfort.crest_factor,
+        seat: false,
     },
 ];
 
@@ -143,7 +162,12 @@ fn body(app: &mut RideLabApp, ui: &mut Ui) {
     let s = &run.summary;
     ui.label(RichText::new(run_line(&run)).small());
     ui.add_space(6.0);
-    comfort_frame(ui, &s.seat_comfort);
+    let hidden = app.answer_hidden();
+    if hidden {
+        super::class::reveal_box(app, ui);
+    } else {
+        comfort_frame(ui, &s.seat_comfort);
+    }
     ui.add_space(6.0);
     ui.horizontal(|ui| {
         if app.baseline.is_some() {
@@ -164,25 +188,29 @@ fn body(app: &mut RideLabApp, ui: &mut Ui) {
     let base = base.map(|(_, b)| b);
     ui.add_space(4.0);
     ui.label(RichText::new(tr("Peaks")).strong());
+    let figs: Vec<&Figure> = FIGURES.iter().filter(|f| !(hidden && f.seat)).collect();
     figure_grid(
         ui,
         "peaks_grid",
         tr("peak |value|"),
-        FIGURES,
+        &figs,
         s,
         base.as_ref(),
     );
     ui.add_space(6.0);
-    ui.label(RichText::new(tr("Seat comfort figures")).strong());
-    figure_grid(
-        ui,
-        "comfort_grid",
-        tr("seat, whole run"),
-        COMFORT,
-        s,
-        base.as_ref(),
-    );
-    ui.add_space(6.0);
+    if !hidden {
+        ui.label(RichText::new(tr("Seat comfort figures")).strong());
+        let figs: Vec<&Figure> = COMFORT.iter().collect();
+        figure_grid(
+            ui,
+            "comfort_grid",
+            tr("seat, whole run"),
+            &figs,
+            s,
+            base.as_ref(),
+        );
+        ui.add_space(6.0);
+    }
     ui.label(RichText::new(tr("Natural frequencies (undamped)")).strong());
     for m in &run.modes.modes {
         ui.label(
@@ -270,7 +298,7 @@ fn figure_grid(
     ui: &mut Ui,
     id: &str,
     header: &str,
-    figs: &[Figure],
+    figs: &[&Figure],
     s: &RunSummary,
     base: Option<&RunSummary>,
 ) {
@@ -344,8 +372,15 @@ pub(super) fn strip(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
     // Rows as high as their text (the button alone keeps its touch-sized height).
     let button_h = ui.spacing().interact_size.y;
     ui.spacing_mut().interact_size.y = 0.0;
+    let hidden = app.answer_hidden();
     ui.horizontal_wrapped(|ui| {
         ui.spacing_mut().item_spacing.y = 2.0;
+        if hidden {
+            whole(ui, RichText::new(super::class::hidden_text()).strong());
+            ui.spacing_mut().interact_size.y = button_h;
+            super::class::reveal_button(app, ui);
+            return;
+        }
         let (rect, _) = ui.allocate_exact_size(egui::vec2(6.0, 20.0), egui::Sense::hover());
         ui.painter().rect_filled(rect, 2.0, color);
         whole(
@@ -374,6 +409,9 @@ pub(super) fn strip(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
         );
         for (i, name) in MAIN_PEAKS {
             let f = &FIGURES[i];
+            if hidden && f.seat {
+                continue;
+            }
             let value = num(&format_sig((f.get)(s), 3));
             whole(
                 ui,
@@ -414,6 +452,10 @@ pub(super) fn comfort_line(app: &mut RideLabApp, ui: &mut Ui) {
         }
         return;
     };
+    if app.answer_hidden() {
+        ui.horizontal_wrapped(|ui| super::class::reveal_button(app, ui));
+        return;
+    }
     let c = &run.summary.seat_comfort;
     let color = theme::class_color(c.class);
     let big = ui.text_style_height(&egui::TextStyle::Heading);
