@@ -65,8 +65,13 @@ fn a_link_chooses_german_and_the_page_speaks_it_with_a_decimal_comma() {
     assert!(h.query_by_label(exit).is_some(), "no button {exit:?}");
     assert!(h.query_by_label("Exit presentation").is_none());
     // The speed, with a comma.
-    assert!(h.query_by_label("72,5 km/h").is_some());
-    assert!(h.query_by_label("72.5 km/h").is_none());
+    let shown = |text: &str| {
+        h.root()
+            .children_recursive()
+            .any(|n| n.accesskit_node().value().as_deref() == Some(text))
+    };
+    assert!(shown("72,5 km/h"));
+    assert!(!shown("72.5 km/h"));
     // Kept with the settings and in the link; the model's text keeps the point.
     let saved = h.state().saved_string();
     assert!(
