@@ -76,7 +76,10 @@ const state = (page) =>
     hash: location.hash,
     stored: localStorage.getItem("ridelab.settings"),
   }));
-const samePeaks = (a, b) => Object.keys(b.peaks).every((k) => a.peaks?.[k] === b.peaks[k]);
+/// Two numbers alike to 1e-9 relative: the native CLI fuses multiply-adds where the CPU has FMA (src/solver/newmark.rs),
+/// the wasm does not, so the last bits of a figure may differ; a real difference (another step, another run) is far larger.
+const close = (x, y) => typeof x === "number" && typeof y === "number" && Math.abs(x - y) <= 1e-9 * Math.max(Math.abs(x), Math.abs(y), 1e-300);
+const samePeaks = (a, b) => Object.keys(b.peaks).every((k) => close(a.peaks?.[k], b.peaks[k]));
 
 try {
   // 1. Each bad link of the issue: a run, a notice naming the entry, nothing saved; then a plain visit.
@@ -167,7 +170,7 @@ try {
     });
     console.log(`figure: one lift-off run in the page, paper1 60 km/h, automatic step (ms): ${JSON.stringify(ms.map((x) => +x.toFixed(2)))}`);
     const air = s.summary.airborne_s || {};
-    check("link #tyre_contact=liftoff: airborne_s per wheel as the CLI", ["wheel_fl", "wheel_rl", "wheel_fr", "wheel_rr"].every((k) => air[k] === liftoff60.airborne_s[k]), JSON.stringify(air));
+    check("link #tyre_contact=liftoff: airborne_s per wheel as the CLI", ["wheel_fl", "wheel_rl", "wheel_fr", "wheel_rr"].every((k) => close(air[k], liftoff60.airborne_s[k])), JSON.stringify(air));
     await page.evaluate(() => window.ridelab.set("tyre_contact", "linear"));
     const back = await state(page);
     check("set('tyre_contact', 'linear') returns to the paper's run", samePeaks(back.summary, paper60) && back.settings === "");
