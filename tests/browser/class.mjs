@@ -12,29 +12,19 @@
 import { spawn } from "node:child_process";
 import { mkdirSync, mkdtempSync, readFileSync, rmSync } from "node:fs";
 import { createServer as httpServer } from "node:http";
-import { createServer } from "node:net";
 import { tmpdir } from "node:os";
 import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import jsQR from "jsqr";
 import { PNG } from "pngjs";
 import { chromium } from "playwright-core";
-import { CHROMIUM_ARGS, firstFrameProbe } from "./common.mjs";
+import { CHROMIUM_ARGS, firstFrameProbe, freePort, serveDist } from "./common.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = resolve(here, "../..");
 const dist = resolve(root, process.env.RIDELAB_DIST || "dist-test");
 const artifacts = join(here, "artifacts");
 mkdirSync(artifacts, { recursive: true });
-const freePort = () =>
-  new Promise((ok, fail) => {
-    const s = createServer();
-    s.once("error", fail);
-    s.listen(0, "127.0.0.1", () => {
-      const { port } = s.address();
-      s.close(() => ok(port));
-    });
-  });
 const port = Number(process.env.RIDELAB_CLASS_PORT) || (await freePort());
 
 let failed = 0;
@@ -45,13 +35,7 @@ function check(name, ok, detail = "") {
 const J = (s) => JSON.parse(s);
 
 // RideLab on 127.0.0.1:port; the course page on localhost:coursePort (another origin: postMessage must cross it).
-const server = spawn("python3", [join(root, "scripts/serve.py"), "--dir", dist, "--port", String(port)], { stdio: ["ignore", "pipe", "pipe"] });
-server.stderr.on("data", () => {});
-await new Promise((ok, fail) => {
-  server.stdout.once("data", ok);
-  server.once("exit", (code) => fail(new Error(`server exited ${code}`)));
-});
-const base = `http://127.0.0.1:${port}/`;
+const { server, base } = await serveDist(root, dist, port);
 // The README's example page, as written but for the address of the iframe.
 const readme = readFileSync(join(root, "README.md"), "utf8");
 const example = readme.split("\n### Class links and embedding\n")[1]?.split("```html\n")[2]?.split("\n```")[0] || "";

@@ -1,5 +1,9 @@
 // Shared by the browser tests (smoke.mjs, run.mjs, tune.mjs, …): Chromium's headless flags, the first-frame probe,
-// the "canvas is not blank" picture check and the comparison of the page's JSON with the CLI's.
+// a free port and the site's server, the "canvas is not blank" picture check and the comparison of the page's JSON
+// with the CLI's.
+import { spawn } from "node:child_process";
+import { createServer } from "node:net";
+import { join } from "node:path";
 
 // Headless Debian Chromium with software GL; no background traffic (this machine reaches no other host).
 export const CHROMIUM_ARGS = [
@@ -13,6 +17,29 @@ export const CHROMIUM_ARGS = [
   "--disable-default-apps",
   "--disable-features=Translate,OptimizationHints,MediaRouter",
 ];
+
+// A free TCP port on 127.0.0.1.
+export function freePort() {
+  return new Promise((ok, fail) => {
+    const s = createServer();
+    s.once("error", fail);
+    s.listen(0, "127.0.0.1", () => {
+      const { port } = s.address();
+      s.close(() => ok(port));
+    });
+  });
+}
+
+// scripts/serve.py serving `dir` on 127.0.0.1:`port`, started: { server (kill it at the end), base (its address) }.
+export async function serveDist(root, dir, port) {
+  const server = spawn("python3", [join(root, "scripts/serve.py"), "--dir", dir, "--port", String(port)], { stdio: ["ignore", "pipe", "pipe"] });
+  server.stderr.on("data", () => {}); // access log
+  await new Promise((ok, fail) => {
+    server.stdout.once("data", ok);
+    server.once("exit", (code) => fail(new Error(`server exited ${code}`)));
+  });
+  return { server, base: `http://127.0.0.1:${port}/` };
+}
 
 // Records the time of the first WebGL draw call (= eframe painted its first frame).
 export function firstFrameProbe() {

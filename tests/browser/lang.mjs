@@ -7,28 +7,19 @@
 //
 // Run: `node tests/browser/lang.mjs` with an existing dist-test/ (run.mjs runs it as a child process and counts its
 // checks). Env: RIDELAB_DIST (default dist-test), RIDELAB_LANG_PORT (default: a free port), CHROMIUM.
-import { spawn } from "node:child_process";
-import { createServer } from "node:net";
 import { mkdirSync, mkdtempSync, readFileSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import { chromium } from "playwright-core";
-import { CHROMIUM_ARGS, firstFrameProbe, notBlank, pictureStats } from "./common.mjs";
+import { CHROMIUM_ARGS, firstFrameProbe, freePort, notBlank, pictureStats, serveDist } from "./common.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = resolve(here, "../..");
 const dist = resolve(root, process.env.RIDELAB_DIST || "dist-test");
 const artifacts = join(here, "artifacts");
 mkdirSync(artifacts, { recursive: true });
-const port = Number(process.env.RIDELAB_LANG_PORT) || await new Promise((ok, fail) => {
-  const s = createServer();
-  s.once("error", fail);
-  s.listen(0, "127.0.0.1", () => {
-    const { port } = s.address();
-    s.close(() => ok(port));
-  });
-});
+const port = Number(process.env.RIDELAB_LANG_PORT) || (await freePort());
 
 let failed = 0;
 function check(name, ok, detail = "") {
@@ -40,13 +31,7 @@ const LANGS = ["en", "tr", "de", "es", "fr"];
 const table = (code) => JSON.parse(readFileSync(join(root, "assets/lang", `${code}.json`), "utf8"));
 const english = table("en");
 
-const server = spawn("python3", [join(root, "scripts/serve.py"), "--dir", dist, "--port", String(port)], { stdio: ["ignore", "pipe", "pipe"] });
-server.stderr.on("data", () => {});
-await new Promise((ok, fail) => {
-  server.stdout.once("data", ok);
-  server.once("exit", (code) => fail(new Error(`server exited ${code}`)));
-});
-const base = `http://127.0.0.1:${port}/`;
+const { server, base } = await serveDist(root, dist, port);
 const dirs = [];
 const errors = [];
 
