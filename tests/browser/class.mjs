@@ -9,7 +9,6 @@
 // Run: `node tests/browser/class.mjs` with an existing dist-test/ (run.mjs runs it as a child process and counts
 // its checks). Env: RIDELAB_DIST (default dist-test), RIDELAB_CLASS_PORT (default: a free port), CHROMIUM
 // (default /usr/bin/chromium). Prints one `ok  `/`FAIL` line per check.
-import { spawn } from "node:child_process";
 import { mkdirSync, mkdtempSync, readFileSync, rmSync } from "node:fs";
 import { createServer as httpServer } from "node:http";
 import { tmpdir } from "node:os";
