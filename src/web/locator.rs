@@ -170,7 +170,6 @@ impl Layout {
     /// most [`MAX_ROWS`] text lines high, not the text's own widget): the interactive widget
     /// that senses drags but not clicks (a slider's rail), else the widest interactive one.
     fn beside(&self, t: &Text) -> Option<&egui::WidgetRect> {
-        let cy = t.rect.center().y;
         let row_h = t.rect.height().max(1.0);
         let slider = |w: &egui::WidgetRect| w.sense.senses_drag() && !w.sense.senses_click();
         self.widgets
@@ -179,8 +178,10 @@ impl Layout {
                 w.layer_id == t.layer
                     && w.enabled
                     && (w.sense.senses_drag() || w.sense.senses_click())
-                    && w.rect.min.y <= cy
-                    && cy <= w.rect.max.y
+                    // On the text's row: overlapping it vertically (a control's name may be a
+                    // second, smaller line beside a slider centred on both).
+                    && w.rect.min.y < t.rect.max.y
+                    && t.rect.min.y < w.rect.max.y
                     && w.rect.height() <= MAX_ROWS * row_h
                     && !w.rect.contains(t.rect.center())
                     && t.clip.intersects(w.rect)
