@@ -35,6 +35,35 @@ fn program_chars() -> BTreeSet<char> {
     out
 }
 
+/// Every non-ASCII character of the language tables (`assets/lang/*.json`): the texts of the
+/// page in Turkish, German, Spanish and French (ğ, ş, ı, İ, ß, œ, «, the narrow no-break space …).
+fn language_chars() -> BTreeSet<char> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/lang");
+    let mut out = BTreeSet::new();
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let text = std::fs::read_to_string(entry.unwrap().path()).unwrap();
+        out.extend(text.chars().filter(|c| !c.is_ascii() && !c.is_control()));
+    }
+    out
+}
+
+#[test]
+fn both_families_cover_every_character_of_the_five_languages() {
+    let chars = language_chars();
+    for c in ['ğ', 'ş', 'ı', 'İ', 'ß', 'ñ', 'é'] {
+        assert!(chars.contains(&c), "{c:?} not found in assets/lang: the scan is broken");
+    }
+    let mut page = fonts_of(fonts::definitions());
+    for font in [BODY, MONO] {
+        let gaps = missing(&mut page, &font, chars.iter().copied());
+        assert!(
+            gaps.is_empty(),
+            "{:?} text has no glyph for {gaps:?} of the language tables",
+            font.family
+        );
+    }
+}
+
 /// egui's fonts with `defs`.
 fn fonts_of(defs: FontDefinitions) -> Fonts {
     Fonts::new(TextOptions::default(), defs)
