@@ -51,7 +51,10 @@ fn language_chars() -> BTreeSet<char> {
 fn both_families_cover_every_character_of_the_five_languages() {
     let chars = language_chars();
     for c in ['ğ', 'ş', 'ı', 'İ', 'ß', 'ñ', 'é'] {
-        assert!(chars.contains(&c), "{c:?} not found in assets/lang: the scan is broken");
+        assert!(
+            chars.contains(&c),
+            "{c:?} not found in assets/lang: the scan is broken"
+        );
     }
     let mut page = fonts_of(fonts::definitions());
     for font in [BODY, MONO] {

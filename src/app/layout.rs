@@ -30,7 +30,7 @@ use super::i18n::{Lang, num, tr, trf};
 
 use super::format::{format_sig, text_width};
 use super::theme::{self, Look};
-use super::{PlatformRequest, RideLabApp, TITLE, Tab, View, panel, plots, readout};
+use super::{PlatformRequest, RideLabApp, Tab, View, panel, plots, readout};
 use crate::pipeline::scenario::PAPER_SPEEDS_KMH;
 use crate::settings::{Key, Value};
 
@@ -384,7 +384,10 @@ fn top_bar(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
             let h = ui.heading(match mode {
                 Mode::Phone => "RideLab",
                 Mode::Tablet => tr("RideLab — 8-DOF ride simulator"),
-                Mode::Laptop | Mode::Projector => tr(TITLE),
+                // (The same text as `TITLE`, the window title, written here as the key.)
+                Mode::Laptop | Mode::Projector => {
+                    tr("RideLab — 8-DOF ride simulator (Newmark average acceleration, ISO 2631-1)")
+                }
             });
             super::describe::heading(&h, 1);
             if mode == Mode::Phone {

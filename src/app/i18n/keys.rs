@@ -261,6 +261,7 @@ pub const KEYS: &[&str] = &[
     "RideLab shows the paper's peak-based class (labelled as the paper's reading) beside the proper weighted figures: a_w, MTVV, crest factor, VDV and the class of a_w.",
     "RideLab stopped with an error. Reload the page to start again.\n\n{message}",
     "RideLab — 8-DOF ride simulator",
+    "RideLab — 8-DOF ride simulator (Newmark average acceleration, ISO 2631-1)",
     "Road",
     "Road length",
     "Road paper2 (eq. 10): two equal bumps 0.3 m wide and 0.05 m high, the first at 10 m and the second 3 m after the first ends (13.3 m), following eq. (9)'s pattern; the paper's text only says the amplitudes are equal and closer together.",
