@@ -47,22 +47,27 @@ pub fn lessons() -> [Lesson; 5] {
 }
 
 /// Lesson 1: the seat amplifies the body's slow motions.
-#[rustfmt::skip]
 fn seat_vs_body() -> Lesson {
     Lesson {
         id: "seat-vs-body",
         title: tr("Why the seat moves more than the body"),
-        goal: tr("A seat is a second spring and mass on top of the body. It only filters \
+        goal: tr(
+            "A seat is a second spring and mass on top of the body. It only filters \
              motions well above its own natural frequency; slower ones it passes on, or \
-             even amplifies."),
-        question: tr("The car crosses paper road 1 (a 10 cm bump, then a 5 cm one) at \
-             60 km/h. Will the seat cushion move less than the body, as much, or more?"),
-        look_at: tr("Compare the peaks of the seat's and the body's displacement (the \
+             even amplifies.",
+        ),
+        question: tr(
+            "The car crosses paper road 1 (a 10 cm bump, then a 5 cm one) at \
+             60 km/h. Will the seat cushion move less than the body, as much, or more?",
+        ),
+        look_at: tr(
+            "Compare the peaks of the seat's and the body's displacement (the \
              plots and the readout): about 18 mm for the seat, 15 mm for the body, the \
              seat's a little later. The seat (80 kg on 8000 N/m) has its own natural \
              frequency near 1.6 Hz, close to the body's bounce and pitch (1.0 and 1.4 Hz), \
              so it swings with them. Now make the seat softer (k_seat 2000 N/m): its peak \
-             falls below the body's."),
+             falls below the body's.",
+        ),
         link: "road=paper1&speed_kmh=60&controls=k_seat,c_seat",
         tab: Tab::TimeHistories,
         view: View::Displacement,
@@ -71,22 +76,27 @@ fn seat_vs_body() -> Lesson {
 }
 
 /// Lesson 2: the slowest of the paper's speeds is the roughest.
-#[rustfmt::skip]
 fn five_speeds() -> Lesson {
     Lesson {
         id: "five-speeds",
         title: tr("A bump at five speeds"),
-        goal: tr("Faster is not always rougher. ISO 2631-1 rates comfort by the weighted \
-             r.m.s. acceleration a_w of the seat, not by the highest peak."),
-        question: tr("The car crosses paper road 1 at 60, 90, 120, 150 and 180 km/h (the \
+        goal: tr(
+            "Faster is not always rougher. ISO 2631-1 rates comfort by the weighted \
+             r.m.s. acceleration a_w of the seat, not by the highest peak.",
+        ),
+        question: tr(
+            "The car crosses paper road 1 at 60, 90, 120, 150 and 180 km/h (the \
              paper's study, all five drawn). At which speed is the ride worst for the \
-             seat? Write your guess down before you press Reveal."),
-        look_at: tr("After Reveal, step speed_kmh through the five speeds and read a_w in \
+             seat? Write your guess down before you press Reveal.",
+        ),
+        look_at: tr(
+            "After Reveal, step speed_kmh through the five speeds and read a_w in \
              the readout: it falls from 0.29 m/s² at 60 km/h to 0.11 m/s² at 180 km/h \
              (VDV from 0.84 to 0.30), and the seat's acceleration curves shrink the same \
              way. A short bump gives the car a brief push, and the faster it is crossed, \
              the shorter the push. The paper's peak reading calls 60 km/h \"extremely \
-             uncomfortable\"; a_w says \"not uncomfortable\" at every speed."),
+             uncomfortable\"; a_w says \"not uncomfortable\" at every speed.",
+        ),
         link: "road=paper1&speed_kmh=60&controls=speed_kmh&reveal=1",
         tab: Tab::TimeHistories,
         view: View::Acceleration,
@@ -95,23 +105,28 @@ fn five_speeds() -> Lesson {
 }
 
 /// Lesson 3: the linear tyre pulls on the road; with lift-off the wheels fly.
-#[rustfmt::skip]
 fn lift_off() -> Lesson {
     Lesson {
         id: "lift-off",
         title: tr("The wheels leave the road"),
-        goal: tr("See where the paper's linear tyre stops being physical: a real tyre can \
-             push on the road but never pull on it."),
-        question: tr("A single bump, 10 cm high and 1 m long, at 120 km/h. Do the wheels \
+        goal: tr(
+            "See where the paper's linear tyre stops being physical: a real tyre can \
+             push on the road but never pull on it.",
+        ),
+        question: tr(
+            "A single bump, 10 cm high and 1 m long, at 120 km/h. Do the wheels \
              stay on the road? If they leave it, will the seat move more or less than the \
-             paper's linear model says?"),
-        look_at: tr("With tyre_contact = linear (the paper's tyre) the notice above the \
+             paper's linear model says?",
+        ),
+        look_at: tr(
+            "With tyre_contact = linear (the paper's tyre) the notice above the \
              plots says when a real wheel would be off the road: this tyre pulls the wheels \
              back down, with up to 4 kN at the front. Switch to lift-off (tyre_contact = \
              liftoff, or the notice's button): the front wheels fly for about 0.05 s (the \
              notice gives each wheel's time in the air, the road plot shades it), the seat's \
              peak rises from 11 to 17 mm and a_w from 0.16 to 0.24 m/s². Then lower \
-             bump_height: below about 4.5 cm the wheels stay on the road at this speed."),
+             bump_height: below about 4.5 cm the wheels stay on the road at this speed.",
+        ),
         link: "road=bump&speed_kmh=120&controls=tyre_contact,bump_height,speed_kmh",
         tab: Tab::TimeHistories,
         view: View::Displacement,
@@ -120,23 +135,28 @@ fn lift_off() -> Lesson {
 }
 
 /// Lesson 4: the seat-tuning map, and the end stops that limit a soft seat.
-#[rustfmt::skip]
 fn soft_or_hard_seat() -> Lesson {
     Lesson {
         id: "soft-or-hard-seat",
         title: tr("A soft or a hard seat"),
-        goal: tr("Find the seat stiffness and damping that give the smoothest ride, and \
-             see why a real seat cannot be as soft as that: it runs out of travel."),
-        question: tr("The seat tuning map colours the seat's VDV (lower is smoother) for \
+        goal: tr(
+            "Find the seat stiffness and damping that give the smoothest ride, and \
+             see why a real seat cannot be as soft as that: it runs out of travel.",
+        ),
+        question: tr(
+            "The seat tuning map colours the seat's VDV (lower is smoother) for \
              each k_seat and c_seat on paper road 1 at 60 km/h. Where will the best seat \
              be: soft or stiff, lightly or heavily damped? And if the seat can move only \
-             10 mm before it hits its end stops?"),
-        look_at: tr("Without end stops the star (the best cell) sits in the softest, least \
+             10 mm before it hits its end stops?",
+        ),
+        look_at: tr(
+            "Without end stops the star (the best cell) sits in the softest, least \
              damped corner: k_seat 2000 N/m, c_seat 100 N·s/m, VDV 0.20 against 0.84 for \
              the paper's seat. That corner is the edge of the grid: the optimum may lie \
              beyond it. Now set seat_stroke to 0.01 m: that soft seat hits its stops and \
              its VDV jumps to 2.4; the best seat needs about five times more damping \
-             (c_seat near 530 N·s/m, VDV 0.74). Click a cell to try that seat."),
+             (c_seat near 530 N·s/m, VDV 0.74). Click a cell to try that seat.",
+        ),
         link: "road=paper1&speed_kmh=60&controls=k_seat,c_seat,seat_stroke",
         tab: Tab::TuningMap,
         view: View::Displacement,
@@ -145,24 +165,27 @@ fn soft_or_hard_seat() -> Lesson {
 }
 
 /// Lesson 5: a phone's record of a real ride, beside the model.
-#[rustfmt::skip]
 fn your_own_ride() -> Lesson {
     Lesson {
         id: "your-own-ride",
         title: tr("Your own ride"),
-        goal: tr("Measure a real ride with a phone and rate it as ISO 2631-1 does, next to \
-             the model's seat."),
+        goal: tr(
+            "Measure a real ride with a phone and rate it as ISO 2631-1 does, next to \
+             the model's seat.",
+        ),
         question: tr("Before you measure: will your bus or car ride be \"not \
              uncomfortable\" (a_w below 0.315 m/s²) or worse? Is a rough road at low speed \
              worse than a smooth one at high speed?"),
-        look_at: tr("Lay the phone flat on the seat cushion, screen up. Record with \
+        look_at: tr(
+            "Lay the phone flat on the seat cushion, screen up. Record with \
              phyphox (\"Acceleration (without g)\") or Sensor Logger, at 100 Hz or more, \
              for a minute at a steady speed, and export the CSV. Open it here with \"Open \
              record…\" (or drop it on the page) and read the vertical axis (z, Wk): a_w, \
              its class, VDV. Tick \"Compare with the model\" and set speed_kmh to your \
              speed: the model drives an ISO 8608 class C road (a_w 0.17 m/s² at 50 km/h). \
              Each class up (iso_class D) doubles the road's roughness, and this linear \
-             model's a_w doubles with it."),
+             model's a_w doubles with it.",
+        ),
         link: "road=iso8608&iso_class=C&speed_kmh=50&controls=speed_kmh,iso_class",
         tab: Tab::Record,
         view: View::Acceleration,
@@ -299,13 +322,11 @@ struct Asked {
 
 /// The window's content.
 fn body(ui: &mut Ui, view: LessonsView) -> Asked {
-    // (Each text's tr("…") stays on one line with its call: the key scanner reads them so.)
-    #[rustfmt::skip]
-    let intro = tr("Each lesson opens its settings (its class link) and the right tab. Ask the \
-                    question first, let the class predict, then look.");
-    #[rustfmt::skip]
+    let intro = tr(
+        "Each lesson opens its settings (its class link) and the right tab. Ask the \
+                    question first, let the class predict, then look.",
+    );
     let open_hover = tr("Apply the lesson's settings (its class link) and show its tab");
-    #[rustfmt::skip]
     let copy_hover = tr("Copy the lesson's class link, to send to the class");
     let mut asked = Asked::default();
     let all = lessons();
@@ -313,8 +334,10 @@ fn body(ui: &mut Ui, view: LessonsView) -> Asked {
     ui.add(egui::Label::new(intro).wrap());
     ui.separator();
     for (i, lesson) in all.iter().enumerate() {
-        #[rustfmt::skip]
-        let title = trf("Lesson {n}: {title}", &[("n", &(i + 1)), ("title", &lesson.title)]);
+        let title = trf(
+            "Lesson {n}: {title}",
+            &[("n", &(i + 1)), ("title", &lesson.title)],
+        );
         if ui.selectable_label(i == shown, title).clicked() {
             asked.show = Some(i);
         }

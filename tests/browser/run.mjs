@@ -24,13 +24,12 @@
 // own free port, and counts their checks, then checks the app through `window.ridelab` and the canvas itself.
 import { execFileSync, spawn } from "node:child_process";
 import { existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from "node:fs";
-import { createServer } from "node:net";
 import { tmpdir } from "node:os";
 import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import { gzipSync } from "node:zlib";
 import { chromium } from "playwright-core";
-import { CHROMIUM_ARGS, compareJson, firstFrameProbe, notBlank, pictureStats } from "./common.mjs";
+import { CHROMIUM_ARGS, compareJson, firstFrameProbe, freePort, notBlank, pictureStats } from "./common.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = resolve(here, "../..");
@@ -48,17 +47,6 @@ const figures = {};
 function figure(name, value) {
   figures[name] = value;
   console.log(`figure: ${name}: ${typeof value === "string" ? value : JSON.stringify(value)}`);
-}
-
-function freePort() {
-  return new Promise((ok, fail) => {
-    const s = createServer();
-    s.once("error", fail);
-    s.listen(0, "127.0.0.1", () => {
-      const { port } = s.address();
-      s.close(() => ok(port));
-    });
-  });
 }
 
 // --- build (unless told not to) and the native reference ------------------------------------------
