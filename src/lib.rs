@@ -16,6 +16,7 @@
 //! | [`settings`] | every setting by typed key: the one check, the `name=value&…` codec, parameter files |
 //! | [`text`] | CSV tokenising shared by the readers of road profiles and records |
 //! | [`error`] | the one input error type, naming the field |
+//! | [`message`] | the engine's messages as English templates with holes, said by the page in its language |
 //! | [`limits`] | every bound in one place: smallest step, the command line's and the page's budgets in steps and bytes, the comfort window, the tuning budget, the rule for a coarse fixed step |
 //! | `cli` | the `ridelab` command line (native only) |
 //! | `app` | the egui interface (feature `app`) |
@@ -24,6 +25,7 @@
 pub mod analysis;
 pub mod error;
 pub mod limits;
+pub mod message;
 pub mod model;
 pub mod pipeline;
 pub mod road;

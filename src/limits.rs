@@ -8,6 +8,8 @@
 //! pipeline, settings, the command line and the page) reads its bounds from here.
 
 use crate::error::InputError;
+use crate::message::Message;
+use crate::msg;
 
 /// Smallest fixed time step accepted (s). Below it the ISO 2631-1 weighting filters (bilinear,
 /// pre-warped at 0.4–100 Hz) lose their precision and the 1 s comfort window would hold more
@@ -117,6 +119,15 @@ impl Footprint {
 }
 
 impl Budget {
+    /// Whose budget, as a message: "the command line", "the page".
+    pub fn said(&self) -> crate::message::Message {
+        if self.stores_rows {
+            msg!("the page")
+        } else {
+            msg!("the command line")
+        }
+    }
+
     /// Refuses a run whose footprint exceeds [`Budget::max_bytes`], naming `dt` (a smaller
     /// footprint needs fewer rows: a larger step or a shorter run).
     pub fn check(&self, f: &Footprint) -> Result<(), InputError> {
@@ -124,13 +135,13 @@ impl Budget {
         if bytes > self.max_bytes {
             return Err(InputError::new(
                 "dt",
-                format!(
-                    "the run would allocate {} ({} rows stored, {} comfort-window samples), more than {}'s {}: raise dt or shorten the duration",
-                    megabytes(bytes),
-                    f.rows_stored,
-                    f.window_samples,
-                    self.name,
-                    megabytes(self.max_bytes)
+                msg!(
+                    "the run would allocate {bytes} ({rows_stored} rows stored, {window_samples} comfort-window samples), more than {name}'s {budget}: raise dt or shorten the duration",
+                    bytes = megabytes(bytes),
+                    rows_stored = f.rows_stored,
+                    window_samples = f.window_samples,
+                    name => self.said(),
+                    budget = megabytes(self.max_bytes)
                 ),
             ));
         }
@@ -145,9 +156,13 @@ impl Budget {
             let field = if cells > 1024 { "grid" } else { "dt" };
             return Err(InputError::new(
                 field,
-                format!(
-                    "the map would take {cells} cells × {steps} steps = {total} steps, more than {}'s {}: use a smaller grid, a larger dt or a shorter run",
-                    self.name, self.max_tune_steps
+                msg!(
+                    "the map would take {cells} cells × {steps} steps = {total} steps, more than {name}'s {max_tune_steps}: use a smaller grid, a larger dt or a shorter run",
+                    cells = cells,
+                    steps = steps,
+                    total = total,
+                    name => self.said(),
+                    max_tune_steps = self.max_tune_steps
                 ),
             ));
         }
@@ -167,15 +182,20 @@ pub fn comfort_window(dt_s: f64, tau_s: f64) -> Result<usize, InputError> {
     if !(dt_s.is_finite() && dt_s > 0.0) {
         return Err(InputError::new(
             "dt",
-            format!("must be a finite number > 0 (got {dt_s})"),
+            msg!("must be a finite number > 0 (got {dt_s})", dt_s = dt_s),
         ));
     }
     let n = (tau_s / dt_s).round();
     if n.is_nan() || n > MAX_COMFORT_WINDOW as f64 {
         return Err(InputError::new(
             "dt",
-            format!(
-                "a step of {dt_s:e} s puts {n:e} samples in the {tau_s} s comfort window, more than {MAX_COMFORT_WINDOW}; use dt ≥ {MIN_DT_S:e} s"
+            msg!(
+                "a step of {dt_s} s puts {n} samples in the {tau_s} s comfort window, more than {MAX_COMFORT_WINDOW}; use dt ≥ {MIN_DT_S} s",
+                dt_s = format!("{:e}", dt_s),
+                n = format!("{:e}", n),
+                tau_s = tau_s,
+                MAX_COMFORT_WINDOW = MAX_COMFORT_WINDOW,
+                MIN_DT_S = format!("{:e}", MIN_DT_S)
             ),
         ));
     }
@@ -196,21 +216,60 @@ pub fn checked_len(
     if !fits {
         return Err(InputError::new(
             field,
-            format!(
-                "would allocate {n:e} elements of {elem_bytes} bytes, more than the limit of {}",
-                megabytes(max_bytes)
+            msg!(
+                "would allocate {n} elements of {elem_bytes} bytes, more than the limit of {value}",
+                n = format!("{:e}", n),
+                elem_bytes = elem_bytes,
+                value = megabytes(max_bytes)
             ),
         ));
     }
     Ok(n as usize)
 }
 
+/// What a fixed step must resolve: the road's shortest feature (by kind) or the vehicle's
+/// fastest mode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Shortest {
+    /// A pothole's width.
+    Pothole,
+    /// A bump's width.
+    Bump,
+    /// A step's ramp.
+    StepRamp,
+    /// A sine road's wavelength.
+    SineWavelength,
+    /// The ISO 8608 road's shortest wavelength.
+    IsoWavelength,
+    /// A measured profile's sample spacing.
+    ProfileSpacing,
+    /// A road without features.
+    AnyFeature,
+    /// The vehicle's fastest natural mode.
+    FastestMode,
+}
+
+impl Shortest {
+    /// In words ("the road's narrowest bump").
+    pub fn said(self) -> Message {
+        match self {
+            Shortest::Pothole => msg!("the road's narrowest pothole"),
+            Shortest::Bump => msg!("the road's narrowest bump"),
+            Shortest::StepRamp => msg!("the road's shortest step ramp"),
+            Shortest::SineWavelength => msg!("the road's sine wavelength"),
+            Shortest::IsoWavelength => msg!("the ISO road's shortest wavelength"),
+            Shortest::ProfileSpacing => msg!("the measured profile's smallest sample spacing"),
+            Shortest::AnyFeature => msg!("the road's shortest feature"),
+            Shortest::FastestMode => msg!("the vehicle's fastest mode"),
+        }
+    }
+}
+
 /// A feature of the road or of the vehicle that a fixed step must resolve.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Resolution {
-    /// What it is, e.g. "the road's narrowest bump (0.1 m)" or "the vehicle's fastest mode
-    /// (9.73 Hz)".
-    pub what: &'static str,
+    /// What it is (the road's narrowest bump, the vehicle's fastest mode, …).
+    pub what: Shortest,
     /// Its length (m) for a road feature, or its frequency (Hz) for a mode.
     pub size: f64,
     /// The time (s) it takes: the feature passing under a wheel, or the mode's period.
@@ -232,16 +291,20 @@ impl Resolution {
         self.period_s / STEPS_PER_PERIOD
     }
 
-    fn describe(&self) -> String {
+    fn describe(&self) -> Message {
         if self.road {
-            format!(
-                "{} ({} m, passing under a wheel in {:.3e} s)",
-                self.what, self.size, self.period_s
+            msg!(
+                "{what} ({size} m, passing under a wheel in {period_s} s)",
+                what => self.what.said(),
+                size = self.size,
+                period_s = format!("{:.3e}", self.period_s)
             )
         } else {
-            format!(
-                "{} ({:.3} Hz, period {:.3e} s)",
-                self.what, self.size, self.period_s
+            msg!(
+                "{what} ({frequency} Hz, period {period_s} s)",
+                what => self.what.said(),
+                frequency = format!("{:.3}", self.size),
+                period_s = format!("{:.3e}", self.period_s)
             )
         }
     }
@@ -250,7 +313,7 @@ impl Resolution {
     /// [`MIN_STEPS_PER_FEATURE`] steps (it can be stepped over entirely); `Some(warning)` when
     /// the feature or mode gets fewer than [`STEPS_PER_PERIOD`] steps; `None` when resolved.
     /// A mode is never refused: Newmark's average acceleration stays stable and filters it.
-    pub fn judge(&self) -> Result<Option<String>, InputError> {
+    pub fn judge(&self) -> Result<Option<Message>, InputError> {
         let steps = self.steps();
         if !steps.is_finite() || steps >= STEPS_PER_PERIOD {
             return Ok(None);
@@ -258,24 +321,29 @@ impl Resolution {
         if self.road && steps < MIN_STEPS_PER_FEATURE {
             return Err(InputError::new(
                 "dt",
-                format!(
-                    "{} s steps over {} in {steps:.2} steps, so the run can miss it entirely; use dt ≤ {:.3e} s ({STEPS_PER_PERIOD} steps over it) or dt=auto",
-                    self.dt,
-                    self.describe(),
-                    self.largest_dt()
+                msg!(
+                    "{dt} s steps over {describe} in {steps} steps, so the run can miss it entirely; use dt ≤ {largest_dt} s ({STEPS_PER_PERIOD} steps over it) or dt=auto",
+                    dt = self.dt,
+                    describe => self.describe(),
+                    steps = format!("{:.2}", steps),
+                    largest_dt = format!("{:.3e}", self.largest_dt()),
+                    STEPS_PER_PERIOD = STEPS_PER_PERIOD
                 ),
             ));
         }
-        Ok(Some(format!(
-            "dt = {} s takes only {steps:.1} steps over {} (the automatic step takes {STEPS_PER_PERIOD}): {} may be inaccurate; dt ≤ {:.3e} s resolves it",
-            self.dt,
-            self.describe(),
-            if self.road {
-                "the response to it"
-            } else {
-                "that mode's response"
-            },
-            self.largest_dt()
+        let what = if self.road {
+            msg!("the response to it")
+        } else {
+            msg!("that mode's response")
+        };
+        Ok(Some(msg!(
+            "dt = {dt} s takes only {steps} steps over {describe} (the automatic step takes {per_period}): {what} may be inaccurate; dt ≤ {largest_dt} s resolves it",
+            dt = self.dt,
+            steps = format!("{steps:.1}"),
+            describe => self.describe(),
+            per_period = STEPS_PER_PERIOD,
+            what => what,
+            largest_dt = format!("{:.3e}", self.largest_dt())
         )))
     }
 }
@@ -323,7 +391,7 @@ mod tests {
     #[test]
     fn a_feature_stepped_over_is_refused_a_coarse_one_warned() {
         let r = |dt| Resolution {
-            what: "the road's narrowest bump",
+            what: Shortest::Bump,
             size: 0.1,
             period_s: 0.002,
             dt,

@@ -72,7 +72,7 @@ fn string_literal(s: &str) -> Option<(String, usize)> {
 }
 
 /// Every key in the source: the first argument of `tr("…")` / `trf("…")` when it is a
-/// literal. A call whose argument is not a literal is fine (its keys come from
+/// literal, and the template of each engine message (`msg!("…")`, outside the command line). A call whose argument is not a literal is fine (its keys come from
 /// `dynamic_keys` or another literal).
 fn source_keys() -> BTreeSet<String> {
     let mut files = Vec::new();
@@ -80,13 +80,19 @@ fn source_keys() -> BTreeSet<String> {
     let mut keys = BTreeSet::new();
     for f in files {
         let text = std::fs::read_to_string(&f).unwrap();
-        // Tests of the i18n module itself use made-up keys.
-        let text = if f.ends_with("i18n/mod.rs") {
+        // Tests of the i18n and message modules themselves use made-up keys.
+        let text = if f.ends_with("i18n/mod.rs") || f.ends_with("src/message.rs") {
             &text[..text.find("#[cfg(test)]").unwrap_or(text.len())]
         } else {
             text.as_str()
         };
-        for call in ["tr(", "trf("] {
+        // The command line speaks English only: its own messages are not the page's keys.
+        let calls: &[&str] = if f.starts_with(root().join("src/cli")) {
+            &["tr(", "trf("]
+        } else {
+            &["tr(", "trf(", "msg!("]
+        };
+        for &call in calls {
             let mut from = 0;
             while let Some(i) = text[from..].find(call) {
                 let at = from + i;

@@ -414,7 +414,7 @@ fn element_and_inertial_forces_are_consistent_with_the_rows() {
             ));
         }
     }
-    let lift: Vec<&String> = summary
+    let lift: Vec<&ridelab::message::Message> = summary
         .warnings
         .iter()
         .filter(|w| w.contains("leaves the ground"))

@@ -664,12 +664,10 @@ fn cli(args: &[&str]) -> Result<String, ridelab::InputError> {
     ridelab::cli::run(all, &mut out).map(|()| String::from_utf8(out).unwrap())
 }
 
-#[test]
-fn the_command_line_writes_an_input_and_reports_the_contract_fields() {
-    let dir = std::env::temp_dir().join(format!("ridelab-seat-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+/// A minute of EM1 at 200 Hz (seed 1) written by the command line into `dir`.
+fn em1_minute(dir: &std::path::Path) -> std::path::PathBuf {
+    std::fs::create_dir_all(dir).unwrap();
     let floor = dir.join("floor.csv");
-    let fp = floor.to_str().unwrap();
     cli(&[
         "seat",
         "--input",
@@ -681,9 +679,17 @@ fn the_command_line_writes_an_input_and_reports_the_contract_fields() {
         "--rate",
         "200",
         "--out",
-        fp,
+        floor.to_str().unwrap(),
     ])
     .unwrap();
+    floor
+}
+
+#[test]
+fn the_command_line_writes_an_input_and_reports_the_contract_fields() {
+    let dir = std::env::temp_dir().join(format!("ridelab-seat-{}", std::process::id()));
+    let floor = em1_minute(&dir);
+    let fp = floor.to_str().unwrap();
     let text = std::fs::read_to_string(&floor).unwrap();
     assert!(text.starts_with("t,a\n"));
     assert_eq!(text.lines().count(), 1 + 12_001);
@@ -836,4 +842,65 @@ proptest! {
         let headed = format!("t,a\n{}", lines.join("\n"));
         let _ = seat_on_floor(RecordText { text: &headed, name: None }, None, &v, &RecordOptions::default());
     }
+}
+
+#[test]
+fn the_command_line_map_on_a_floor_picks_its_domain() {
+    let dir = std::env::temp_dir().join(format!("ridelab-seat-domain-{}", std::process::id()));
+    let floor = em1_minute(&dir);
+    let fp = floor.to_str().unwrap();
+    let t: serde_json::Value = serde_json::from_str(
+        &cli(&[
+            "seat", "--floor", fp, "--tune", "--grid", "4", "--metric", "seat", "--json",
+        ])
+        .unwrap(),
+    )
+    .unwrap();
+    // A linear seat's SEAT map is computed in the frequency domain (Parseval on the floor's
+    // transform); the time domain's Newmark + digital Wk gives the same cells to 0.5 %.
+    assert_eq!(t["domain"], "frequency");
+    let time: serde_json::Value = serde_json::from_str(
+        &cli(&[
+            "seat", "--floor", fp, "--tune", "--grid", "4", "--metric", "seat", "--domain", "time",
+            "--json",
+        ])
+        .unwrap(),
+    )
+    .unwrap();
+    assert_eq!(time["domain"], "time");
+    let cells = |j: &serde_json::Value| -> Vec<f64> {
+        j["map"]["values"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(|r| r.as_array().unwrap().iter().map(|v| v.as_f64().unwrap()))
+            .collect()
+    };
+    for (f, t) in cells(&t).iter().zip(cells(&time)) {
+        assert!((f - t).abs() <= 5e-3 * t, "frequency {f} vs time {t}");
+    }
+    // VDV and end stops are the time domain's; asking the frequency domain for them is refused.
+    let vdv: serde_json::Value = serde_json::from_str(
+        &cli(&[
+            "seat", "--floor", fp, "--tune", "--grid", "2", "--metric", "vdv", "--json",
+        ])
+        .unwrap(),
+    )
+    .unwrap();
+    assert_eq!(vdv["domain"], "time");
+    let refused = cli(&[
+        "seat",
+        "--floor",
+        fp,
+        "--tune",
+        "--grid",
+        "2",
+        "--metric",
+        "vdv",
+        "--domain",
+        "frequency",
+    ])
+    .unwrap_err();
+    assert_eq!(refused.field, "--domain");
+    let _ = std::fs::remove_dir_all(dir);
 }

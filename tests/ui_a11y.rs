@@ -606,11 +606,22 @@ fn the_other_tabs_plots_are_described_in_numbers() {
     }
     // The tuning map: its ranges and how far it is computed, as it fills.
     click_tab(&mut h, Tab::TuningMap, "laptop");
-    let imgs = images(&h);
-    let map = imgs
-        .iter()
-        .find(|(n, _)| n == "Seat tuning map")
-        .unwrap_or_else(|| panic!("{imgs:?}"));
+    // (A button the keyboard chooses cells of, named by its chosen cell.)
+    let maps: Vec<(String, String)> = h
+        .root()
+        .children_recursive()
+        .filter(|n| n.accesskit_node().role() == Role::Button)
+        .map(|n| {
+            let ak = n.accesskit_node();
+            (
+                ak.label().unwrap_or_default(),
+                ak.description().unwrap_or_default(),
+            )
+        })
+        .filter(|(n, _)| n.starts_with("Seat tuning map: k_seat "))
+        .collect();
+    let map = maps.first().unwrap_or_else(|| panic!("no map button"));
+    assert!(map.1.contains("The arrow keys choose a cell"), "{}", map.1);
     assert!(
         map.1.contains(" over k_seat ") && map.1.contains(" cells"),
         "{}",

@@ -6,7 +6,7 @@
 
 use egui::{Event, Modifiers, PointerButton, Role, vec2};
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use proptest::prelude::*;
 use ridelab::analysis::tune::TuneSettings;
 use ridelab::app::extras::{
@@ -289,6 +289,21 @@ fn scrubber_moves_the_car() {
     );
     // The pub geometry function agrees with what was drawn.
     assert_eq!(car_pose(&s.vehicle, &s.response, t1, e), pose);
+    // The drawing says the same in numbers: the body's real motion (not the exaggerated one)
+    // at that time, in mm to 3 significant digits.
+    let node = h.get_by_role_and_label(Role::Image, "Drawing of the car");
+    let said = node.accesskit_node().description().unwrap_or_default();
+    let body = said
+        .split_once("body ")
+        .and_then(|(_, r)| r.split(' ').next())
+        .and_then(|v| v.parse::<f64>().ok())
+        .unwrap_or_else(|| panic!("no body figure in {said}"));
+    let want_mm = body_at(&h.state().response, t1) * 1000.0;
+    assert!(
+        (body - want_mm).abs() <= 5e-3 * want_mm.abs(),
+        "{said} vs {want_mm} mm"
+    );
+    assert!(said.contains("Every wheel on the road."), "{said}");
 }
 
 #[test]
@@ -464,4 +479,97 @@ fn the_animation_shows_a_wheel_in_the_air_and_the_seat_on_its_stop() {
     h.step();
     let pose = h.state().extras.car.last_pose().expect("drawn");
     assert!(!pose.airborne.iter().any(|a| *a) && !pose.seat_at_stop);
+}
+
+#[test]
+fn the_keyboard_chooses_a_cell_and_enter_uses_it() {
+    let settings = TuneSettings {
+        grid: 6,
+        ..TuneSettings::default()
+    };
+    let (ks, cs) = (
+        settings.axis(settings.k_range),
+        settings.axis(settings.c_range),
+    );
+    let vehicle = Vehicle::paper();
+    // The first chosen cell: the one nearest the current setting on the log axes.
+    let nearest = |v: f64, axis: &[f64]| {
+        let u = (v / axis[0]).ln() / (axis[5] / axis[0]).ln() * 5.0;
+        u.round().clamp(0.0, 5.0) as usize
+    };
+    let (i0, j0) = (nearest(vehicle.k_seat, &ks), nearest(vehicle.c_seat, &cs));
+    assert!(
+        i0 + 2 <= 5 && j0 < 5,
+        "the test moves right twice and up once"
+    );
+    let mut h = tune_harness(TuneState {
+        extras: small_extras(6),
+        vehicle,
+        scenario: quick_scenario(),
+        actions: Vec::new(),
+    });
+    for _ in 0..4 {
+        h.step();
+    }
+    let map = || "Seat tuning map: ";
+    h.get_by_label_contains(map()).focus();
+    h.step();
+    for key in [
+        egui::Key::ArrowRight,
+        egui::Key::ArrowRight,
+        egui::Key::ArrowUp,
+    ] {
+        h.key_press(key);
+        h.step();
+    }
+    // The map's name says the chosen cell.
+    let name = h
+        .get_by_label_contains(map())
+        .accesskit_node()
+        .label()
+        .unwrap_or_default();
+    assert!(
+        name.contains(&format!(
+            "k_seat {:.0} N/m, c_seat {:.0} N·s/m",
+            ks[i0 + 2],
+            cs[j0 + 1]
+        )),
+        "{name}"
+    );
+    assert_eq!(
+        h.get_by_label_contains(map()).accesskit_node().role(),
+        Role::Button
+    );
+    assert!(h.state().actions.is_empty(), "choosing is not using");
+    h.key_press(egui::Key::Enter);
+    h.step();
+    assert_eq!(
+        h.state().actions,
+        vec![
+            ExtrasAction::SetVehicle {
+                param: Param::KSeat,
+                value: ks[i0 + 2]
+            },
+            ExtrasAction::SetVehicle {
+                param: Param::CSeat,
+                value: cs[j0 + 1]
+            },
+        ]
+    );
+    // Home and End: the softest and the stiffest seat of the map, the damping kept.
+    for (key, i) in [(egui::Key::Home, 0), (egui::Key::End, 5)] {
+        h.state_mut().actions.clear();
+        h.key_press(key);
+        h.step();
+        h.key_press(egui::Key::Enter);
+        h.step();
+        assert_eq!(
+            h.state().actions.first(),
+            Some(&ExtrasAction::SetVehicle {
+                param: Param::KSeat,
+                value: ks[i]
+            }),
+            "{key:?}"
+        );
+    }
 }

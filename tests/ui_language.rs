@@ -228,3 +228,89 @@ fn each_language_s_first_screen_has_no_text_cut_off_at_the_edge_nor_overlapping(
         }
     }
 }
+
+#[test]
+fn the_engine_s_reasons_are_said_in_the_page_s_language_with_its_decimal_mark() {
+    // A link the engine refuses, in German: the notice is the table's sentence around the
+    // table's reason, the number in it with a comma (the engine's English has "-5.0").
+    let de = table("de");
+    let mut app = quiet();
+    app.apply_hash("#lang=de");
+    app.language_loaded("de", Ok(&table_text("de")));
+    app.apply_hash("#lang=de&k_seat=-5");
+    let reason = de["must be greater than 0 (got {x})"].replace("{x}", "-5,0");
+    let expected = de["Link: ignored {entry}"].replace("{entry}", &format!("k_seat: {reason}"));
+    assert_ne!(reason, "must be greater than 0 (got -5,0)");
+    assert!(
+        app.notices().iter().any(|n| n == &expected),
+        "{expected:?} not in {:?}",
+        app.notices()
+    );
+    // A reason inside a reason (a fixed step too coarse for the road): both in German.
+    app.apply_hash("#lang=de&road=bump&bump_width=0.1&bump_height=0.01&speed_kmh=180&dt=0.01");
+    let bump = &de["the road's narrowest bump"];
+    let outer = de["{dt} s steps over {describe} in {steps} steps, so the run can miss it entirely; use dt ≤ {largest_dt} s ({STEPS_PER_PERIOD} steps over it) or dt=auto"]
+        .split('{')
+        .next()
+        .unwrap_or_default()
+        .to_owned();
+    let refused = app.notices().join("\n");
+    assert!(refused.contains(bump.as_str()), "{bump:?} not in {refused}");
+    assert!(
+        refused.contains("0,01") && !refused.contains("0.01 s"),
+        "{refused}"
+    );
+    assert!(
+        outer.is_empty() || refused.contains(outer.trim()),
+        "{outer:?} not in {refused}"
+    );
+    // English is the engine's own text (the language is the thread's: back to English).
+    ridelab::app::i18n::set_current(Lang::En);
+    let mut en = quiet();
+    en.apply_hash("#k_seat=-5");
+    assert!(
+        en.notices()
+            .iter()
+            .any(|n| n == "Link: ignored k_seat: must be greater than 0 (got -5.0)"),
+        "{:?}",
+        en.notices()
+    );
+}
+
+#[test]
+fn a_first_visit_link_s_notices_are_said_again_once_its_language_arrives() {
+    // The table is fetched after the link is read: its refusal is said again in German.
+    let de = table("de");
+    let mut app = quiet();
+    app.apply_hash("#lang=de&k_seat=-5");
+    assert_eq!(app.notices().len(), 1, "{:?}", app.notices());
+    app.language_loaded("de", Ok(&table_text("de")));
+    let reason = de["must be greater than 0 (got {x})"].replace("{x}", "-5,0");
+    let expected = de["Link: ignored {entry}"].replace("{entry}", &format!("k_seat: {reason}"));
+    assert_eq!(app.notices(), [expected]);
+    // The link's settings are the same, and the address keeps the language.
+    assert_eq!(app.vehicle().k_seat, 8000.0);
+    assert!(app.address_hash().contains("lang=de"));
+    ridelab::app::i18n::set_current(Lang::En);
+}
+
+#[test]
+fn the_readout_names_the_modes_in_the_page_s_language() {
+    let de = table("de");
+    let mut app = quiet();
+    app.apply_hash("#lang=de");
+    app.language_loaded("de", Ok(&table_text("de")));
+    let mut h = Harness::builder()
+        .with_size(vec2(1920.0, 1400.0))
+        .build_ui_state(|ui, app: &mut RideLabApp| app.ui(ui), app);
+    h.run();
+    let bounce = &de["body bounce"];
+    assert_ne!(bounce, "body bounce");
+    assert!(
+        h.query_by_label_contains(&format!(" Hz {bounce}"))
+            .is_some(),
+        "no mode line naming {bounce:?}"
+    );
+    assert!(h.query_by_label_contains(" Hz body bounce").is_none());
+    ridelab::app::i18n::set_current(Lang::En);
+}

@@ -435,3 +435,39 @@ fn the_readme_lists_every_lesson() {
         assert!(notes.contains(&format!("#{}", l.link)), "{}", l.link);
     }
 }
+
+#[test]
+fn a_lesson_opened_in_the_page_can_be_left_for_the_whole_panel_a_class_link_cannot() {
+    let i = lessons()
+        .iter()
+        .position(|l| l.link.contains("controls="))
+        .expect("a lesson that shows only some controls");
+    let mut h = harness(1600.0, 1000.0);
+    h.run();
+    h.state_mut().open_lesson(i);
+    h.run();
+    assert!(h.state().controls_restricted());
+    h.get_by_label("Whole panel").click();
+    h.run();
+    let app = h.state();
+    assert!(!app.controls_restricted() && !app.reveal_mode());
+    assert_eq!(app.shown_controls(), None);
+    assert_eq!(app.active_lesson(), None);
+    let hash = app.address_hash();
+    assert!(
+        !hash.contains("controls=") && !hash.contains("reveal="),
+        "{hash}"
+    );
+    // The lesson's settings stay: only the view is whole again.
+    assert_eq!(app.settings(), &lesson_settings(i, ""));
+    assert!(h.query_by_label("Whole panel").is_none());
+    // A student's class link has no way out of the teacher's view in the panel.
+    let mut app = linked(i);
+    app.set_study_mode(false);
+    let mut s = Harness::builder()
+        .with_size(egui::vec2(1600.0, 1000.0))
+        .build_ui_state(|ui, app: &mut RideLabApp| app.ui(ui), app);
+    s.run();
+    assert!(s.state().controls_restricted());
+    assert!(s.query_by_label("Whole panel").is_none());
+}

@@ -338,11 +338,10 @@ fn a_pair_without_relation_is_refused_with_the_engines_reason() {
     assert_eq!(h.state().settings_string(), "");
 }
 
-#[test]
-fn the_map_on_the_floor_fills_and_its_best_cell_is_the_engines() {
-    let mut h = harness();
+/// A 10-second EM1 floor, its tuning map on an 8 × 8 grid, computed to the end.
+fn fill_an_8_by_8_map(h: &mut Harness<'_, RideLabApp>) {
     h.run();
-    open_section(&mut h);
+    open_section(h);
     h.get_by_label("duration:").set_value_accesskit(10.0);
     h.run();
     h.get_by_label("Tuning map on this floor").click();
@@ -358,6 +357,12 @@ fn the_map_on_the_floor_fills_and_its_best_cell_is_the_engines() {
     }
     h.run_steps(1);
     assert_eq!(h.state().seat_floor_map_progress(), 1.0);
+}
+
+#[test]
+fn the_map_on_the_floor_fills_and_its_best_cell_is_the_engines() {
+    let mut h = harness();
+    fill_an_8_by_8_map(&mut h);
     let floor = standard_floor("EM1", 10.0, 200.0, 1);
     let settings = TuneSettings {
         grid: 8,
@@ -449,4 +454,96 @@ fn the_seat_on_floor_handle_prints_what_the_cli_prints() {
         e.contains("seatCsv") && e.contains("line 3") && e.contains("column 2"),
         "{e}"
     );
+}
+
+/// Jobs handed to the stand-in: (id, text, rows still to compute).
+type Jobs = std::rc::Rc<std::cell::RefCell<Vec<(u64, String, Vec<usize>)>>>;
+
+/// A stand-in for the page's workers: rows of the job rebuilt from its text, as a worker does.
+struct Workers {
+    jobs: Jobs,
+}
+
+impl ridelab::app::tune_request::RowRunner for Workers {
+    fn start(&mut self, text: &str, rows: &[usize], _workers: usize) -> Result<u64, String> {
+        let mut jobs = self.jobs.borrow_mut();
+        let id = jobs.len() as u64 + 1;
+        jobs.push((id, text.to_owned(), rows.to_vec()));
+        Ok(id)
+    }
+
+    fn poll(&mut self, id: u64) -> Vec<(usize, ridelab::pipeline::tune::TuneRow)> {
+        let mut jobs = self.jobs.borrow_mut();
+        let Some((_, text, rows)) = jobs.iter_mut().find(|j| j.0 == id) else {
+            return Vec::new();
+        };
+        let Some(i) = (!rows.is_empty()).then(|| rows.remove(0)) else {
+            return Vec::new();
+        };
+        let job = ridelab::app::floor_request::FloorMapRequest::from_text(text)
+            .unwrap()
+            .job()
+            .unwrap();
+        let flat = ridelab::app::tune_request::FlatRow::of(&job.row(i));
+        vec![(i, flat.row())]
+    }
+
+    fn cancel(&mut self, id: u64) {
+        if let Some(j) = self.jobs.borrow_mut().iter_mut().find(|j| j.0 == id) {
+            j.2.clear();
+        }
+    }
+
+    fn failure(&self) -> Option<String> {
+        None
+    }
+
+    fn workers(&self) -> usize {
+        2
+    }
+}
+
+#[test]
+fn the_map_on_the_floor_is_computed_by_the_workers_and_is_the_page_s_own() {
+    let jobs: Jobs = std::rc::Rc::default();
+    let mut app = RideLabApp::default();
+    app.set_study_mode(false);
+    app.set_tune_runner(Box::new(Workers { jobs: jobs.clone() }));
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1800.0, 1400.0))
+        .build_ui_state(|ui, app: &mut RideLabApp| app.ui(ui), app);
+    fill_an_8_by_8_map(&mut h);
+    // The 8 × 8 map's rows went to the workers, as a floor map's text.
+    let started: Vec<(String, Vec<usize>)> = jobs
+        .borrow()
+        .iter()
+        .map(|(_, t, _)| (t.clone(), Vec::new()))
+        .collect();
+    let text = &started.last().expect("the map was handed to the workers").0;
+    assert!(
+        text.starts_with(ridelab::app::floor_request::PREFIX),
+        "{text}"
+    );
+    assert!(jobs.borrow().iter().all(|(_, _, rows)| rows.is_empty()));
+    // The same best cell as the engine's job on the page's floor.
+    let floor = standard_floor("EM1", 10.0, 200.0, 1);
+    let settings = TuneSettings {
+        grid: 8,
+        ..TuneSettings::default()
+    };
+    let column = SeatColumn::of(&Vehicle::paper());
+    let mut job = FloorTuneJob::in_domain(
+        column,
+        floor,
+        &settings,
+        FloorMetric::Seat,
+        Domain::Frequency,
+    )
+    .unwrap();
+    while job.step() {}
+    let best = job.map().map.best_within(settings.travel_limit).unwrap();
+    h.get_by_label_contains("map complete (frequency domain)");
+    let k = shown_number(&h, "k_seat =");
+    let seat = shown_number(&h, ": SEAT =");
+    assert!(rel(k, best.k_seat) < 1e-3 && rel(seat, best.value) < 1e-3);
 }

@@ -9,6 +9,8 @@
 
 use crate::analysis::weighting::{Weighting, WeightingFilter};
 use crate::error::InputError;
+use crate::message::Message;
+use crate::msg;
 
 /// Integration time τ (s) of the running r.m.s. behind MTVV (ISO 2631-1 §6.3.1: 1 s).
 pub const MTVV_TAU_S: f64 = 1.0;
@@ -109,13 +111,17 @@ impl Comfort {
 
     /// A warning when the crest factor exceeds 9, where ISO 2631-1 says the r.m.s. method
     /// understates shocks; `None` otherwise.
-    pub fn crest_warning(&self) -> Option<String> {
+    pub fn crest_warning(&self) -> Option<Message> {
         (self.crest_factor > CREST_FACTOR_LIMIT).then(|| {
-            format!(
-                "crest factor {:.1} exceeds {CREST_FACTOR_LIMIT}: the r.m.s. method \
-                 (a_w = {:.3} m/s²) understates shocks; judge by VDV ({:.3} m/s^1.75) and \
-                 MTVV ({:.3} m/s²) instead (ISO 2631-1 §6.3)",
-                self.crest_factor, self.aw_rms, self.vdv, self.mtvv
+            msg!(
+                "crest factor {crest_factor} exceeds {CREST_FACTOR_LIMIT}: the r.m.s. method \
+                 (a_w = {aw_rms} m/s²) understates shocks; judge by VDV ({vdv} m/s^1.75) and \
+                 MTVV ({mtvv} m/s²) instead (ISO 2631-1 §6.3)",
+                crest_factor = format!("{:.1}", self.crest_factor),
+                CREST_FACTOR_LIMIT = CREST_FACTOR_LIMIT,
+                aw_rms = format!("{:.3}", self.aw_rms),
+                vdv = format!("{:.3}", self.vdv),
+                mtvv = format!("{:.3}", self.mtvv)
             )
         })
     }
@@ -123,12 +129,12 @@ impl Comfort {
 
 fn check_record(a: &[f64]) -> Result<(), InputError> {
     if a.is_empty() {
-        return Err(InputError::new("a", "the record has no samples"));
+        return Err(InputError::new("a", msg!("the record has no samples")));
     }
     if let Some(i) = a.iter().position(|v| !v.is_finite()) {
         return Err(InputError::new(
             format!("a[{i}]"),
-            format!("{} is not a finite number", a[i]),
+            msg!("{value} is not a finite number", value = a[i]),
         ));
     }
     Ok(())

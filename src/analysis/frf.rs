@@ -11,6 +11,7 @@ use crate::analysis::weighting::{Weighting, magnitude};
 use crate::error::{InputError, require_positive};
 use crate::model::assembly::Assembly;
 use crate::model::vehicle::{NDOF, Vehicle};
+use crate::msg;
 
 /// Magnitudes of the response per metre of road amplitude.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -95,13 +96,20 @@ pub fn frequency_response(
     if fmax <= fmin {
         return Err(InputError::new(
             "fmax",
-            format!("must be above fmin ({fmin} Hz), got {fmax} Hz"),
+            msg!(
+                "must be above fmin ({fmin} Hz), got {fmax} Hz",
+                fmin = fmin,
+                fmax = fmax
+            ),
         ));
     }
     if !(2..=100_000).contains(&points) {
         return Err(InputError::new(
             "points",
-            format!("must be between 2 and 100000 (got {points})"),
+            msg!(
+                "must be between 2 and 100000 (got {points})",
+                points = points
+            ),
         ));
     }
     let asm = Assembly::new(vehicle);
@@ -116,8 +124,9 @@ pub fn frequency_response(
     let ratio = (fmax / fmin).ln();
     for i in 0..points {
         let f = fmin * (ratio * i as f64 / (points - 1) as f64).exp();
-        let q = response_at(&asm, vehicle.wheelbase(), speed, f)
-            .ok_or_else(|| InputError::new("frequency", format!("singular system at {f} Hz")))?;
+        let q = response_at(&asm, vehicle.wheelbase(), speed, f).ok_or_else(|| {
+            InputError::new("frequency", msg!("singular system at {f} Hz", f = f))
+        })?;
         let w = std::f64::consts::TAU * f;
         out.freq_hz.push(f);
         out.seat.push(q[0].norm());

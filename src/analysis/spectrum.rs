@@ -8,6 +8,7 @@
 //! coherence γ² = |G_xy|²/(G_xx·G_yy). The FFT is the random road's ([`crate::road`]).
 
 use crate::error::InputError;
+use crate::msg;
 use crate::road::fft::{Complex, Fft};
 
 /// Auto- and cross-spectral densities of x (input) and y (output).
@@ -76,20 +77,31 @@ pub fn welch(x: &[f64], y: &[f64], h: f64, nfft: usize) -> Result<CrossSpectra, 
     if x.len() != y.len() {
         return Err(InputError::new(
             "spectrum",
-            format!("the records have {} and {} samples", x.len(), y.len()),
+            msg!(
+                "the records have {x_len} and {y_len} samples",
+                x_len = x.len(),
+                y_len = y.len()
+            ),
         ));
     }
     if !nfft.is_power_of_two() || nfft < 8 {
         return Err(InputError::new(
             "spectrum",
-            format!("segment length {nfft} is not a power of two ≥ 8"),
+            msg!(
+                "segment length {nfft} is not a power of two ≥ 8",
+                nfft = nfft
+            ),
         ));
     }
     let nd = segments(x.len(), nfft);
     if nd == 0 {
         return Err(InputError::new(
             "spectrum",
-            format!("{} samples hold no segment of {nfft}", x.len()),
+            msg!(
+                "{x_len} samples hold no segment of {nfft}",
+                x_len = x.len(),
+                nfft = nfft
+            ),
         ));
     }
     let w = hann(nfft);

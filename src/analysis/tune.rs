@@ -6,6 +6,7 @@ use serde::Serialize;
 
 use crate::analysis::comfort::Comfort;
 use crate::error::InputError;
+use crate::msg;
 
 /// The seat figure the map shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -43,7 +44,7 @@ impl Metric {
             .ok_or_else(|| {
                 InputError::new(
                     "metric",
-                    format!("unknown metric '{text}' (vdv, aw, mtvv, peak)"),
+                    msg!("unknown metric '{text}' (vdv, aw, mtvv, peak)", text = text),
                 )
             })
     }
@@ -85,7 +86,7 @@ impl Combine {
             "mean" => Ok(Combine::Mean),
             other => Err(InputError::new(
                 "combine",
-                format!("unknown '{other}' (worst, mean)"),
+                msg!("unknown '{other}' (worst, mean)", other = other),
             )),
         }
     }
@@ -95,11 +96,21 @@ impl Combine {
 /// [`TuneSettings::validate`]), e.g. `2000:40000`.
 pub fn parse_range(field: &str, text: &str) -> Result<(f64, f64), InputError> {
     let (lo, hi) = text.split_once(':').ok_or_else(|| {
-        InputError::new(field, format!("'{text}' is not MIN:MAX (e.g. 2000:40000)"))
+        InputError::new(
+            field,
+            msg!("'{text}' is not MIN:MAX (e.g. 2000:40000)", text = text),
+        )
     })?;
     let num = |t: &str| {
         t.trim().parse::<f64>().map_err(|_| {
-            InputError::new(field, format!("'{}' in '{text}' is not a number", t.trim()))
+            InputError::new(
+                field,
+                msg!(
+                    "'{trim}' in '{text}' is not a number",
+                    trim = t.trim(),
+                    text = text
+                ),
+            )
         })
     };
     Ok((num(lo)?, num(hi)?))
@@ -143,7 +154,11 @@ impl TuneSettings {
             if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > lo) {
                 return Err(InputError::new(
                     name,
-                    format!("range must satisfy 0 < min < max (got {lo} – {hi})"),
+                    msg!(
+                        "range must satisfy 0 < min < max (got {lo} – {hi})",
+                        lo = lo,
+                        hi = hi
+                    ),
                 ));
             }
         }
@@ -151,7 +166,11 @@ impl TuneSettings {
         if !(2..=max).contains(&self.grid) {
             return Err(InputError::new(
                 "grid",
-                format!("must be between 2 and {max} (got {})", self.grid),
+                msg!(
+                    "must be between 2 and {max} (got {grid})",
+                    max = max,
+                    grid = self.grid
+                ),
             ));
         }
         crate::error::require_positive("travel_limit", self.travel_limit)?;
@@ -230,6 +249,114 @@ impl Edges {
         .filter_map(|(name, e)| e.map(|e| format!("{name} is at the {e} end of its range")))
         .collect();
         parts.join(" and ")
+    }
+}
+
+/// Which cells of a square map are computed, for a map filled in any order — cell by cell on
+/// the page's thread, row by row from web workers: the count, where to look for the next
+/// missing cell, and the row-major index of the refused cell whose reason is the map's
+/// `first_failure` (the first in row-major order, whatever order the rows came in). The
+/// paper-road map (`pipeline::tune::TuneJob`) and the map on a floor (`seat::tune`) share it.
+#[derive(Debug, Clone)]
+pub struct Filling {
+    /// Whether each cell (row-major) is computed.
+    filled: Vec<bool>,
+    /// Cells computed.
+    done: usize,
+    /// Where [`Filling::next_missing`] looks first.
+    next: usize,
+    /// The row-major index of the refused cell whose reason is the map's `first_failure`.
+    first_failed: usize,
+}
+
+impl Filling {
+    /// Nothing computed yet of `map`'s cells.
+    pub fn new(map: &TuneMap) -> Self {
+        Self {
+            filled: vec![false; map.k_seat.len() * map.c_seat.len()],
+            done: 0,
+            next: 0,
+            first_failed: usize::MAX,
+        }
+    }
+
+    /// Cells computed so far.
+    pub fn done(&self) -> usize {
+        self.done
+    }
+
+    /// Whether every cell is computed.
+    pub fn is_done(&self) -> bool {
+        self.done >= self.filled.len()
+    }
+
+    /// Whether row `i` of a map of `n` cells per row is computed in full.
+    pub fn row_done(&self, i: usize, n: usize) -> bool {
+        self.filled
+            .get(i * n..(i + 1) * n)
+            .is_some_and(|row| row.iter().all(|&f| f))
+    }
+
+    /// The first cell (row-major) not yet computed, if any.
+    pub fn next_missing(&mut self) -> Option<usize> {
+        while self.next < self.filled.len() && self.filled[self.next] {
+            self.next += 1;
+        }
+        (self.next < self.filled.len()).then_some(self.next)
+    }
+
+    /// Stores cell `index`'s result in `map` unless it is already there (a refused cell stays
+    /// NaN and is counted with its reason); the last cell sets the map's best.
+    pub fn put(&mut self, map: &mut TuneMap, index: usize, r: Result<(f64, f64), InputError>) {
+        if self.filled.get(index) != Some(&false) {
+            return;
+        }
+        let n = map.c_seat.len();
+        let (i, j) = (index / n, index % n);
+        match r {
+            Ok((v, t)) => {
+                map.values[i][j] = v;
+                map.travel[i][j] = t;
+            }
+            Err(e) => {
+                map.failed_cells += 1;
+                if index < self.first_failed {
+                    self.first_failed = index;
+                    map.first_failure = Some(e.to_string());
+                }
+            }
+        }
+        self.filled[index] = true;
+        self.done += 1;
+        if self.is_done() {
+            map.find_best();
+        }
+    }
+
+    /// Stores row `i` computed elsewhere; cells already computed are kept. Refused, naming
+    /// `grid`, for a row outside the map or of the wrong length (nothing changes then).
+    pub fn put_row(
+        &mut self,
+        map: &mut TuneMap,
+        i: usize,
+        row: Vec<Result<(f64, f64), InputError>>,
+    ) -> Result<(), InputError> {
+        let n = map.c_seat.len();
+        if i >= map.k_seat.len() || row.len() != n {
+            return Err(InputError::new(
+                "grid",
+                msg!(
+                    "row {i} of {row_len} cells does not fit a {n} × {n} map",
+                    i = i,
+                    row_len = row.len(),
+                    n = n
+                ),
+            ));
+        }
+        for (j, r) in row.into_iter().enumerate() {
+            self.put(map, i * n + j, r);
+        }
+        Ok(())
     }
 }
 

@@ -45,6 +45,7 @@
 use nalgebra::Complex;
 
 use crate::error::{InputError, require_positive};
+use crate::msg;
 
 /// One of the ISO 2631-1 principal frequency weightings.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -231,7 +232,7 @@ impl WeightingFilter {
         {
             return Err(InputError::new(
                 "dt",
-                format!("{dt_s} s gives a degenerate weighting filter"),
+                msg!("{dt_s} s gives a degenerate weighting filter", dt_s = dt_s),
             ));
         }
         Ok(Self {

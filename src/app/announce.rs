@@ -3,7 +3,7 @@
 //! engine's [`RunSummary`], and the notices and refusals as they appear.
 
 use super::format::format_sig;
-use super::i18n::{num, tr, trf};
+use super::i18n::{error_text, num, tr, trf};
 use crate::InputError;
 use crate::model::contact::TyreContact;
 use crate::pipeline::response::RunSummary;
@@ -58,7 +58,7 @@ pub fn run_sentence(s: &RunSummary) -> String {
 
 /// The sentence for a run the engine refused.
 pub fn refusal_sentence(e: &InputError) -> String {
-    trf("No run: {error}", &[("error", e)])
+    trf("No run: {error}", &[("error", &error_text(e))])
 }
 
 #[cfg(test)]

@@ -56,7 +56,7 @@ pub fn signed_labels(ui: &Ui, transform: &PlotTransform) {
                     anchor,
                     edge_label(lo, name),
                     font.clone(),
-                    Color32::from_rgb(120, 70, 0),
+                    super::theme::palette().band_label,
                 );
             }
         }
@@ -93,7 +93,7 @@ pub fn labels_above_zero(ui: &Ui, transform: &PlotTransform) {
             anchor,
             edge_label(lo, name),
             font.clone(),
-            Color32::from_rgb(120, 70, 0),
+            super::theme::palette().band_label,
         );
     }
 }

@@ -137,7 +137,11 @@ fn parse_controls(name: &str, list: &str) -> (Vec<Key>, Vec<String>) {
             )),
             Err(e) => errors.push(trf(
                 "{name}={item} ({why})",
-                &[("name", &name), ("item", &item), ("why", &e.message)],
+                &[
+                    ("name", &name),
+                    ("item", &item),
+                    ("why", &super::i18n::say(&e.message)),
+                ],
             )),
         }
     }
@@ -223,6 +227,15 @@ impl RideLabApp {
     pub(super) fn class_entries(&self) -> Vec<String> {
         let c = &self.class;
         link_entries(c.controls.as_deref(), &c.lock, c.reveal, c.embed)
+    }
+
+    /// Back to the whole page: every control, none fixed, no predict-then-reveal (the
+    /// embedding stays as the link said).
+    pub(super) fn clear_class_restrictions(&mut self) {
+        self.class.controls = None;
+        self.class.lock.clear();
+        self.class.reveal = false;
+        self.class.revealed = None;
     }
 
     /// Whether the controls panel shows only some controls (a link's `controls=`).

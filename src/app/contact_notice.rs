@@ -52,7 +52,7 @@ pub(super) fn contact_notice(app: &mut RideLabApp, ui: &mut Ui, run: &RunData, f
     theme::notice_frame().show(ui, |ui| {
         // One row only where the text and both buttons fit on it (else two rows).
         let one_row = form == NoticeForm::OneRow && fits_one_row(ui, &text, leave, compare);
-        let text = RichText::new(&text).color(theme::TEXT);
+        let text = RichText::new(&text).color(theme::text());
         let buttons = |ui: &mut Ui, switch: &mut Option<bool>| {
             if ui
                 .button(leave)

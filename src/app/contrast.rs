@@ -3,9 +3,9 @@
 //! the app's theme on its backgrounds, and the page's own dark parts (`web/index.html`: the
 //! loading text and the error box before the app draws, the mirror's focus ring over it).
 //!
-//! The app draws one theme, the light one, whatever the system prefers (`theme::apply`, a test
-//! below holds it): a dark system theme gets the same checked colours. The page around the
-//! canvas is dark, and is checked as the dark theme.
+//! The app draws the light theme, or the dark one when the system prefers dark (`theme::apply`),
+//! each with its own palette (`theme::LIGHT`, `theme::DARK`) checked here against that theme's
+//! backgrounds. The page around the canvas is dark, and is checked as well.
 
 use egui::Color32;
 
@@ -37,13 +37,20 @@ mod tests {
     use super::super::theme;
     use super::*;
 
-    /// The light theme's backgrounds: panels and windows, plots and fields, the notices.
-    fn backgrounds() -> [(&'static str, Color32); 3] {
-        let v = egui::Visuals::light();
+    /// Each theme: its name, egui's visuals and the app's palette.
+    fn themes() -> [(&'static str, egui::Visuals, theme::Palette); 2] {
+        [
+            ("light", egui::Visuals::light(), theme::LIGHT),
+            ("dark", egui::Visuals::dark(), theme::DARK),
+        ]
+    }
+
+    /// A theme's backgrounds: panels and windows, plots and fields, the notices.
+    fn backgrounds(v: &egui::Visuals, p: &theme::Palette) -> [(&'static str, Color32); 3] {
         [
             ("panel", v.panel_fill),
             ("field", v.extreme_bg_color),
-            ("notice", theme::NOTICE_FILL),
+            ("notice", p.notice_fill),
         ]
     }
 
@@ -51,47 +58,57 @@ mod tests {
     fn ratios_match_the_wcag_examples() {
         // Closed forms: black on white is 21:1, a colour on itself 1:1, #767676 on white 4.54:1.
         assert!((ratio(Color32::BLACK, Color32::WHITE) - 21.0).abs() < 1e-9);
-        assert!((ratio(theme::LIVE, theme::LIVE) - 1.0).abs() < 1e-12);
+        assert!((ratio(theme::live(), theme::live()) - 1.0).abs() < 1e-12);
         assert!((ratio(Color32::from_gray(0x76), Color32::WHITE) - 4.54).abs() < 0.01);
     }
 
     #[test]
     fn text_has_4_5_to_1_on_every_background() {
-        let v = egui::Visuals::light();
-        for (what, c) in [
-            ("text", theme::TEXT),
-            ("warning", theme::WARN),
-            ("error", theme::ERROR),
-            ("egui's text", v.text_color()),
-        ] {
-            for (bg_name, bg) in backgrounds() {
-                let r = ratio(c, bg);
-                assert!(r >= 4.5, "{what} on {bg_name}: {r:.2}:1");
+        for (name, v, p) in themes() {
+            for (what, c) in [
+                ("text", p.text),
+                ("warning", p.warn),
+                ("error", p.error),
+                ("band label", p.band_label),
+                ("egui's text", v.text_color()),
+            ] {
+                for (bg_name, bg) in backgrounds(&v, &p) {
+                    let r = ratio(c, bg);
+                    assert!(r >= 4.5, "{name}: {what} on {bg_name}: {r:.2}:1");
+                }
+            }
+            // The comfort class is written in its colour on the panels.
+            for c in p.classes {
+                for bg in [v.panel_fill, v.extreme_bg_color] {
+                    let r = ratio(c, bg);
+                    assert!(r >= 4.5, "{name}: class {c:?} on {bg:?}: {r:.2}:1");
+                }
             }
         }
     }
 
     #[test]
     fn curves_and_the_focus_ring_have_3_to_1() {
-        let v = egui::Visuals::light();
-        let mut curves = vec![
-            ("live", theme::LIVE),
-            ("current", theme::CURRENT),
-            ("baseline", theme::BASELINE),
-            ("cursor", theme::CURSOR),
-        ];
-        curves.extend(theme::SPEEDS.iter().map(|c| ("speed", *c)));
-        curves.extend(theme::WHEELS.iter().map(|c| ("wheel", *c)));
-        for (what, c) in curves {
-            for bg in [v.panel_fill, v.extreme_bg_color] {
-                let r = ratio(c, bg);
-                assert!(r >= 3.0, "{what} {c:?} on {bg:?}: {r:.2}:1");
+        for (name, v, p) in themes() {
+            let mut curves = vec![
+                ("live", p.live),
+                ("current", p.current),
+                ("baseline", p.baseline),
+                ("cursor", p.cursor),
+            ];
+            curves.extend(p.speeds.iter().map(|c| ("speed", *c)));
+            curves.extend(p.wheels.iter().map(|c| ("wheel", *c)));
+            for (what, c) in curves {
+                for bg in [v.panel_fill, v.extreme_bg_color] {
+                    let r = ratio(c, bg);
+                    assert!(r >= 3.0, "{name}: {what} {c:?} on {bg:?}: {r:.2}:1");
+                }
             }
-        }
-        // The ring on the app's light panels and on the page's dark background.
-        for bg in [v.panel_fill, Color32::from_rgb(0x1b, 0x1f, 0x24)] {
-            let best = FOCUS_RING.iter().map(|c| ratio(*c, bg)).fold(0.0, f64::max);
-            assert!(best >= 3.0, "focus ring on {bg:?}: {best:.2}:1");
+            // The ring on the app's panels and on the page's dark background.
+            for bg in [v.panel_fill, Color32::from_rgb(0x1b, 0x1f, 0x24)] {
+                let best = FOCUS_RING.iter().map(|c| ratio(*c, bg)).fold(0.0, f64::max);
+                assert!(best >= 3.0, "{name}: focus ring on {bg:?}: {best:.2}:1");
+            }
         }
     }
 
@@ -141,24 +158,37 @@ mod tests {
     }
 
     #[test]
-    fn a_dark_system_theme_gets_the_checked_light_colours() {
+    fn a_dark_system_gets_the_checked_dark_colours_a_light_one_the_light() {
         let ctx = egui::Context::default();
         let mut applied = None;
-        let look = theme::Look {
-            touch: false,
-            present: false,
-        };
-        let input = || egui::RawInput {
-            system_theme: Some(egui::Theme::Dark),
-            ..Default::default()
-        };
-        for _ in 0..2 {
-            let mut out = ctx.run_ui(input(), |ui| theme::apply(ui.ctx(), look, &mut applied));
-            out.textures_delta.clear();
+        for (dark, theme_want, palette_want) in [
+            (true, egui::Theme::Dark, theme::DARK),
+            (false, egui::Theme::Light, theme::LIGHT),
+            (true, egui::Theme::Dark, theme::DARK),
+        ] {
+            let look = theme::Look {
+                touch: false,
+                present: false,
+                dark,
+            };
+            let input = || egui::RawInput {
+                system_theme: Some(theme_want),
+                ..Default::default()
+            };
+            for _ in 0..2 {
+                let mut out = ctx.run_ui(input(), |ui| theme::apply(ui.ctx(), look, &mut applied));
+                out.textures_delta.clear();
+            }
+            assert_eq!(ctx.theme(), theme_want);
+            let v = ctx.global_style().visuals.clone();
+            assert_eq!(v.dark_mode, dark);
+            let egui_default = if dark {
+                egui::Visuals::dark()
+            } else {
+                egui::Visuals::light()
+            };
+            assert_eq!(v.panel_fill, egui_default.panel_fill);
+            assert_eq!(*theme::palette(), palette_want);
         }
-        assert_eq!(ctx.theme(), egui::Theme::Light);
-        let v = ctx.global_style().visuals.clone();
-        assert!(!v.dark_mode, "the app stays light on a dark system");
-        assert_eq!(v.panel_fill, egui::Visuals::light().panel_fill);
     }
 }

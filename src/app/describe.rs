@@ -308,7 +308,7 @@ pub(crate) fn modes(modes: &Modes, selected: Option<usize>, animate: bool) -> St
         Some((i, m)) => {
             let args: &[(&str, &dyn std::fmt::Display)] = &[
                 ("n", &(i + 1)),
-                ("label", &m.label),
+                ("label", &super::i18n::labels::mode_label(&m.label)),
                 ("freq", &n(m.frequency_hz, 3)),
                 ("zeta", &n(m.damping_ratio, 2)),
             ];
@@ -334,7 +334,7 @@ pub(crate) fn modes(modes: &Modes, selected: Option<usize>, animate: bool) -> St
             format!(
                 "{} {} {} Hz ζ {}",
                 i + 1,
-                m.label,
+                super::i18n::labels::mode_label(&m.label),
                 n(m.frequency_hz, 3),
                 n(m.damping_ratio, 2)
             )
@@ -374,4 +374,51 @@ pub(crate) fn record_axis(c: &Comfort, model: Option<(f64, &Comfort)>) -> String
         );
     }
     text + "."
+}
+
+/// The animated car's drawing in numbers at its time: the seat's, the body's, pitch and roll
+/// (real, not exaggerated), the wheels in the air and the seat on its stop, the factor drawn.
+pub(crate) fn car(pose: &crate::app::extras::car_pose::CarPose, speed_kmh: Option<f64>) -> String {
+    let e = if pose.exaggeration > 0.0 {
+        pose.exaggeration
+    } else {
+        1.0
+    };
+    let mm = |q: f64| n(q / e * 1000.0, 3);
+    let deg = |q: f64| n((q / e).to_degrees(), 3);
+    let mut s = trf(
+        "The car at t = {t} s: seat {seat} mm, body {body} mm, pitch {pitch}°, roll {roll}° (from rest; drawn with motions × {factor}).",
+        &[
+            ("t", &num(&format!("{:.3}", pose.time_s))),
+            ("seat", &mm(pose.q[0])),
+            ("body", &mm(pose.q[1])),
+            ("pitch", &deg(pose.q[2])),
+            ("roll", &deg(pose.q[3])),
+            ("factor", &n(e, 3)),
+        ],
+    );
+    if let Some(v) = speed_kmh {
+        s.push(' ');
+        s.push_str(&trf("Speed {speed} km/h.", &[("speed", &n(v, 3))]));
+    }
+    let up: Vec<String> = crate::model::vehicle::CORNERS
+        .iter()
+        .zip(pose.airborne)
+        .filter(|(_, a)| *a)
+        .map(|(c, _)| format!("wheel_{c}"))
+        .collect();
+    s.push(' ');
+    if up.is_empty() {
+        s.push_str(tr("Every wheel on the road."));
+    } else {
+        s.push_str(&trf(
+            "Off the road: {wheels}.",
+            &[("wheels", &up.join(", "))],
+        ));
+    }
+    if pose.seat_at_stop {
+        s.push(' ');
+        s.push_str(tr("The seat is on its end stop."));
+    }
+    s
 }

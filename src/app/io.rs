@@ -25,7 +25,11 @@ impl RideLabApp {
                 .apply_view(&view, ViewSource::Saved)
                 .into_iter()
                 .collect();
-            errors.extend(apply_text(&mut s, &model).iter().map(ToString::to_string));
+            errors.extend(
+                apply_text(&mut s, &model)
+                    .iter()
+                    .map(super::i18n::error_text),
+            );
             for e in &errors {
                 app.notice(trf("Saved settings: ignored {entry}", &[("entry", e)]));
             }
@@ -47,7 +51,22 @@ impl RideLabApp {
     /// The view settings ([`VIEW_NAMES`]: `present=1`, `lang=de`, …) are not model ones: they
     /// are taken out here, before the settings codec ([`RideLabApp::apply_view`]). A link of
     /// view entries only (`#present=1`) changes only the view, like an empty hash.
+    ///
+    /// A link that names a language whose table is not there yet (`#lang=tr&k_seat=-5` on a
+    /// first visit) is applied again once the table arrives, its notices then said in that
+    /// language ([`RideLabApp::language_loaded`]).
     pub fn apply_hash(&mut self, hash: &str) {
+        let before = self.notices.len();
+        self.apply_hash_now(hash);
+        self.relink = (self.lang != super::i18n::current()).then(|| {
+            (
+                hash.to_owned(),
+                self.notices[before.min(self.notices.len())..].to_vec(),
+            )
+        });
+    }
+
+    fn apply_hash_now(&mut self, hash: &str) {
         let body = hash.trim().trim_start_matches('#');
         if body.trim().is_empty() {
             return;
@@ -75,7 +94,10 @@ impl RideLabApp {
         }
         let errors = apply_text(&mut s, body);
         for e in &errors {
-            self.notice(trf("Link: ignored {entry}", &[("entry", e)]));
+            self.notice(trf(
+                "Link: ignored {entry}",
+                &[("entry", &super::i18n::error_text(e))],
+            ));
         }
         self.replace_settings(s);
         if !errors.is_empty() {
@@ -214,7 +236,7 @@ impl RideLabApp {
             Err(e) => self.notice(trf(
                 "Could not open {name} as a road CSV: {error} (an accelerometer record needs a \
                  time column in its header, or \"Open record…\")",
-                &[("name", &name), ("error", &e)],
+                &[("name", &name), ("error", &super::i18n::error_text(&e))],
             )),
         }
     }
@@ -235,7 +257,7 @@ impl RideLabApp {
             }
             Err(e) => self.notice(trf(
                 "Could not open {name} as parameters (nothing changed): {error}",
-                &[("name", &name), ("error", &e)],
+                &[("name", &name), ("error", &super::i18n::error_text(&e))],
             )),
         }
     }

@@ -62,6 +62,15 @@ impl RideLabApp {
             Ok(_) => {
                 if self.lang == lang {
                     i18n::set_current(lang);
+                    // The link's notices again, in the language it asked for.
+                    if let Some((hash, said)) = self.relink.take() {
+                        for s in said {
+                            if let Some(i) = self.notices.iter().position(|n| *n == s) {
+                                self.notices.remove(i);
+                            }
+                        }
+                        self.apply_hash(&hash);
+                    }
                 }
             }
             Err(e) => self.notice(trf(

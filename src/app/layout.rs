@@ -213,7 +213,10 @@ impl RideLabApp {
         if let Some(v) = next
             && let Err(e) = self.set(Key::SpeedKmh, Value::Number(v))
         {
-            self.notice(trf("Speed step refused: {error}", &[("error", &e)]));
+            self.notice(trf(
+                "Speed step refused: {error}",
+                &[("error", &super::i18n::error_text(&e))],
+            ));
         }
     }
 }
@@ -231,11 +234,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
         v.readout_open = None;
     }
     v.touch = v.touch_hint || ctx.input(|i| i.has_touch_screen());
-    let look = Look {
-        touch: v.touch,
-        present: v.present,
-    };
-    theme::apply(&ctx, look, &mut v.look);
+    theme::apply(&ctx, Look::of(&ctx, v.touch, v.present), &mut v.look);
     v.regions = Regions {
         screen,
         zoom: ctx.zoom_factor(),

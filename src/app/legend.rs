@@ -41,7 +41,7 @@ pub fn legend_items(ui: &mut Ui, entries: &[LegendEntry]) {
 /// One swatch and its label, allocated as one piece so that a wrapping row moves them to the
 /// next line together (a nested horizontal layout would not wrap).
 fn legend_item(ui: &mut Ui, e: &LegendEntry) {
-    let text = RichText::new(e.label.as_str()).color(theme::TEXT);
+    let text = RichText::new(e.label.as_str()).color(theme::text());
     let text = if e.strong { text.strong() } else { text };
     let galley = egui::WidgetText::from(text).into_galley(
         ui,
@@ -69,5 +69,5 @@ fn legend_item(ui: &mut Ui, e: &LegendEntry) {
         ui.painter().line_segment(ends, stroke);
     }
     let pos = egui::pos2(rect.left() + swatch_w + gap, y - galley.size().y / 2.0);
-    ui.painter().galley(pos, galley, theme::TEXT);
+    ui.painter().galley(pos, galley, theme::text());
 }

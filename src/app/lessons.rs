@@ -220,6 +220,14 @@ impl RideLabApp {
         self.lessons.shown = index;
     }
 
+    /// Leaves the lesson opened in this page: the whole panel again (every control, none
+    /// fixed, the answer shown), the address without the lesson's view entries.
+    pub fn leave_lesson(&mut self) {
+        self.clear_class_restrictions();
+        self.lessons.active = None;
+        self.hash_dirty = true;
+    }
+
     /// The lesson last opened (index into [`lessons`]), if any.
     pub fn active_lesson(&self) -> Option<usize> {
         self.lessons.active

@@ -60,6 +60,7 @@ use crate::settings::{Key, Value};
 use format::display_value;
 pub use lessons::{Lesson, lessons};
 pub use record::FileKind;
+pub use record::floor_request;
 pub use runs::UI_MAX_STEPS;
 use runs::{Baseline, RunData, RunResult, Study};
 pub use tab::Tab;
@@ -144,6 +145,8 @@ pub struct RideLabApp {
     tab: Tab,
     time_s: f64,
     notices: Vec<String>,
+    /// A link applied before its language's table arrived, and the notices it gave then.
+    relink: Option<(String, Vec<String>)>,
     field_errors: HashMap<Key, String>,
     edits: HashMap<Key, String>,
     outbox: Vec<PlatformRequest>,
@@ -189,6 +192,7 @@ impl Default for RideLabApp {
             tab: Tab::TimeHistories,
             time_s: 0.0,
             notices: Vec::new(),
+            relink: None,
             field_errors: HashMap::new(),
             edits: HashMap::new(),
             outbox: Vec::new(),
@@ -274,7 +278,7 @@ impl RideLabApp {
                     if ui.button(i18n::tr("Dismiss")).clicked() {
                         dismiss = Some(i);
                     }
-                    ui.add(egui::Label::new(egui::RichText::new(n).color(theme::TEXT)).wrap());
+                    ui.add(egui::Label::new(egui::RichText::new(n).color(theme::text())).wrap());
                 });
             });
         }
@@ -332,11 +336,15 @@ impl RideLabApp {
             })
             .unwrap_or_default();
         let msg = if e.field == key.name() {
-            format!("{e}{kept}")
+            format!("{}{kept}", i18n::error_text(e))
         } else {
             i18n::trf(
                 "{name} refused: {error}{kept}",
-                &[("name", &key.name()), ("error", &e), ("kept", &kept)],
+                &[
+                    ("name", &key.name()),
+                    ("error", &i18n::error_text(e)),
+                    ("kept", &kept),
+                ],
             )
         };
         self.say(msg.clone());
@@ -411,7 +419,7 @@ impl RideLabApp {
         if let Err(e) = next.check_run(UI_MAX_STEPS).map_err(runs::page_limit_note) {
             self.notice(i18n::trf(
                 "Reset refused (nothing changed): {error}",
-                &[("error", &e)],
+                &[("error", &i18n::error_text(&e))],
             ));
             return;
         }

@@ -62,6 +62,17 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
             ui.add_space(4.0);
             let restricted = app.controls_restricted();
             ui.horizontal_wrapped(|ui| {
+                if (restricted || app.reveal_mode())
+                    && app.active_lesson().is_some()
+                    && ui
+                        .button(RichText::new(tr("Whole panel")).strong())
+                        .on_hover_text(tr(
+                            "Leave the lesson: every control again, the figures shown",
+                        ))
+                        .clicked()
+                {
+                    app.leave_lesson();
+                }
                 if !restricted
                     && ui
                         .button(RichText::new(tr("Paper defaults")).strong())
@@ -292,7 +303,7 @@ fn name_label(app: &RideLabApp, ui: &mut Ui, key: Key, meaning: &str) -> egui::R
             ui.set_min_width(w);
             ui.vertical(|ui| {
                 ui.spacing_mut().item_spacing.y = 0.0;
-                ui.add(egui::Label::new(RichText::new(labels::word(key)).strong()).wrap());
+                ui.add(egui::Label::new(fitted_words(ui, labels::word(key), w)).wrap());
                 ui.label(RichText::new(key.name()).monospace().small().weak())
             })
             .inner
@@ -300,6 +311,23 @@ fn name_label(app: &RideLabApp, ui: &mut Ui, key: Key, meaning: &str) -> egui::R
     )
     .inner
     .on_hover_text(labels::hover(key, meaning))
+}
+
+/// A setting's words in bold, in a smaller size where the longest word would not fit `width`
+/// (a German compound such as "Endanschlagsteifigkeit"): wrapped between words, never inside
+/// one, down to 70 % of the body size.
+fn fitted_words(ui: &Ui, words: &str, width: f32) -> RichText {
+    let text = RichText::new(words).strong();
+    let longest = words
+        .split_whitespace()
+        .map(|word| super::format::text_width(ui, word, egui::TextStyle::Body))
+        .fold(0.0, f32::max);
+    if longest <= width {
+        return text;
+    }
+    let size = egui::TextStyle::Body.resolve(ui.style()).size;
+    // A little under the exact ratio: the label's own layout rounds glyph positions.
+    text.size((size * 0.98 * width / longest).max(size * 0.7))
 }
 
 /// A typed field for setting `name`: shows the value; while focused holds the text being
@@ -345,7 +373,7 @@ fn text_field(app: &mut RideLabApp, ui: &mut Ui, key: Key, label: egui::Id, widt
 fn errors_for(app: &RideLabApp, ui: &mut Ui, keys: &[Key]) {
     for k in keys {
         if let Some(msg) = app.field_errors.get(k) {
-            ui.add(egui::Label::new(RichText::new(msg.as_str()).color(theme::ERROR)).wrap());
+            ui.add(egui::Label::new(RichText::new(msg.as_str()).color(theme::error())).wrap());
         }
     }
 }
@@ -760,5 +788,59 @@ fn advanced_group(app: &mut RideLabApp, ui: &mut Ui) {
     errors_for(app, ui, &[Key::Dt, Key::Duration, Key::Gamma, Key::Beta]);
     if !app.controls_restricted() && ui.button(tr("Reset integrator")).clicked() {
         app.reset(ResetScope::Advanced);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The rows `text` is laid out in at `width`, as the label lays it out.
+    fn rows(ui: &Ui, text: RichText, width: f32) -> Vec<String> {
+        let galley = egui::WidgetText::from(text).into_galley(
+            ui,
+            Some(egui::TextWrapMode::Wrap),
+            width,
+            egui::TextStyle::Body,
+        );
+        galley
+            .rows
+            .iter()
+            .map(|r| r.glyphs.iter().map(|g| g.chr).collect::<String>())
+            .collect()
+    }
+
+    #[test]
+    fn a_long_compound_is_made_smaller_never_broken_inside_the_word() {
+        let ctx = egui::Context::default();
+        let mut out = ctx.run_ui(egui::RawInput::default(), |ui| {
+            {
+                let words = "Endanschlagsteifigkeit Sitz";
+                // Plain, the compound is wider than the column: broken inside the word.
+                let plain = rows(ui, RichText::new(words).strong(), NAME_W_STACKED);
+                assert!(
+                    plain
+                        .iter()
+                        .any(|r| !words.split(' ').any(|w| r.trim() == w)),
+                    "the test needs a word wider than the column: {plain:?}"
+                );
+                // Fitted: each row is whole words.
+                for width in [NAME_W, NAME_W_STACKED] {
+                    let fitted = rows(ui, fitted_words(ui, words, width), width);
+                    for r in &fitted {
+                        assert!(
+                            r.split_whitespace()
+                                .all(|w| words.split(' ').any(|x| x == w)),
+                            "{width}: {fitted:?}"
+                        );
+                    }
+                }
+                // A label that fits is left as it is.
+                let fits = fitted_words(ui, "Seat stiffness", NAME_W);
+                let plain = RichText::new("Seat stiffness").strong();
+                assert_eq!(rows(ui, fits, 40.0), rows(ui, plain, 40.0));
+            }
+        });
+        out.textures_delta.clear();
     }
 }

@@ -143,7 +143,7 @@ fn legend_entries(app: &RideLabApp, run: &RunData, compact: bool) -> Vec<LegendE
     if let Some(b) = &app.baseline {
         entries.push(LegendEntry {
             label: baseline_label(&b.label),
-            color: theme::BASELINE,
+            color: theme::baseline(),
             dashed: true,
             strong: false,
         });
@@ -159,7 +159,7 @@ fn legend_entries(app: &RideLabApp, run: &RunData, compact: bool) -> Vec<LegendE
             };
             entries.push(LegendEntry {
                 label: format!("{v:.0}{unit}"),
-                color: theme::SPEEDS[i % theme::SPEEDS.len()],
+                color: theme::speeds()[i % theme::speeds().len()],
                 // Told apart by line style too, not by colour alone.
                 dashed: i % 2 == 1,
                 strong: (v - now).abs() < 1e-9,
@@ -168,7 +168,7 @@ fn legend_entries(app: &RideLabApp, run: &RunData, compact: bool) -> Vec<LegendE
         if !is_paper_speed(now) {
             entries.push(LegendEntry {
                 label: current_label(now),
-                color: theme::CURRENT,
+                color: theme::current(),
                 dashed: false,
                 strong: true,
             });
@@ -176,7 +176,7 @@ fn legend_entries(app: &RideLabApp, run: &RunData, compact: bool) -> Vec<LegendE
     } else {
         entries.push(LegendEntry {
             label: speed_label(run.settings.scenario.speed_kmh),
-            color: theme::LIVE,
+            color: theme::live(),
             dashed: false,
             strong: true,
         });
@@ -216,7 +216,7 @@ fn road_entries() -> Vec<LegendEntry> {
         .enumerate()
         .map(|(i, corner)| LegendEntry {
             label: format!("road_{corner}"),
-            color: theme::WHEELS[i],
+            color: theme::wheels()[i],
             dashed: i % 2 == 1,
             strong: false,
         })
@@ -405,7 +405,7 @@ fn panel(
         let pts = app.plot_cache.get(b.run.id, &b.run.response, col, scale);
         lines.push(
             Line::new(baseline_label(&b.label), pts)
-                .color(theme::BASELINE)
+                .color(theme::baseline())
                 .style(LineStyle::dashed_dense())
                 .width(1.5),
         );
@@ -424,7 +424,7 @@ fn panel(
                 let width = if (v - now).abs() < 1e-9 { 3.0 } else { 1.8 };
                 lines.push(
                     Line::new(format!("{v:.0} km/h"), pts)
-                        .color(theme::SPEEDS[i % theme::SPEEDS.len()])
+                        .color(theme::speeds()[i % theme::speeds().len()])
                         .style(if i % 2 == 1 {
                             LineStyle::dashed_loose()
                         } else {
@@ -439,7 +439,7 @@ fn panel(
             let pts = app.plot_cache.get(run.id, &run.response, col, scale);
             lines.push(
                 Line::new(current_label(now), pts)
-                    .color(theme::CURRENT)
+                    .color(theme::current())
                     .width(2.6),
             );
         }
@@ -447,7 +447,7 @@ fn panel(
         let pts = app.plot_cache.get(run.id, &run.response, col, scale);
         lines.push(
             Line::new(speed_label(run.settings.scenario.speed_kmh), pts)
-                .color(theme::LIVE)
+                .color(theme::live())
                 .width(2.0),
         );
     }
@@ -524,7 +524,7 @@ fn road_plot(
         };
         lines.push(
             Line::new(format!("road_{corner}"), pts)
-                .color(theme::WHEELS[i])
+                .color(theme::wheels()[i])
                 .style(style)
                 .width(1.6),
         );
@@ -533,9 +533,9 @@ fn road_plot(
     let s = &run.summary;
     let shade = |corner: usize| {
         Color32::from_rgba_unmultiplied(
-            theme::WHEELS[corner].r(),
-            theme::WHEELS[corner].g(),
-            theme::WHEELS[corner].b(),
+            theme::wheels()[corner].r(),
+            theme::wheels()[corner].g(),
+            theme::wheels()[corner].b(),
             40,
         )
     };
@@ -575,7 +575,7 @@ fn lines_and_cursor<'a>(
         pui.line(l);
     }
     if time_s > 0.0 {
-        pui.vline(VLine::new("", time_s).color(theme::CURSOR).width(1.0));
+        pui.vline(VLine::new("", time_s).color(theme::cursor()).width(1.0));
     }
     if pui.response().clicked() {
         pui.pointer_coordinate().map(|p| p.x)

@@ -217,16 +217,19 @@ fn body(app: &mut RideLabApp, ui: &mut Ui) {
             RichText::new(format!(
                 "{} Hz {}",
                 num(&format_sig(m.frequency_hz, 3)),
-                m.label
+                super::i18n::labels::mode_label(&m.label)
             ))
             .monospace(),
         );
     }
     if !s.warnings.is_empty() {
         ui.add_space(6.0);
-        ui.label(RichText::new(tr("Warnings")).strong().color(theme::WARN));
+        ui.label(RichText::new(tr("Warnings")).strong().color(theme::warn()));
         for w in &s.warnings {
-            ui.add(egui::Label::new(RichText::new(w.as_str()).color(theme::WARN)).wrap());
+            ui.add(
+                egui::Label::new(RichText::new(crate::app::i18n::say(w)).color(theme::warn()))
+                    .wrap(),
+            );
         }
     }
 }
@@ -425,7 +428,7 @@ pub(super) fn strip(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
             } else {
                 trf("{n} warnings", &[("n", &n)])
             };
-            whole(ui, RichText::new(text).small().color(theme::WARN));
+            whole(ui, RichText::new(text).small().color(theme::warn()));
         }
         let more = if mode == Mode::Phone {
             tr("All figures")

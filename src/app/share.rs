@@ -302,7 +302,7 @@ fn qr_view(ui: &mut Ui, qr: &Result<(usize, Vec<bool>), String>, link: &str, sid
     let (n, modules) = match qr {
         Ok(q) => q,
         Err(e) => {
-            ui.add(egui::Label::new(RichText::new(e.as_str()).color(super::theme::ERROR)).wrap());
+            ui.add(egui::Label::new(RichText::new(e.as_str()).color(super::theme::error())).wrap());
             return;
         }
     };

@@ -25,7 +25,10 @@ pub(super) fn show(app: &mut RideLabApp, tab: Tab, ui: &mut Ui) {
                     ExtrasAction::SetVehicle { param, value } => {
                         let key = crate::settings::Key::Param(param);
                         if let Err(e) = app.set(key, crate::settings::Value::Number(value)) {
-                            app.notice(trf("Tuning map: {error}", &[("error", &e)]));
+                            app.notice(trf(
+                                "Tuning map: {error}",
+                                &[("error", &crate::app::i18n::error_text(&e))],
+                            ));
                         }
                     }
                 }
@@ -43,9 +46,14 @@ pub(super) fn show(app: &mut RideLabApp, tab: Tab, ui: &mut Ui) {
             None => {
                 let msg = app
                     .run_error()
-                    .map(|e| trf("No run to animate — {error}", &[("error", &e)]))
+                    .map(|e| {
+                        trf(
+                            "No run to animate — {error}",
+                            &[("error", &crate::app::i18n::error_text(e))],
+                        )
+                    })
                     .unwrap_or_default();
-                ui.colored_label(theme::ERROR, msg);
+                ui.colored_label(theme::error(), msg);
             }
         },
         Tab::About => app.tabs.about_ui(ui),

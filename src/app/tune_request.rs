@@ -18,6 +18,8 @@
 use crate::analysis::tune::{Combine, Metric, TuneSettings, parse_range};
 use crate::error::{InputError, parse_number};
 use crate::limits;
+use crate::message::Message;
+use crate::msg;
 use crate::pipeline::scenario::{PAPER_SPEEDS_KMH, Scenario};
 use crate::pipeline::tune::{TuneJob, TuneRow};
 use crate::road::RoadKind;
@@ -77,7 +79,7 @@ impl TuneRequest {
                     other => {
                         return Err(InputError::new(
                             name,
-                            format!("must be true or false (got '{other}')"),
+                            msg!("must be true or false (got '{other}')", other = other),
                         ));
                     }
                 }
@@ -85,7 +87,10 @@ impl TuneRequest {
             _ => {
                 return Err(InputError::new(
                     name,
-                    format!("unknown option (known: {})", OPTIONS.join(", ")),
+                    msg!(
+                        "unknown option (known: {value})",
+                        value = OPTIONS.join(", ")
+                    ),
                 ));
             }
         }
@@ -174,7 +179,11 @@ pub fn parse_workers(text: &str) -> Result<usize, InputError> {
     if !(1..=MAX_WORKERS).contains(&n) {
         return Err(InputError::new(
             "workers",
-            format!("must be between 1 and {MAX_WORKERS} (got {n})"),
+            msg!(
+                "must be between 1 and {max} (got {n})",
+                max = MAX_WORKERS,
+                n = n
+            ),
         ));
     }
     Ok(n)
@@ -199,7 +208,8 @@ impl FlatRow {
                 Ok((v, t)) => flat.cells.extend([*v, *t]),
                 Err(e) => {
                     flat.cells.extend([f64::NAN, f64::NAN]);
-                    flat.errors.push((j, e.field.clone(), e.message.clone()));
+                    flat.errors
+                        .push((j, e.field.clone(), e.message.to_string()));
                 }
             }
         }
@@ -211,7 +221,10 @@ impl FlatRow {
         let mut row: TuneRow = self.cells.chunks(2).map(|c| Ok((c[0], c[1]))).collect();
         for (j, field, message) in &self.errors {
             if let Some(cell) = row.get_mut(*j) {
-                *cell = Err(InputError::new(field.clone(), message.clone()));
+                *cell = Err(InputError::new(
+                    field.clone(),
+                    Message::verbatim(message.clone()),
+                ));
             }
         }
         row
@@ -232,7 +245,7 @@ fn parse_count(name: &str, text: &str) -> Result<usize, InputError> {
     if v < 0.0 || v.fract() != 0.0 || v > u32::MAX as f64 {
         return Err(InputError::new(
             name,
-            format!("must be a whole number (got {text})"),
+            msg!("must be a whole number (got {text})", text = text),
         ));
     }
     Ok(v as usize)
@@ -339,13 +352,17 @@ mod tests {
     fn flat_rows_come_back_exactly() {
         let row: TuneRow = vec![
             Ok((0.1 + 0.2, 1e-300)),
-            Err(InputError::new("dt", "too coarse")),
+            Err(InputError::new("dt", Message::verbatim("too coarse"))),
             Ok((f64::MAX, -0.0)),
         ];
         let back = FlatRow::of(&row).row();
         assert_eq!(back.len(), 3);
         assert_eq!(back[0], Ok((0.1 + 0.2, 1e-300)));
-        assert_eq!(back[1], Err(InputError::new("dt", "too coarse")));
+        let e = back[1].as_ref().unwrap_err();
+        assert_eq!(
+            (e.field.as_str(), e.message.english()),
+            ("dt", "too coarse".to_owned())
+        );
         assert_eq!(back[2].as_ref().unwrap().0, f64::MAX);
     }
 }

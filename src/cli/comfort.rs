@@ -10,11 +10,11 @@ use crate::error::InputError;
 use super::output::{read_file, write_out};
 
 fn parse_vertical(text: &str) -> Result<Axis, String> {
-    Axis::parse("--vertical", text).map_err(|e| e.message)
+    Axis::parse("--vertical", text).map_err(|e| e.message.to_string())
 }
 
 fn parse_fore_aft(text: &str) -> Result<Axis, String> {
-    Axis::parse("--fore-aft", text).map_err(|e| e.message)
+    Axis::parse("--fore-aft", text).map_err(|e| e.message.to_string())
 }
 
 /// Options of `comfort`.

@@ -1,5 +1,6 @@
 //! `ridelab frf`: the frequency response of seat, body and pitch to a harmonic road.
 
+use crate::message::Message;
 use std::fmt::Write as _;
 use std::io::Write;
 
@@ -9,6 +10,7 @@ use crate::settings::{Key, Value};
 
 use super::output::write_out;
 use super::setup::VehicleArgs;
+use crate::msg;
 
 fn parse_speed(text: &str) -> Result<Value, String> {
     Key::SpeedKmh.value(text).map_err(|e| e.to_string())
@@ -53,13 +55,16 @@ pub fn run<W: Write>(a: &Args, out: &mut W) -> Result<(), InputError> {
     if let Some((k, _)) = a.vehicle.set.iter().find(|(k, _)| !k.is_vehicle()) {
         return Err(InputError::new(
             k.name(),
-            "not a vehicle setting, and the frequency response has no road (use --speed for the axle delay)",
+            msg!(
+                "not a vehicle setting, and the frequency response has no road (use --speed for the axle delay)"
+            ),
         ));
     }
     let s = a.vehicle.settings(&extra)?;
     let r = frequency_response(&s.vehicle, s.scenario.speed_kmh, a.fmin, a.fmax, a.points)?;
     let text = if a.json {
-        serde_json::to_string(&r).map_err(|e| InputError::new("frf", e.to_string()))?
+        serde_json::to_string(&r)
+            .map_err(|e| InputError::new("frf", Message::verbatim(e.to_string())))?
     } else {
         let mut s = String::new();
         let _ = writeln!(

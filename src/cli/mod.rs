@@ -16,12 +16,14 @@ mod setup;
 mod simulate;
 mod tune;
 
+use crate::message::Message;
 use std::ffi::OsString;
 use std::io::Write;
 
 use clap::{CommandFactory, Parser, Subcommand};
 
 use crate::error::InputError;
+use crate::msg;
 pub use report::report_table;
 
 /// RideLab: an 8-DOF full-vehicle ride simulator (Newmark average acceleration, ISO 2631-1).
@@ -105,12 +107,16 @@ fn usage<W: Write>(e: clap::Error, out: &mut W) -> Result<(), InputError> {
         ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
             output::write_out(out, &e.render().to_string())
         }
-        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand | ErrorKind::MissingSubcommand => {
-            Err(InputError::new("command", format!("missing ({COMMANDS})")))
-        }
+        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand | ErrorKind::MissingSubcommand => Err(
+            InputError::new("command", msg!("missing ({COMMANDS})", COMMANDS = COMMANDS)),
+        ),
         ErrorKind::InvalidSubcommand => Err(InputError::new(
             "command",
-            format!("{} ({COMMANDS})", one_line(&e)),
+            msg!(
+                "{value} ({COMMANDS})",
+                value = one_line(&e),
+                COMMANDS = COMMANDS
+            ),
         )),
         _ => {
             let text = one_line(&e);
@@ -119,7 +125,7 @@ fn usage<W: Write>(e: clap::Error, out: &mut W) -> Result<(), InputError> {
                 .find(|w| w.starts_with("--") || w.starts_with('<'))
                 .map(|w| w.split([' ', '=']).next().unwrap_or(w).to_owned())
                 .unwrap_or_else(|| "arguments".to_owned());
-            Err(InputError::new(option, text))
+            Err(InputError::new(option, Message::verbatim(text)))
         }
     }
 }

@@ -1,5 +1,6 @@
 //! `ridelab modes`: natural frequencies, damping ratios and mode shapes.
 
+use crate::message::Message;
 use std::fmt::Write as _;
 use std::io::Write;
 
@@ -27,7 +28,8 @@ pub fn run<W: Write>(a: &Args, out: &mut W) -> Result<(), InputError> {
     let s = a.vehicle.vehicle_only("the modes are the vehicle's own")?;
     let modes = Modes::of(&Assembly::new(&s.vehicle));
     let text = if a.json {
-        serde_json::to_string_pretty(&modes).map_err(|e| InputError::new("modes", e.to_string()))?
+        serde_json::to_string_pretty(&modes)
+            .map_err(|e| InputError::new("modes", Message::verbatim(e.to_string())))?
     } else {
         table(&modes)
     };

@@ -1,8 +1,10 @@
 //! Writing results: a closed pipe (`ridelab report | head`) is the reader's choice, not an error.
 
+use crate::message::Message;
 use std::io::Write;
 
 use crate::error::InputError;
+use crate::msg;
 
 /// Writes `text` to `out`; a broken pipe ends quietly, any other failure is an error.
 pub fn write_out<W: Write>(out: &mut W, text: &str) -> Result<(), InputError> {
@@ -13,14 +15,18 @@ pub fn write_out<W: Write>(out: &mut W, text: &str) -> Result<(), InputError> {
 pub fn quiet_pipe(r: std::io::Result<()>, field: &str) -> Result<(), InputError> {
     match r {
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        r => r.map_err(|e| InputError::new(field, e.to_string())),
+        r => r.map_err(|e| InputError::new(field, Message::verbatim(e.to_string()))),
     }
 }
 
 /// Reads a whole text file; the error names `field` and the path.
 pub fn read_file(path: &std::path::Path, field: &str) -> Result<String, InputError> {
-    std::fs::read_to_string(path)
-        .map_err(|e| InputError::new(field, format!("cannot read '{}': {e}", path.display())))
+    std::fs::read_to_string(path).map_err(|e| {
+        InputError::new(
+            field,
+            msg!("cannot read '{path}': {e}", path = path.display(), e = e),
+        )
+    })
 }
 
 /// Prefixes an error's field with the file it came from (`car.json: k_seat: …`).

@@ -1,6 +1,7 @@
 //! `ridelab report`: the paper's study (both bump roads at the five speeds) as a table, JSON or
 //! Markdown.
 
+use crate::message::Message;
 use std::fmt::Write as _;
 use std::io::Write;
 
@@ -58,7 +59,7 @@ pub fn run<W: Write>(a: &Args, out: &mut W) -> Result<(), InputError> {
     let report = paper_study(&s.vehicle, dt)?;
     let text = match a.format {
         Format::Json => serde_json::to_string_pretty(&report)
-            .map_err(|e| InputError::new("report", e.to_string()))?,
+            .map_err(|e| InputError::new("report", Message::verbatim(e.to_string())))?,
         Format::Markdown => report_table(&report, true),
         Format::Table => report_table(&report, false),
     };

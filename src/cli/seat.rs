@@ -2,6 +2,7 @@
 //! identified from a floor + seat pair (`--seat`), the standard inputs (`--input`), and the
 //! tuning map on a floor (`--tune`).
 
+use crate::message::Message;
 use std::fmt::Write as _;
 use std::io::Write;
 use std::path::PathBuf;
@@ -11,22 +12,36 @@ use crate::analysis::tune::TuneSettings;
 use crate::error::InputError;
 use crate::seat::inputs;
 use crate::seat::report::{history, history_csv};
-use crate::seat::tune::{FloorMetric, FloorTuneMap, tune_on_floor};
+use crate::seat::tune::{Domain, FloorMetric, FloorTuneMap, tune_on_floor_in};
 use crate::seat::{Floor, InputClass, RecordText, SeatColumn, SeatReport, seat_on_floor};
 
 use super::output::{in_file, read_file, write_out};
 use super::setup::VehicleArgs;
+use crate::msg;
 
 fn parse_vertical(text: &str) -> Result<Axis, String> {
-    Axis::parse("--vertical", text).map_err(|e| e.message)
+    Axis::parse("--vertical", text).map_err(|e| e.message.to_string())
 }
 
 fn parse_input(text: &str) -> Result<InputClass, String> {
-    InputClass::from_name("--input", text).map_err(|e| e.message)
+    InputClass::from_name("--input", text).map_err(|e| e.message.to_string())
+}
+
+/// `--domain`: `auto` (`None`: the frequency domain where it applies), `time` or `frequency`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct DomainChoice(pub Option<Domain>);
+
+fn parse_domain(text: &str) -> Result<DomainChoice, String> {
+    match text.trim().to_ascii_lowercase().as_str() {
+        "auto" => Ok(DomainChoice(None)),
+        "time" => Ok(DomainChoice(Some(Domain::Time))),
+        "frequency" => Ok(DomainChoice(Some(Domain::Frequency))),
+        _ => Err(format!("unknown domain '{text}' (auto, time, frequency)")),
+    }
 }
 
 fn parse_metric(text: &str) -> Result<FloorMetric, String> {
-    FloorMetric::from_name(text).map_err(|e| e.message)
+    FloorMetric::from_name(text).map_err(|e| e.message.to_string())
 }
 
 /// `MIN:MAX`, two numbers (checked as a range by [`TuneSettings::validate`]).
@@ -79,6 +94,11 @@ pub struct Args {
     /// The seat damping range of the map, log-spaced (N·s/m).
     #[arg(long, value_name = "MIN:MAX", value_parser = parse_range, default_value = "100:4000", requires = "tune")]
     pub c_seat_range: (f64, f64),
+    /// How the map's cells are computed: auto (the frequency domain for a_w and SEAT of a seat
+    /// without seat_stroke, by Parseval on the floor's transform; else the time domain), time,
+    /// or frequency.
+    #[arg(long, value_name = "auto|time|frequency", value_parser = parse_domain, default_value = "auto", requires = "tune")]
+    pub domain: DomainChoice,
     /// Cells per axis of the map.
     #[arg(long, value_name = "N", default_value_t = TuneSettings::default().grid, requires = "tune")]
     pub grid: usize,
@@ -109,12 +129,16 @@ fn write_input<W: Write>(
     if a.tune {
         return Err(InputError::new(
             "--out",
-            "with --input, --out writes the standard input; run --tune on it with --floor",
+            msg!("with --input, --out writes the standard input; run --tune on it with --floor"),
         ));
     }
     let csv = class.csv(a.duration, a.rate, a.seed)?;
-    std::fs::write(path, csv)
-        .map_err(|e| InputError::new("--out", format!("cannot write '{}': {e}", path.display())))?;
+    std::fs::write(path, csv).map_err(|e| {
+        InputError::new(
+            "--out",
+            msg!("cannot write '{path}': {e}", path = path.display(), e = e),
+        )
+    })?;
     write_out(
         out,
         &format!(
@@ -181,15 +205,19 @@ pub fn run<W: Write>(a: &Args, out: &mut W) -> Result<(), InputError> {
         (None, None) => {
             return Err(InputError::new(
                 "--floor",
-                "give a floor record (--floor FLOOR.csv) or a standard input (--input EM1 …)",
+                msg!("give a floor record (--floor FLOOR.csv) or a standard input (--input EM1 …)"),
             ));
         }
     };
     let column = SeatColumn::of(&vehicle);
     if let (Some(path), Some(floor)) = (&a.out, &floor) {
         let csv = history_csv(&history(&column, floor)?);
-        std::fs::write(path, csv)
-            .map_err(|e| in_file(path, InputError::new("--out", format!("cannot write: {e}"))))?;
+        std::fs::write(path, csv).map_err(|e| {
+            in_file(
+                path,
+                InputError::new("--out", msg!("cannot write: {e}", e = e)),
+            )
+        })?;
     }
     if a.tune {
         let settings = TuneSettings {
@@ -202,14 +230,19 @@ pub fn run<W: Write>(a: &Args, out: &mut W) -> Result<(), InputError> {
         let Some(floor) = &floor else {
             return Err(InputError::new(
                 "--tune",
-                "needs a floor (--floor or --input)",
+                msg!("needs a floor (--floor or --input)"),
             ));
         };
-        let map = tune_on_floor(&column, floor, &settings, a.metric, |n, f| {
+        let domain = a
+            .domain
+            .0
+            .unwrap_or_else(|| Domain::fastest(&column, a.metric));
+        let map = tune_on_floor_in(&column, floor, &settings, a.metric, domain, |n, f| {
             crate::pipeline::parallel::map(n, f)
         })?;
         let text = if a.json {
-            serde_json::to_string(&map).map_err(|e| InputError::new("tune", e.to_string()))?
+            serde_json::to_string(&map)
+                .map_err(|e| InputError::new("tune", Message::verbatim(e.to_string())))?
         } else {
             summary(&map)
         };
@@ -229,7 +262,7 @@ fn summary(m: &FloorTuneMap) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "seat tuning map on the floor (a_w {:.4} m/s², VDV {:.4} m/s^1.75): {} over k_seat {:.0}–{:.0} N/m × c_seat {:.0}–{:.0} N·s/m ({} × {}), travel limit {} m",
+        "seat tuning map on the floor (a_w {:.4} m/s², VDV {:.4} m/s^1.75): {} over k_seat {:.0}–{:.0} N/m × c_seat {:.0}–{:.0} N·s/m ({} × {}), travel limit {} m, {} domain",
         m.floor_aw_rms,
         m.floor_vdv,
         m.shown.name(),
@@ -239,7 +272,8 @@ fn summary(m: &FloorTuneMap) -> String {
         map.c_seat[map.c_seat.len() - 1],
         map.k_seat.len(),
         map.c_seat.len(),
-        map.travel_limit
+        map.travel_limit,
+        m.domain.name()
     );
     if map.failed_cells > 0 {
         let _ = writeln!(

@@ -10,6 +10,7 @@ use crate::road::{RoadKind, RoadSpec};
 use crate::settings::{Key, Settings, Value};
 
 use super::output::{in_file, read_file};
+use crate::msg;
 
 /// `NAME=VALUE` of `--set`, typed.
 fn parse_set(text: &str) -> Result<(Key, Value), String> {
@@ -63,7 +64,7 @@ impl VehicleArgs {
         if let Some((k, _)) = self.set.iter().find(|(k, _)| !k.is_vehicle()) {
             return Err(InputError::new(
                 k.name(),
-                format!("not a vehicle setting, and {what}"),
+                msg!("not a vehicle setting, and {what}", what = what),
             ));
         }
         self.settings(&[])
@@ -106,9 +107,9 @@ impl RunArgs {
             {
                 return Err(InputError::new(
                     "--road",
-                    format!(
-                        "'{}' conflicts with --road-file (a measured road)",
-                        r.text(Key::Road)
+                    msg!(
+                        "'{value}' conflicts with --road-file (a measured road)",
+                        value = r.text(Key::Road)
                     ),
                 ));
             }

@@ -1,6 +1,7 @@
 //! `ridelab simulate`: one run, every time history as CSV (to a file or stdout), written row by
 //! row as the run goes: memory independent of the run's length.
 
+use crate::message::Message;
 use std::io::Write;
 use std::path::PathBuf;
 
@@ -10,6 +11,7 @@ use crate::pipeline::response::{CsvWriter, RunSummary, Summary};
 
 use super::output::quiet_pipe;
 use super::setup::RunArgs;
+use crate::msg;
 
 /// Options of `simulate`.
 #[derive(Debug, Clone, clap::Args)]
@@ -37,7 +39,10 @@ pub fn run<W: Write>(a: &Args, out: &mut W) -> Result<(), InputError> {
     match a.out.as_deref() {
         Some(path) if path.as_os_str() != "-" => {
             let f = std::fs::File::create(path).map_err(|e| {
-                InputError::new("--out", format!("cannot create '{}': {e}", path.display()))
+                InputError::new(
+                    "--out",
+                    msg!("cannot create '{path}': {e}", path = path.display(), e = e),
+                )
             })?;
             let mut obs = (CsvWriter::new(std::io::BufWriter::new(f)), Summary::new());
             let plan = prepared.run(&mut obs)?;
@@ -45,7 +50,7 @@ pub fn run<W: Write>(a: &Args, out: &mut W) -> Result<(), InputError> {
             obs.0
                 .finish()
                 .map(drop)
-                .map_err(|e| InputError::new("--out", e.to_string()))
+                .map_err(|e| InputError::new("--out", Message::verbatim(e.to_string())))
         }
         _ => {
             let mut obs = (

@@ -1,5 +1,6 @@
 //! `ridelab tune`: the seat-tuning map, a seat comfort metric over k_seat × c_seat.
 
+use crate::message::Message;
 use std::fmt::Write as _;
 use std::io::Write;
 
@@ -12,16 +13,16 @@ use super::output::write_out;
 use super::setup::RunArgs;
 
 fn parse_metric(text: &str) -> Result<Metric, String> {
-    Metric::from_name(text).map_err(|e| e.message)
+    Metric::from_name(text).map_err(|e| e.message.to_string())
 }
 
 /// `MIN:MAX`, two numbers (checked as a range by [`TuneSettings::validate`]).
 fn parse_range(text: &str) -> Result<(f64, f64), String> {
-    crate::analysis::tune::parse_range("range", text).map_err(|e| e.message)
+    crate::analysis::tune::parse_range("range", text).map_err(|e| e.message.to_string())
 }
 
 fn parse_combine(text: &str) -> Result<Combine, String> {
-    Combine::from_name(text).map_err(|e| e.message)
+    Combine::from_name(text).map_err(|e| e.message.to_string())
 }
 
 /// Options of `tune`.
@@ -80,7 +81,8 @@ pub fn run<W: Write>(a: &Args, out: &mut W) -> Result<(), InputError> {
     };
     let map = tune(&s.vehicle, scenarios, settings)?;
     let text = if a.json {
-        serde_json::to_string(&map).map_err(|e| InputError::new("tune", e.to_string()))?
+        serde_json::to_string(&map)
+            .map_err(|e| InputError::new("tune", Message::verbatim(e.to_string())))?
     } else {
         summary(&map)
     };

@@ -8,6 +8,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{InputError, require_positive};
+use crate::msg;
 
 /// How a tyre meets the road.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -44,7 +45,10 @@ impl TyreContact {
             .ok_or_else(|| {
                 InputError::new(
                     "tyre_contact",
-                    format!("unknown tyre contact '{text}' (linear, liftoff)"),
+                    msg!(
+                        "unknown tyre contact '{text}' (linear, liftoff)",
+                        text = text
+                    ),
                 )
             })
     }

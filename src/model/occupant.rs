@@ -11,6 +11,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::InputError;
+use crate::msg;
 
 /// Body mass of the default occupant, M (kg).
 pub const DEFAULT_BODY_MASS: f64 = 75.0;
@@ -48,7 +49,10 @@ impl OccupantModel {
             .ok_or_else(|| {
                 InputError::new(
                     "occupant",
-                    format!("unknown occupant model '{text}' (rigid, one_dof)"),
+                    msg!(
+                        "unknown occupant model '{text}' (rigid, one_dof)",
+                        text = text
+                    ),
                 )
             })
     }
@@ -113,20 +117,29 @@ impl OccupantParam {
     pub fn check(self, x: f64) -> Result<f64, InputError> {
         let name = self.name();
         if !x.is_finite() {
-            return Err(InputError::new(name, format!("{x} is not a finite number")));
+            return Err(InputError::new(
+                name,
+                msg!("{x} is not a finite number", x = x),
+            ));
         }
         if x < 0.0 || (x == 0.0 && !self.zero_ok()) {
-            let bound = if self.zero_ok() {
-                "not be negative"
+            let x = format!("{x:?}");
+            let said = if self.zero_ok() {
+                msg!("must not be negative (got {x})", x = x)
             } else {
-                "be greater than 0"
+                msg!("must be greater than 0 (got {x})", x = x)
             };
-            return Err(InputError::new(name, format!("must {bound} (got {x:?})")));
+            return Err(InputError::new(name, said));
         }
         if x > self.max() {
             return Err(InputError::new(
                 name,
-                format!("must be at most {} {} (got {x:?})", self.max(), self.unit()),
+                msg!(
+                    "must be at most {max} {unit} (got {x})",
+                    max = self.max(),
+                    unit = self.unit(),
+                    x = format!("{:?}", x)
+                ),
             ));
         }
         Ok(x)
@@ -209,7 +222,7 @@ impl Occupant {
         match (p, x) {
             (OccupantParam::Mass, Some(m)) => self.mass = m,
             (OccupantParam::Mass, None) => {
-                return Err(InputError::new(p.name(), "needs a number (kg)"));
+                return Err(InputError::new(p.name(), msg!("needs a number (kg)")));
             }
             (OccupantParam::M1, x) => self.m1 = x,
             (OccupantParam::K1, x) => self.k1 = x,
@@ -229,11 +242,12 @@ impl Occupant {
         if self.model == OccupantModel::OneDof && m_seat - self.m1() <= 0.0 {
             return Err(InputError::new(
                 "occupant_m1",
-                format!(
-                    "the occupant's moving mass m1 = {:.1} kg must be less than m_seat = {m_seat} \
+                msg!(
+                    "the occupant's moving mass m1 = {m1} kg must be less than m_seat = {m_seat} \
                      kg (the pan carries m_seat − m1): lower occupant_m1 or occupant_mass, or \
                      raise m_seat",
-                    self.m1()
+                    m1 = format!("{:.1}", self.m1()),
+                    m_seat = m_seat
                 ),
             ));
         }

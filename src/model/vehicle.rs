@@ -3,6 +3,7 @@
 use crate::error::InputError;
 use crate::model::contact::Contact;
 use crate::model::occupant::Occupant;
+use crate::msg;
 
 /// Number of degrees of freedom of the full-vehicle model.
 pub const NDOF: usize = 8;
@@ -141,25 +142,36 @@ impl ParamInfo {
         if !value.is_finite() {
             return Err(InputError::new(
                 name,
-                format!("{value} is not a finite number"),
+                msg!("{value} is not a finite number", value = value),
             ));
         }
         if self.zero_ok && value < 0.0 {
             return Err(InputError::new(
                 name,
-                format!("must not be negative (got {value:?})"),
+                msg!(
+                    "must not be negative (got {value})",
+                    value = format!("{:?}", value)
+                ),
             ));
         }
         if !self.zero_ok && value <= 0.0 {
             return Err(InputError::new(
                 name,
-                format!("must be greater than 0 (got {value:?})"),
+                msg!(
+                    "must be greater than 0 (got {value})",
+                    value = format!("{:?}", value)
+                ),
             ));
         }
         if value > self.max {
             return Err(InputError::new(
                 name,
-                format!("must be at most {} {unit} (got {value:?})", self.max),
+                msg!(
+                    "must be at most {max} {unit} (got {value})",
+                    max = self.max,
+                    unit = unit,
+                    value = format!("{:?}", value)
+                ),
             ));
         }
         Ok(value)
@@ -392,10 +404,10 @@ impl Vehicle {
         if self.seat_from_front > self.wheelbase() {
             return Err(InputError::new(
                 "seat_from_front",
-                format!(
-                    "the seat must sit between the axles: {} m is behind the rear axle ({} m from the front)",
-                    self.seat_from_front,
-                    self.wheelbase()
+                msg!(
+                    "the seat must sit between the axles: {seat_from_front} m is behind the rear axle ({wheelbase} m from the front)",
+                    seat_from_front = self.seat_from_front,
+                    wheelbase = self.wheelbase()
                 ),
             ));
         }
@@ -403,9 +415,10 @@ impl Vehicle {
         if self.seat_from_left > track {
             return Err(InputError::new(
                 "seat_from_left",
-                format!(
-                    "the seat must sit between the wheels: {} m is outside the track ({track} m)",
-                    self.seat_from_left
+                msg!(
+                    "the seat must sit between the wheels: {seat_from_left} m is outside the track ({track} m)",
+                    seat_from_left = self.seat_from_left,
+                    track = track
                 ),
             ));
         }

@@ -6,11 +6,13 @@ use crate::analysis::comfort::MTVV_TAU_S;
 use crate::analysis::modes::Modes;
 use crate::analysis::weighting::{Weighting, WeightingFilter};
 use crate::error::InputError;
-use crate::limits::{self, Budget, Resolution};
+use crate::limits::{self, Budget, Resolution, Shortest};
+use crate::message::Message;
 use crate::model::assembly::Assembly;
 use crate::model::contact::{Contact, TyreContact};
 use crate::model::piecewise::{stiffest, stop_rows};
 use crate::model::vehicle::Vehicle;
+use crate::msg;
 use crate::pipeline::scenario::{SETTLE_TIME_S, STEPS_PER_PERIOD, Scenario};
 use crate::road::Road;
 
@@ -43,7 +45,7 @@ pub struct Plan {
 
 impl Plan {
     /// The warnings of the plan: each feature a fixed step resolves coarsely.
-    pub fn warnings(&self) -> Vec<String> {
+    pub fn warnings(&self) -> Vec<Message> {
         self.coarse
             .iter()
             .flatten()
@@ -116,10 +118,10 @@ pub fn plan_within(
     {
         return Err(InputError::new(
             "tyre_contact",
-            format!(
-                "liftoff needs every tyre loaded at rest; wheel_{} carries {:.1} N",
-                crate::model::vehicle::CORNERS[i],
-                static_tyre_loads[i]
+            msg!(
+                "liftoff needs every tyre loaded at rest; wheel_{corner} carries {load} N",
+                corner = crate::model::vehicle::CORNERS[i],
+                load = format!("{:.1}", static_tyre_loads[i])
             ),
         ));
     }
@@ -131,7 +133,10 @@ pub fn plan_within(
     let auto_duration = automatic_duration(vehicle, road, speed);
     let duration = scenario.duration.unwrap_or(auto_duration);
     if !(dt.is_finite() && dt > 0.0) {
-        return Err(InputError::new("dt", format!("must be > 0 (got {dt})")));
+        return Err(InputError::new(
+            "dt",
+            msg!("must be > 0 (got {dt})", dt = dt),
+        ));
     }
     // A hair below the next whole step is the same step (duration/dt rounding).
     let steps_f = (duration / dt * (1.0 - 1e-12)).ceil();
@@ -143,11 +148,12 @@ pub fn plan_within(
         // narrowest feature passes too fast.
         return Err(InputError::new(
             "speed_kmh",
-            format!(
-                "the automatic step would be {dt:.3e} s, below the smallest of {:e} s: at {} km/h the road's narrowest feature ({} m) passes too fast; lower the speed (or widen the feature, or set dt)",
-                limits::MIN_DT_S,
-                scenario.speed_kmh,
-                road.shortest_feature()
+            msg!(
+                "the automatic step would be {dt} s, below the smallest of {value} s: at {speed_kmh} km/h the road's narrowest feature ({shortest_feature} m) passes too fast; lower the speed (or widen the feature, or set dt)",
+                dt = format!("{:.3e}", dt),
+                value = format!("{:e}", limits::MIN_DT_S),
+                speed_kmh = scenario.speed_kmh,
+                shortest_feature = road.shortest_feature()
             ),
         ));
     }
@@ -160,8 +166,12 @@ pub fn plan_within(
         if dt > limit {
             return Err(InputError::new(
                 "dt",
-                format!(
-                    "Newmark with γ = {g}, β = {b} is only stable for dt ≤ {limit:.3e} s on this vehicle (got {dt})"
+                msg!(
+                    "Newmark with γ = {g}, β = {b} is only stable for dt ≤ {limit} s on this vehicle (got {dt})",
+                    g = g,
+                    b = b,
+                    limit = format!("{:.3e}", limit),
+                    dt = dt
                 ),
             ));
         }
@@ -204,7 +214,7 @@ fn resolutions(
     };
     let period = modes.shortest_period();
     let mode = Resolution {
-        what: "the vehicle's fastest mode",
+        what: Shortest::FastestMode,
         size: 1.0 / period,
         period_s: period,
         dt,
@@ -231,44 +241,62 @@ fn too_long(
 ) -> InputError {
     let max_steps = budget.max_steps;
     let cli = if budget.max_steps < limits::CLI.max_steps {
-        format!(" (the command line allows {})", limits::CLI.max_steps)
+        msg!(
+            " (the command line allows {max})",
+            max = limits::CLI.max_steps
+        )
     } else {
-        String::new()
+        Message::verbatim("")
     };
-    let need = format!(
-        "the run would need {steps:.4e} steps of {dt:.3e} s for {duration:.4e} s, more than {}'s limit of {max_steps} steps per run{cli}",
-        budget.name
+    let need = msg!(
+        "the run would need {steps} steps of {dt} s for {duration} s, more than {name}'s limit of {max_steps} steps per run{cli}",
+        steps = format!("{steps:.4e}"),
+        dt = format!("{dt:.3e}"),
+        duration = format!("{duration:.4e}"),
+        name => budget.said(),
+        max_steps = max_steps,
+        cli => cli
     );
     let longest = max_steps as f64 * dt;
     let kmh = scenario.speed_kmh;
     let raise_dt = || {
         InputError::new(
             "dt",
-            format!(
-                "{need}: raise dt (at least {:.3e} s for this duration)",
-                duration / max_steps as f64
+            msg!(
+                "{need}: raise dt (at least {value} s for this duration)",
+                need => need.clone(),
+                value = format!("{:.3e}", duration / max_steps as f64)
             ),
         )
     };
     let shorten = || {
         InputError::new(
             "duration",
-            format!("{need}: shorten the duration (at most {longest:.4e} s at this dt)"),
+            msg!(
+                "{need}: shorten the duration (at most {longest} s at this dt)",
+                need => need.clone(),
+                longest = format!("{:.4e}", longest)
+            ),
         )
     };
     let slow = || {
         InputError::new(
             "speed_kmh",
-            format!(
-                "{need}: at {kmh} km/h the car takes {duration:.4e} s to cross the road; raise the speed (or shorten the road, or set a duration)"
+            msg!(
+                "{need}: at {kmh} km/h the car takes {duration} s to cross the road; raise the speed (or shorten the road, or set a duration)",
+                need => need.clone(),
+                kmh = kmh,
+                duration = format!("{:.4e}", duration)
             ),
         )
     };
     let fast = || {
         InputError::new(
             "speed_kmh",
-            format!(
-                "{need}: at {kmh} km/h the automatic step follows the road's narrowest feature; lower the speed (or widen the feature, or set dt)"
+            msg!(
+                "{need}: at {kmh} km/h the automatic step follows the road's narrowest feature; lower the speed (or widen the feature, or set dt)",
+                need => need.clone(),
+                kmh = kmh
             ),
         )
     };
@@ -284,9 +312,10 @@ fn too_long(
         (None, None) if slow_crossing => slow(),
         (None, None) => InputError::new(
             "dt",
-            format!(
-                "{need}: the vehicle's fastest mode sets the automatic step; set a larger dt (at least {:.3e} s)",
-                duration / max_steps as f64
+            msg!(
+                "{need}: the vehicle's fastest mode sets the automatic step; set a larger dt (at least {value} s)",
+                need => need.clone(),
+                value = format!("{:.3e}", duration / max_steps as f64)
             ),
         ),
     }

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{InputError, require_positive};
 use crate::limits;
+use crate::msg;
 use crate::road::RoadSpec;
 
 /// The paper's five speeds (km/h).
@@ -123,7 +124,12 @@ fn at_most(field: &str, value: f64, max: f64, unit: &str) -> Result<f64, InputEr
     if value > max {
         return Err(InputError::new(
             field,
-            format!("must be at most {max} {unit} (got {value:?})"),
+            msg!(
+                "must be at most {max} {unit} (got {value})",
+                max = max,
+                unit = unit,
+                value = format!("{:?}", value)
+            ),
         ));
     }
     Ok(value)
@@ -140,9 +146,10 @@ pub fn check_dt(dt: f64) -> Result<f64, InputError> {
     if dt < limits::MIN_DT_S {
         return Err(InputError::new(
             "dt",
-            format!(
-                "must be at least {:e} s (got {dt:e}): no feature of the model needs less, and the comfort filters lose their precision below it",
-                limits::MIN_DT_S
+            msg!(
+                "must be at least {value} s (got {dt}): no feature of the model needs less, and the comfort filters lose their precision below it",
+                value = format!("{:e}", limits::MIN_DT_S),
+                dt = format!("{:e}", dt)
             ),
         ));
     }
@@ -160,8 +167,11 @@ pub fn check_gamma(gamma: f64) -> Result<f64, InputError> {
     if !(gamma.is_finite() && (lo..=hi).contains(&gamma)) {
         return Err(InputError::new(
             "gamma",
-            format!(
-                "must be a number from {lo} to {hi} (got {gamma:?}); below 0.5 Newmark amplifies errors"
+            msg!(
+                "must be a number from {lo} to {hi} (got {gamma}); below 0.5 Newmark amplifies errors",
+                lo = lo,
+                hi = hi,
+                gamma = format!("{:?}", gamma)
             ),
         ));
     }
@@ -174,8 +184,11 @@ pub fn check_beta(beta: f64) -> Result<f64, InputError> {
     if !(beta.is_finite() && beta > lo && beta <= hi) {
         return Err(InputError::new(
             "beta",
-            format!(
-                "must be a number above {lo} and at most {hi} (got {beta:?}); 0 is the explicit limit, not supported by this implicit form"
+            msg!(
+                "must be a number above {lo} and at most {hi} (got {beta}); 0 is the explicit limit, not supported by this implicit form",
+                lo = lo,
+                hi = hi,
+                beta = format!("{:?}", beta)
             ),
         ));
     }

@@ -8,6 +8,7 @@ use crate::limits::{self, Budget};
 use crate::model::assembly::Assembly;
 use crate::model::contact::Contact;
 use crate::model::vehicle::Vehicle;
+use crate::msg;
 use crate::pipeline::prepared::Prepared;
 use crate::pipeline::response::{Response, RunSummary, Summary};
 use crate::pipeline::scenario::{PAPER_SPEEDS_KMH, Scenario};
@@ -114,6 +115,6 @@ fn run_all(
         summarize_within(vehicle, &scenarios[i], budget)
     })
     .into_iter()
-    .map(|r| r.unwrap_or_else(|| Err(InputError::new("study", "a run failed unexpectedly"))))
+    .map(|r| r.unwrap_or_else(|| Err(InputError::new("study", msg!("a run failed unexpectedly")))))
     .collect()
 }

@@ -9,10 +9,12 @@ use crate::analysis::comfort::{Comfort, ComfortMeter};
 use crate::analysis::weighting::Weighting;
 use crate::error::InputError;
 use crate::limits::Footprint;
+use crate::message::Message;
 use crate::model::assembly::ElementKind;
 use crate::model::contact::TyreContact;
 use crate::model::piecewise::{ElementState, STOP_NAMES, stop_index};
 use crate::model::vehicle::CORNERS;
+use crate::msg;
 use crate::pipeline::plan::Plan;
 use crate::pipeline::row::{COL_A, COL_ELEMENT, COL_X, COLUMNS, ContactEvent, NCOL, Observer};
 
@@ -249,7 +251,7 @@ impl Summary {
     /// meter's own refusal (which the plan's checks rule out).
     pub fn comfort(&self) -> Result<Comfort, InputError> {
         match &self.meter {
-            None => Err(InputError::new("dt", "no run was recorded")),
+            None => Err(InputError::new("dt", msg!("no run was recorded"))),
             Some(Err(e)) => Err(e.clone()),
             Some(Ok(m)) => Ok(m.finish()),
         }
@@ -315,7 +317,7 @@ impl Summary {
     }
 
     /// Lift-off warnings, one per wheel that left the ground, and a line per end stop hit.
-    pub fn warnings(&self) -> Vec<String> {
+    pub fn warnings(&self) -> Vec<Message> {
         let mut out = Vec::new();
         match self.tyre_contact {
             TyreContact::Linear => {
@@ -323,10 +325,7 @@ impl Summary {
                     CORNERS.iter().zip(self.lift_first).zip(self.lift_steps)
                 {
                     if let Some(t) = first {
-                        out.push(format!(
-                            "wheel_{corner} leaves the ground at t = {t:.4} s ({:.4} s airborne in all); the linear tyre cannot lift off, so the response from then on is not physical; set tyre_contact=liftoff to let the wheel leave the road",
-                            steps as f64 * self.dt
-                        ));
+                        out.push(msg!("wheel_{corner} leaves the ground at t = {t} s ({value} s airborne in all); the linear tyre cannot lift off, so the response from then on is not physical; set tyre_contact=liftoff to let the wheel leave the road", corner = corner, t = format!("{:.4}", t), value = format!("{:.4}", steps as f64 * self.dt)));
                     }
                 }
             }
@@ -335,24 +334,24 @@ impl Summary {
                 for (corner, flights) in CORNERS.iter().zip(&air) {
                     if let Some(first) = flights.first() {
                         let total = flights.iter().fold(0.0, |sum, [a, b]| sum + (b - a));
-                        out.push(format!(
-                            "wheel_{corner} leaves the road at t = {:.4} s: {total:.4} s off the road in {} flight{} (tyre_contact=liftoff)",
-                            first[0],
-                            flights.len(),
-                            if flights.len() == 1 { "" } else { "s" }
-                        ));
+                        let (t, total) = (format!("{:.4}", first[0]), format!("{:.4}", total));
+                        out.push(if flights.len() == 1 {
+                            msg!("wheel_{corner} leaves the road at t = {t} s: {total} s off the road in one flight (tyre_contact=liftoff)", corner = corner, t = t, total = total)
+                        } else {
+                            msg!("wheel_{corner} leaves the road at t = {t} s: {total} s off the road in {flights} flights (tyre_contact=liftoff)", corner = corner, t = t, total = total, flights = flights.len())
+                        });
                     }
                 }
             }
         }
         for (name, st) in STOP_NAMES.iter().zip(&self.stops) {
             if st.hits > 0 {
-                out.push(format!(
-                    "{name} meets its end stop {} time{}, largest stop force {:.0} N",
-                    st.hits,
-                    if st.hits == 1 { "" } else { "s" },
-                    st.max_force_n
-                ));
+                let force = format!("{:.0}", st.max_force_n);
+                out.push(if st.hits == 1 {
+                    msg!("{name} meets its end stop once, largest stop force {max_force_n} N", name = name, max_force_n = force)
+                } else {
+                    msg!("{name} meets its end stop {hits} times, largest stop force {max_force_n} N", name = name, hits = st.hits, max_force_n = force)
+                });
             }
         }
         out
@@ -533,7 +532,7 @@ pub struct RunSummary {
     pub seat_travel: f64,
     /// A fixed step too coarse for the road or the vehicle, lift-off, end-stop and crest-factor
     /// warnings.
-    pub warnings: Vec<String>,
+    pub warnings: Vec<Message>,
     /// Tyre contact of the run: `linear` (the paper) or `liftoff`.
     pub tyre_contact: TyreContact,
     /// Time (s) each wheel spent off the road. With `liftoff` the located flights; with the
@@ -568,7 +567,7 @@ impl RunSummary {
         let mut warnings = plan.warnings();
         warnings.extend(summary.warnings());
         if let Some(w) = seat_comfort.crest_warning() {
-            warnings.push(format!("seat: {w}"));
+            warnings.push(msg!("seat: {w}", w => w));
         }
         let stops = summary.end_stops();
         Ok(Self {

@@ -9,11 +9,12 @@
 //! ([`TuneMap::failed_cells`], [`TuneMap::first_failure`]).
 
 use crate::analysis::comfort::{Comfort, ComfortMeter};
-use crate::analysis::tune::{Combine, TuneMap, TuneSettings};
+use crate::analysis::tune::{Combine, Filling, TuneMap, TuneSettings};
 use crate::analysis::weighting::Weighting;
 use crate::error::InputError;
 use crate::limits::{self, Budget, Footprint};
 use crate::model::vehicle::{Param, Vehicle};
+use crate::msg;
 use crate::pipeline::plan::Plan;
 use crate::pipeline::prepared::Prepared;
 use crate::pipeline::row::{COL_A, COL_X, NCOL, Observer};
@@ -34,7 +35,7 @@ struct SeatObserver {
 impl SeatObserver {
     fn comfort(&self) -> Result<Comfort, InputError> {
         match &self.meter {
-            None => Err(InputError::new("dt", "no run was recorded")),
+            None => Err(InputError::new("dt", msg!("no run was recorded"))),
             Some(Err(e)) => Err(e.clone()),
             Some(Ok(m)) => Ok(m.finish()),
         }
@@ -97,7 +98,10 @@ impl Shared {
         settings.validate()?;
         vehicle.validate()?;
         if scenarios.is_empty() {
-            return Err(InputError::new("speed_kmh", "no scenario to tune for"));
+            return Err(InputError::new(
+                "speed_kmh",
+                msg!("no scenario to tune for"),
+            ));
         }
         let mut roads: Vec<Road> = Vec::with_capacity(scenarios.len());
         for (i, s) in scenarios.iter().enumerate() {
@@ -147,7 +151,7 @@ impl Shared {
                 }
             }
         }
-        Err(first_error.unwrap_or_else(|| InputError::new("grid", "the map has no cell")))
+        Err(first_error.unwrap_or_else(|| InputError::new("grid", msg!("the map has no cell"))))
     }
 
     /// Computes one cell: the combined metric and the worst travel over the scenarios.
@@ -189,15 +193,8 @@ pub type TuneRow = Vec<Result<(f64, f64), InputError>>;
 pub struct TuneJob {
     shared: Shared,
     map: TuneMap,
-    /// Whether each cell (row-major) is computed.
-    filled: Vec<bool>,
-    /// Cells computed.
-    done: usize,
-    /// Where [`TuneJob::step`] looks for the next cell not yet computed.
-    next: usize,
-    /// The row-major index of the refused cell whose reason is the map's `first_failure`:
-    /// the first in row-major order, whatever order the rows came in.
-    first_failed: usize,
+    /// Which cells are computed.
+    filling: Filling,
 }
 
 impl TuneJob {
@@ -223,14 +220,10 @@ impl TuneJob {
         let shared = Shared::new(vehicle, scenarios, settings, budget)?;
         let map = TuneMap::empty(&shared.settings)?;
         shared.check_size(&map)?;
-        let cells = map.k_seat.len() * map.c_seat.len();
         Ok(Self {
             shared,
+            filling: Filling::new(&map),
             map,
-            filled: vec![false; cells],
-            done: 0,
-            next: 0,
-            first_failed: usize::MAX,
         })
     }
 
@@ -246,66 +239,35 @@ impl TuneJob {
 
     /// Cells computed so far.
     pub fn cells_done(&self) -> usize {
-        self.done
+        self.filling.done()
     }
 
     /// Fraction done, 0 to 1.
     pub fn progress(&self) -> f64 {
-        self.done as f64 / self.cells() as f64
+        self.filling.done() as f64 / self.cells() as f64
     }
 
     /// Whether every cell is computed.
     pub fn is_done(&self) -> bool {
-        self.done >= self.cells()
+        self.filling.is_done()
     }
 
     /// Whether row `i` (stiffness `k_seat[i]`) is computed in full.
     pub fn row_done(&self, i: usize) -> bool {
-        let n = self.grid();
-        i < n && self.filled[i * n..(i + 1) * n].iter().all(|&f| f)
-    }
-
-    /// Stores cell `index` (row-major) unless it is already there.
-    fn put(&mut self, index: usize, r: Result<(f64, f64), InputError>) {
-        if self.filled.get(index) != Some(&false) {
-            return;
-        }
-        let n = self.grid();
-        let (i, j) = (index / n, index % n);
-        match r {
-            Ok((v, t)) => {
-                self.map.values[i][j] = v;
-                self.map.travel[i][j] = t;
-            }
-            Err(e) => {
-                self.map.failed_cells += 1;
-                if index < self.first_failed {
-                    self.first_failed = index;
-                    self.map.first_failure = Some(e.to_string());
-                }
-            }
-        }
-        self.filled[index] = true;
-        self.done += 1;
-        if self.is_done() {
-            self.map.find_best();
-        }
+        self.filling.row_done(i, self.grid())
     }
 
     /// Computes the next cell not yet computed; returns false when the map was already
     /// complete. A cell whose run is refused stays NaN (shown blank) and is counted in the map
     /// with its reason.
     pub fn step(&mut self) -> bool {
-        while self.next < self.cells() && self.filled[self.next] {
-            self.next += 1;
-        }
-        if self.next >= self.cells() {
+        let Some(index) = self.filling.next_missing() else {
             return false;
-        }
+        };
         let n = self.grid();
-        let (i, j) = (self.next / n, self.next % n);
+        let (i, j) = (index / n, index % n);
         let r = self.shared.cell(self.map.k_seat[i], self.map.c_seat[j]);
-        self.put(self.next, r);
+        self.filling.put(&mut self.map, index, r);
         true
     }
 
@@ -326,20 +288,7 @@ impl TuneJob {
     /// same inputs); cells already computed are kept. Refused, naming `grid`, for a row
     /// outside the map or of the wrong length.
     pub fn put_row(&mut self, i: usize, row: TuneRow) -> Result<(), InputError> {
-        let n = self.grid();
-        if i >= n || row.len() != n {
-            return Err(InputError::new(
-                "grid",
-                format!(
-                    "row {i} of {} cells does not fit a {n} × {n} map",
-                    row.len()
-                ),
-            ));
-        }
-        for (j, r) in row.into_iter().enumerate() {
-            self.put(i * n + j, r);
-        }
-        Ok(())
+        self.filling.put_row(&mut self.map, i, row)
     }
 
     /// The map so far (cells not yet computed are NaN; `best` is set when done).
@@ -359,7 +308,7 @@ impl TuneJob {
         let rows = crate::pipeline::parallel::map(n, |i| job.row(i));
         for (i, row) in rows.into_iter().enumerate() {
             let row = row.unwrap_or_else(|| {
-                let e = InputError::new("tune", "a worker computing a row of the map failed");
+                let e = InputError::new("tune", msg!("a worker computing a row of the map failed"));
                 vec![Err(e); n]
             });
             // The row has the map's length: `put_row` cannot refuse it.

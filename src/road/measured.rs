@@ -2,6 +2,8 @@
 //! [`MeasuredProfile`], sampled by linear interpolation and zero outside its stretch.
 
 use crate::error::InputError;
+use crate::message::Message;
+use crate::msg;
 use crate::text::sheet::Sheet;
 use serde::{Deserialize, Serialize};
 
@@ -42,9 +44,9 @@ impl MeasuredProfile {
                 if !(2..=3).contains(&row.len()) {
                     return Err(InputError::new(
                         field(),
-                        format!(
-                            "expected 2 or 3 columns (x,z_left[,z_right]), found {}",
-                            row.len()
+                        msg!(
+                            "expected 2 or 3 columns (x,z_left[,z_right]), found {row_len}",
+                            row_len = row.len()
                         ),
                     ));
                 }
@@ -52,9 +54,10 @@ impl MeasuredProfile {
             } else if row.len() != columns {
                 return Err(InputError::new(
                     field(),
-                    format!(
-                        "expected {columns} columns like the first row, found {}",
-                        row.len()
+                    msg!(
+                        "expected {columns} columns like the first row, found {row_len}",
+                        columns = columns,
+                        row_len = row.len()
                     ),
                 ));
             }
@@ -62,7 +65,7 @@ impl MeasuredProfile {
             let mut values = [0.0; 3];
             for (j, value) in values.iter_mut().enumerate().take(columns) {
                 *value = row.number(j).map_err(|m| {
-                    InputError::new(field(), format!("column {} ({}): {m}", j + 1, names[j]))
+                    InputError::new(field(), msg!("column {column} ({name}): {why}", column = j + 1, name = names[j], why => m))
                 })?;
             }
             if let Some(&last) = x.last()
@@ -70,9 +73,11 @@ impl MeasuredProfile {
             {
                 return Err(InputError::new(
                     field(),
-                    format!(
-                        "x = {} must be greater than the previous x = {last} (line {prev_line})",
-                        values[0]
+                    msg!(
+                        "x = {value} must be greater than the previous x = {last} (line {prev_line})",
+                        value = values[0],
+                        last = last,
+                        prev_line = prev_line
                     ),
                 ));
             }
@@ -86,9 +91,9 @@ impl MeasuredProfile {
         if x.len() < 2 {
             return Err(InputError::new(
                 "csv",
-                format!(
-                    "needs at least 2 data rows of x,z_left[,z_right], found {}",
-                    x.len()
+                msg!(
+                    "needs at least 2 data rows of x,z_left[,z_right], found {x_len}",
+                    x_len = x.len()
                 ),
             ));
         }
@@ -103,24 +108,27 @@ impl MeasuredProfile {
 
     /// Checks the invariants (for profiles built or deserialized directly); field `csv`.
     pub fn validate(&self) -> Result<(), InputError> {
-        let err = |m: String| Err(InputError::new("csv", m));
+        let err = |m: Message| Err(InputError::new("csv", m));
         if self.x.len() < 2 {
-            return err(format!("needs at least 2 stations, found {}", self.x.len()));
+            return err(msg!(
+                "needs at least 2 stations, found {x_len}",
+                x_len = self.x.len()
+            ));
         }
         if self.left.len() != self.x.len() {
-            return err(format!(
-                "{} left heights for {} stations",
-                self.left.len(),
-                self.x.len()
+            return err(msg!(
+                "{left_len} left heights for {x_len} stations",
+                left_len = self.left.len(),
+                x_len = self.x.len()
             ));
         }
         if let Some(r) = &self.right
             && r.len() != self.x.len()
         {
-            return err(format!(
-                "{} right heights for {} stations",
-                r.len(),
-                self.x.len()
+            return err(msg!(
+                "{r_len} right heights for {x_len} stations",
+                r_len = r.len(),
+                x_len = self.x.len()
             ));
         }
         let all = self
@@ -129,20 +137,22 @@ impl MeasuredProfile {
             .chain(&self.left)
             .chain(self.right.iter().flatten());
         if let Some(v) = all.into_iter().find(|v| !v.is_finite()) {
-            return err(format!("{v} is not a finite number"));
+            return err(msg!("{v} is not a finite number", v = v));
         }
         if let Some(w) = self.x.windows(2).find(|w| w[1] <= w[0]) {
-            return err(format!(
-                "x must be strictly increasing ({} then {})",
-                w[0], w[1]
+            return err(msg!(
+                "x must be strictly increasing ({x1} then {x2})",
+                x1 = w[0],
+                x2 = w[1]
             ));
         }
         for z in std::iter::once(&self.left).chain(self.right.as_ref()) {
             for (w, h) in self.x.windows(2).zip(z.windows(2)) {
                 if !((h[1] - h[0]) / (w[1] - w[0])).is_finite() {
-                    return err(format!(
-                        "the slope between x = {} and x = {} is not finite",
-                        w[0], w[1]
+                    return err(msg!(
+                        "the slope between x = {x1} and x = {x2} is not finite",
+                        x1 = w[0],
+                        x2 = w[1]
                     ));
                 }
             }

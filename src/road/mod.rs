@@ -19,6 +19,8 @@ pub use random::{ISO_MAX_LENGTH, ISO_MIN_LENGTH, ISO_N_MAX, ISO_N_MIN, ISO_N0};
 pub use spec::{Coherence, IsoClass, MAX_HEIGHT, MAX_LENGTH, RoadKind, RoadParam, RoadSpec};
 
 use crate::error::InputError;
+use crate::limits::Shortest;
+use crate::msg;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::sync::Arc;
@@ -58,7 +60,10 @@ impl Side {
             .ok_or_else(|| {
                 InputError::new(
                     "side",
-                    format!("'{text}' is not a side: use both, left or right"),
+                    msg!(
+                        "'{text}' is not a side: use both, left or right",
+                        text = text
+                    ),
                 )
             })
     }
@@ -155,14 +160,14 @@ impl Feature {
     }
 
     /// What [`Feature::shortest`] measures, in words.
-    fn shortest_name(&self) -> &'static str {
+    fn shortest_name(&self) -> Shortest {
         match self {
-            Feature::Cosine { height, .. } if *height < 0.0 => "the road's narrowest pothole",
-            Feature::Cosine { .. } => "the road's narrowest bump",
-            Feature::Step { .. } => "the road's shortest step ramp",
-            Feature::Sine { .. } => "the road's sine wavelength",
-            Feature::Random(_) => "the ISO road's shortest wavelength",
-            Feature::Table(_) => "the measured profile's smallest sample spacing",
+            Feature::Cosine { height, .. } if *height < 0.0 => Shortest::Pothole,
+            Feature::Cosine { .. } => Shortest::Bump,
+            Feature::Step { .. } => Shortest::StepRamp,
+            Feature::Sine { .. } => Shortest::SineWavelength,
+            Feature::Random(_) => Shortest::IsoWavelength,
+            Feature::Table(_) => Shortest::ProfileSpacing,
         }
     }
 
@@ -239,7 +244,7 @@ pub struct Road {
     right: Sampled,
     extent: (f64, f64),
     shortest: f64,
-    shortest_name: &'static str,
+    shortest_name: Shortest,
 }
 
 impl Road {
@@ -257,7 +262,7 @@ impl Road {
             (0.0, 0.0)
         };
         let (shortest, shortest_name) = all().map(|f| (f.shortest(), f.shortest_name())).fold(
-            (f64::INFINITY, "the road's shortest feature"),
+            (f64::INFINITY, Shortest::AnyFeature),
             |a, b| {
                 if b.0 < a.0 { b } else { a }
             },
@@ -300,7 +305,7 @@ impl Road {
 
     /// What [`Road::shortest_feature`] is, in words ("the road's narrowest bump", …), for the
     /// warnings and refusals of a fixed step too coarse for it.
-    pub fn shortest_feature_name(&self) -> &'static str {
+    pub fn shortest_feature_name(&self) -> Shortest {
         self.shortest_name
     }
 }

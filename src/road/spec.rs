@@ -5,6 +5,7 @@ use super::measured::{MeasuredProfile, Table};
 use super::random::{Grid, ISO_MAX_LENGTH, ISO_MIN_LENGTH, RandomProfile, Xoshiro256};
 use super::{Feature, Road, Side, Track};
 use crate::error::{InputError, require_non_negative, require_positive};
+use crate::msg;
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
@@ -99,9 +100,10 @@ impl RoadKind {
                 let names: Vec<&str> = RoadKind::ALL.iter().map(|k| k.name()).collect();
                 InputError::new(
                     "road",
-                    format!(
-                        "'{name}' is not a road; choose one of: {}",
-                        names.join(", ")
+                    msg!(
+                        "'{name}' is not a road; choose one of: {value}",
+                        name = name,
+                        value = names.join(", ")
                     ),
                 )
             })
@@ -255,7 +257,10 @@ impl IsoClass {
             .ok_or_else(|| {
                 InputError::new(
                     "iso_class",
-                    format!("'{text}' is not an ISO 8608 class: use A, B, C, D, E, F, G or H"),
+                    msg!(
+                        "'{text}' is not an ISO 8608 class: use A, B, C, D, E, F, G or H",
+                        text = text
+                    ),
                 )
             })
     }
@@ -294,7 +299,10 @@ impl Coherence {
             "independent" => Ok(Coherence::Independent),
             _ => Err(InputError::new(
                 "coherence",
-                format!("'{text}' is not a coherence: use coherent or independent"),
+                msg!(
+                    "'{text}' is not a coherence: use coherent or independent",
+                    text = text
+                ),
             )),
         }
     }
@@ -479,9 +487,10 @@ impl RoadSpec {
         };
         InputError::new(
             p.name(),
-            format!(
-                "not a setting of the {} road (its settings: {list})",
-                self.name()
+            msg!(
+                "not a setting of the {name} road (its settings: {list})",
+                name = self.name(),
+                list = list
             ),
         )
     }
@@ -494,7 +503,11 @@ impl RoadSpec {
             if v < MIN_WIDTH {
                 return Err(InputError::new(
                     name,
-                    format!("must be at least {MIN_WIDTH} m (got {v:?})"),
+                    msg!(
+                        "must be at least {MIN_WIDTH} m (got {v})",
+                        MIN_WIDTH = MIN_WIDTH,
+                        v = format!("{:?}", v)
+                    ),
                 ));
             }
             Ok(())
@@ -503,11 +516,18 @@ impl RoadSpec {
         // tyre models cannot describe, and the numbers would overflow long before.
         let finite = |v: f64| {
             if !v.is_finite() {
-                Err(InputError::new(name, format!("{v} is not a finite number")))
+                Err(InputError::new(
+                    name,
+                    msg!("{v} is not a finite number", v = v),
+                ))
             } else if v.abs() > MAX_HEIGHT {
                 Err(InputError::new(
                     name,
-                    format!("must be within ±{MAX_HEIGHT} m (got {v:?} m)"),
+                    msg!(
+                        "must be within ±{MAX_HEIGHT} m (got {v} m)",
+                        MAX_HEIGHT = MAX_HEIGHT,
+                        v = format!("{:?}", v)
+                    ),
                 ))
             } else {
                 Ok(())
@@ -517,7 +537,11 @@ impl RoadSpec {
             if v > MAX_LENGTH {
                 Err(InputError::new(
                     name,
-                    format!("must be at most {MAX_LENGTH} m (got {v:?} m)"),
+                    msg!(
+                        "must be at most {MAX_LENGTH} m (got {v} m)",
+                        MAX_LENGTH = MAX_LENGTH,
+                        v = format!("{:?}", v)
+                    ),
                 ))
             } else {
                 Ok(())
@@ -528,7 +552,9 @@ impl RoadSpec {
             RoadParam::BumpHeight if self.kind == RoadKind::Pothole => {
                 require_non_negative(name, self.bump_height)
                     .and_then(finite)
-                    .map_err(|e| InputError::new(name, format!("pothole depth {}", e.message)))
+                    .map_err(|e| {
+                        InputError::new(name, msg!("pothole depth {why}", why => e.message))
+                    })
             }
             RoadParam::BumpHeight => finite(self.bump_height),
             RoadParam::BumpWidth => width(self.bump_width).and_then(|()| length(self.bump_width)),
@@ -547,9 +573,12 @@ impl RoadSpec {
                 {
                     return Err(InputError::new(
                         name,
-                        format!(
+                        msg!(
                             "the ISO 8608 road must be {ISO_MIN_LENGTH} to {ISO_MAX_LENGTH} m long \
-                             (got {v:?} m): it is sampled every 0.044 m"
+                             (got {v} m): it is sampled every 0.044 m",
+                            ISO_MIN_LENGTH = ISO_MIN_LENGTH,
+                            ISO_MAX_LENGTH = ISO_MAX_LENGTH,
+                            v = format!("{:?}", v)
                         ),
                     ));
                 }
@@ -647,7 +676,7 @@ impl RoadSpec {
             }
             RoadKind::Measured => {
                 let p = self.measured.as_ref().ok_or_else(|| {
-                    InputError::new("csv", "no measured profile loaded: give a CSV file")
+                    InputError::new("csv", msg!("no measured profile loaded: give a CSV file"))
                 })?;
                 p.validate()?;
                 let l = Arc::new(Table::new(p.x.clone(), p.left.clone()));

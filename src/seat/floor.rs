@@ -15,6 +15,8 @@ use crate::analysis::record::prepared::{MIN_DURATION_S, MIN_SAMPLES, Prepared, m
 use crate::analysis::record::resample::{Upsampler, upsample_factor};
 use crate::analysis::weighting::Weighting;
 use crate::error::InputError;
+use crate::message::Message;
+use crate::msg;
 
 /// Most samples on the analysis grid (10⁷: 2.8 h at 1 kHz, 80 MB).
 pub const MAX_FINE_SAMPLES: usize = 10_000_000;
@@ -37,7 +39,7 @@ pub struct Floor {
     /// The channel used (`z`, … or the column's name).
     pub channel: String,
     /// Remarks for the report (from reading the record).
-    pub warnings: Vec<String>,
+    pub warnings: Vec<Message>,
 }
 
 /// What the report says about the floor record.
@@ -61,7 +63,7 @@ pub struct FloorInfo {
 pub fn vertical_channel(
     p: &Prepared,
     options: &RecordOptions,
-) -> Result<(usize, Vec<String>), InputError> {
+) -> Result<(usize, Vec<Message>), InputError> {
     if p.grid.len() != 3 {
         return Ok((0, Vec::new()));
     }
@@ -98,7 +100,7 @@ impl Floor {
         if !(h.is_finite() && h > 0.0) {
             return Err(InputError::new(
                 field,
-                format!("sample step {h} s is not > 0"),
+                msg!("sample step {h} s is not > 0", h = h),
             ));
         }
         let n = values.len();
@@ -106,16 +108,20 @@ impl Floor {
         if n < MIN_SAMPLES || duration < MIN_DURATION_S {
             return Err(InputError::new(
                 field,
-                format!(
-                    "the floor record is too short: {n} samples over {duration:.3} s (needs at \
-                     least {MIN_SAMPLES} samples and {MIN_DURATION_S} s)"
+                msg!(
+                    "the floor record is too short: {n} samples over {duration} s (needs at \
+                     least {MIN_SAMPLES} samples and {MIN_DURATION_S} s)",
+                    n = n,
+                    duration = format!("{:.3}", duration),
+                    MIN_SAMPLES = MIN_SAMPLES,
+                    MIN_DURATION_S = MIN_DURATION_S
                 ),
             ));
         }
         if let Some(i) = values.iter().position(|v| !v.is_finite()) {
             return Err(InputError::new(
                 field,
-                format!("sample {i} is not a finite number"),
+                msg!("sample {i} is not a finite number", i = i),
             ));
         }
         let factor = upsample_factor(h);
@@ -123,10 +129,12 @@ impl Floor {
         if fine > MAX_FINE_SAMPLES {
             return Err(InputError::new(
                 field,
-                format!(
-                    "the floor record is too long: {fine} samples at {:.0} Hz (at most \
+                msg!(
+                    "the floor record is too long: {fine} samples at {rate} Hz (at most \
                      {MAX_FINE_SAMPLES}); cut it",
-                    factor as f64 / h
+                    fine = fine,
+                    rate = format!("{:.0}", factor as f64 / h),
+                    MAX_FINE_SAMPLES = MAX_FINE_SAMPLES
                 ),
             ));
         }

@@ -25,6 +25,7 @@ use crate::analysis::record::resample::to_uniform;
 use crate::analysis::record::seat::common_span;
 use crate::analysis::spectrum::{CrossSpectra, segments, welch};
 use crate::error::InputError;
+use crate::msg;
 
 /// The resolution aimed at (Hz).
 pub const TARGET_RESOLUTION_HZ: f64 = 0.1;
@@ -155,11 +156,15 @@ pub fn identify(
         let need = (MIN_AVERAGES + 1) as f64 * (nfft / 2) as f64 * h;
         return Err(InputError::new(
             field,
-            format!(
-                "too short to identify the seat: {duration:.1} s in common give {nd} Welch \
-                 averages at {:.2} Hz resolution; needs at least {MIN_AVERAGES} (about \
-                 {need:.0} s)",
-                fs / nfft as f64
+            msg!(
+                "too short to identify the seat: {duration} s in common give {nd} Welch \
+                 averages at {df_hz} Hz resolution; needs at least {MIN_AVERAGES} (about \
+                 {need} s)",
+                duration = format!("{:.1}", duration),
+                nd = nd,
+                df_hz = format!("{:.2}", fs / nfft as f64),
+                MIN_AVERAGES = MIN_AVERAGES,
+                need = format!("{:.0}", need)
             ),
         ));
     }
@@ -182,13 +187,18 @@ pub fn identify(
     if fit.len() < MIN_FIT_BINS {
         return Err(InputError::new(
             field,
-            format!(
+            msg!(
                 "too little coherence between the floor and seat records to identify the \
-                 seat: {} of {} bins from {FIT_LOW_HZ} to {hi:.1} Hz have γ² ≥ \
-                 {MIN_COHERENCE} (mean γ² {coherence_mean:.2}; needs {MIN_FIT_BINS}): are \
+                 seat: {fit_len} of {band_len} bins from {FIT_LOW_HZ} to {hi} Hz have γ² ≥ \
+                 {MIN_COHERENCE} (mean γ² {coherence_mean}; needs {MIN_FIT_BINS}): are \
                  they the same ride, and is the seat record on the seat pan above that floor?",
-                fit.len(),
-                band.len()
+                fit_len = fit.len(),
+                band_len = band.len(),
+                FIT_LOW_HZ = FIT_LOW_HZ,
+                hi = format!("{:.1}", hi),
+                MIN_COHERENCE = MIN_COHERENCE,
+                coherence_mean = format!("{:.2}", coherence_mean),
+                MIN_FIT_BINS = MIN_FIT_BINS
             ),
         ));
     }

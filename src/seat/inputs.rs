@@ -16,6 +16,7 @@
 //!   arithmetic (the same argument as the random road's).
 
 use crate::error::InputError;
+use crate::msg;
 use crate::road::fft::{Complex, Fft};
 use crate::road::random::Xoshiro256;
 
@@ -119,9 +120,10 @@ impl InputClass {
             .ok_or_else(|| {
                 InputError::new(
                     field,
-                    format!(
-                        "unknown standard input '{name}' ({}, IT2, IT3)",
-                        CLASSES
+                    msg!(
+                        "unknown standard input '{name}' ({value}, IT2, IT3)",
+                        name = name,
+                        value = CLASSES
                             .iter()
                             .map(|c| c.name)
                             .collect::<Vec<_>>()
@@ -173,26 +175,36 @@ impl InputClass {
         if !(rate_hz.is_finite() && rate_hz > 2.0 * hi) {
             return Err(InputError::new(
                 "--rate",
-                format!(
-                    "{rate_hz} Hz: must be above {} Hz, twice the top of {}'s band ({lo}–{hi} Hz)",
-                    2.0 * hi,
-                    self.spec.name
+                msg!(
+                    "{rate_hz} Hz: must be above {value} Hz, twice the top of {name}'s band ({lo}–{hi} Hz)",
+                    rate_hz = rate_hz,
+                    value = 2.0 * hi,
+                    name = self.spec.name,
+                    lo = lo,
+                    hi = hi
                 ),
             ));
         }
         if !(duration_s.is_finite() && duration_s >= 1.0) {
             return Err(InputError::new(
                 "--duration",
-                format!("{duration_s} s: must be at least 1 s"),
+                msg!(
+                    "{duration_s} s: must be at least 1 s",
+                    duration_s = duration_s
+                ),
             ));
         }
         let samples = duration_s * rate_hz + 1.0;
         if samples > MAX_INPUT_SAMPLES as f64 {
             return Err(InputError::new(
                 "--duration",
-                format!(
-                    "{duration_s} s at {rate_hz} Hz is {samples:.0} samples, more than \
-                     {MAX_INPUT_SAMPLES}: shorten it or lower --rate"
+                msg!(
+                    "{duration_s} s at {rate_hz} Hz is {samples} samples, more than \
+                     {MAX_INPUT_SAMPLES}: shorten it or lower --rate",
+                    duration_s = duration_s,
+                    rate_hz = rate_hz,
+                    samples = format!("{:.0}", samples),
+                    MAX_INPUT_SAMPLES = MAX_INPUT_SAMPLES
                 ),
             ));
         }

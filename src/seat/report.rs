@@ -6,6 +6,8 @@
 //! `identified.f_n_hz`, `identified.zeta`, `identified.k_seat`, `identified.c_seat`,
 //! `identified.coherence_mean`, `measured.seat_percent`, `identified.seat_percent`.
 
+use crate::message::Message;
+use crate::msg;
 use serde::Serialize;
 
 use super::column::SeatColumn;
@@ -87,7 +89,7 @@ pub struct SeatReport {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub measured: Option<Measured>,
     /// What the figures should be read with.
-    pub warnings: Vec<String>,
+    pub warnings: Vec<Message>,
 }
 
 fn percent(a: f64, b: f64) -> f64 {
@@ -115,16 +117,16 @@ impl SeatReport {
     fn of_prediction(column: &SeatColumn, floor: &Floor, p: &Prediction) -> Self {
         let mut warnings = floor.warnings.clone();
         if let Some(w) = p.seat.crest_warning() {
-            warnings.push(format!("seat: {w}"));
+            warnings.push(msg!("seat: {w}", w => w));
         }
         if floor.comfort.aw_rms <= 0.0 {
-            warnings.push("the floor record has no vibration: SEAT is undefined".to_owned());
+            warnings.push(msg!("the floor record has no vibration: SEAT is undefined"));
         }
         if column.seat_stroke.is_some() && p.end_stop_hits > 0 {
-            warnings.push(format!(
-                "the seat met its end stops {} times (seat_stroke {} m)",
-                p.end_stop_hits,
-                column.seat_stroke.unwrap_or(0.0)
+            warnings.push(msg!(
+                "the seat met its end stops {end_stop_hits} times (seat_stroke {value} m)",
+                end_stop_hits = p.end_stop_hits,
+                value = column.seat_stroke.unwrap_or(0.0)
             ));
         }
         Self {

@@ -25,6 +25,7 @@ use super::floor::Floor;
 use crate::analysis::weighting::{Weighting, analog_response};
 use crate::error::InputError;
 use crate::model::occupant::OccupantModel;
+use crate::msg;
 use crate::road::fft::{Complex, Fft};
 
 /// Most points of the floor's transform (2²³: 70 min at 1 kHz, padded).
@@ -101,9 +102,11 @@ impl FloorSpectrum {
         if !(pad.is_finite() && pad < MAX_POINTS as f64) {
             return Err(InputError::new(
                 "floor",
-                format!(
+                msg!(
                     "a ring-out of {ring_s} s needs more than {MAX_POINTS} points: use the \
-                     time-domain map"
+                     time-domain map",
+                    ring_s = ring_s,
+                    MAX_POINTS = MAX_POINTS
                 ),
             ));
         }
@@ -111,9 +114,12 @@ impl FloorSpectrum {
         if m > MAX_POINTS {
             return Err(InputError::new(
                 "floor",
-                format!(
+                msg!(
                     "{n} samples need a transform of {m} points, more than {MAX_POINTS}: use \
-                     the time-domain map"
+                     the time-domain map",
+                    n = n,
+                    m = m,
+                    MAX_POINTS = MAX_POINTS
                 ),
             ));
         }

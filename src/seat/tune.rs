@@ -15,8 +15,9 @@ use super::column::SeatColumn;
 use super::floor::Floor;
 use super::predict::predict;
 use super::spectral::{FloorSpectrum, WK_RING_S};
-use crate::analysis::tune::{Metric, TuneMap, TuneSettings};
+use crate::analysis::tune::{Filling, Metric, TuneMap, TuneSettings};
 use crate::error::InputError;
+use crate::msg;
 
 /// The seat figure a floor map shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -51,7 +52,7 @@ impl FloorMetric {
             .ok_or_else(|| {
                 InputError::new(
                     "--metric",
-                    format!("unknown metric '{text}' (aw, vdv, seat)"),
+                    msg!("unknown metric '{text}' (aw, vdv, seat)", text = text),
                 )
             })
     }
@@ -77,6 +78,14 @@ pub enum Domain {
 }
 
 impl Domain {
+    /// The name (`time`, `frequency`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Domain::Time => "time",
+            Domain::Frequency => "frequency",
+        }
+    }
+
     /// The frequency domain when it gives `metric` for `column` (a linear seat, a_w or SEAT),
     /// else the time domain.
     pub fn fastest(column: &SeatColumn, metric: FloorMetric) -> Self {
@@ -137,7 +146,7 @@ fn empty_map(
     if metric == FloorMetric::Seat && floor.comfort.aw_rms <= 0.0 {
         return Err(InputError::new(
             "--floor",
-            "the floor record has no vibration: SEAT is undefined",
+            msg!("the floor record has no vibration: SEAT is undefined"),
         ));
     }
     let n = settings.grid;
@@ -168,9 +177,6 @@ fn empty_map(
 /// prediction was refused.
 pub type Row = Vec<Result<(f64, f64), InputError>>;
 
-/// Why the cells of a row that came back empty (a worker that failed) are NaN.
-const ROW_FAILED: &str = "a worker computing a row of the map failed";
-
 /// The map of `metric` over `settings`' ranges for `column` (its other settings) on `floor`.
 /// `rows(n, f)` computes the n rows `f(0) … f(n − 1)` in order (e.g. on every core with
 /// `pipeline::parallel::map`; `None` for a row that failed):
@@ -186,18 +192,36 @@ pub fn tune_on_floor<R>(
 where
     R: FnOnce(usize, &(dyn Fn(usize) -> Row + Sync)) -> Vec<Option<Row>>,
 {
+    tune_on_floor_in(column, floor, settings, metric, Domain::Time, rows)
+}
+
+/// [`tune_on_floor`] with its cells computed in `domain` (refused as
+/// [`FloorTuneJob::in_domain`] refuses it); the map says which in its `domain`.
+pub fn tune_on_floor_in<R>(
+    column: &SeatColumn,
+    floor: &Floor,
+    settings: &TuneSettings,
+    metric: FloorMetric,
+    domain: Domain,
+    rows: R,
+) -> Result<FloorTuneMap, InputError>
+where
+    R: FnOnce(usize, &(dyn Fn(usize) -> Row + Sync)) -> Vec<Option<Row>>,
+{
     let mut out = empty_map(column, floor, settings, metric)?;
+    let spectrum = spectrum_for(column, floor, settings, metric, domain)?;
+    out.domain = domain;
     let map = &mut out.map;
     let (ks, cs) = (&map.k_seat, &map.c_seat);
     let row = |i: usize| -> Row {
         cs.iter()
-            .map(|&c| cell(column, floor, metric, ks[i], c))
+            .map(|&c| cell_in(column, floor, metric, spectrum.as_ref(), ks[i], c))
             .collect()
     };
     let computed = rows(ks.len(), &row);
     for (i, row) in computed.into_iter().enumerate() {
         let Some(row) = row else {
-            let e = InputError::new("tune", ROW_FAILED);
+            let e = InputError::new("tune", msg!("a worker computing a row of the map failed"));
             for _ in 0..map.c_seat.len() {
                 map.record_failure(&e);
             }
@@ -222,6 +246,69 @@ pub fn sequential(n: usize, f: &(dyn Fn(usize) -> Row + Sync)) -> Vec<Option<Row
     (0..n).map(|i| Some(f(i))).collect()
 }
 
+/// The floor's transform for a map in `domain` (`None` in the time domain), padded for the
+/// ring-out of the least damped seat of `settings`' ranges; the frequency domain refused for a
+/// seat with end stops or the VDV metric.
+fn spectrum_for(
+    column: &SeatColumn,
+    floor: &Floor,
+    settings: &TuneSettings,
+    metric: FloorMetric,
+    domain: Domain,
+) -> Result<Option<FloorSpectrum>, InputError> {
+    Ok(match domain {
+        Domain::Time => None,
+        Domain::Frequency if Domain::fastest(column, metric) == Domain::Frequency => {
+            // The pan mode decays with the time constant 2·m_seat/c_seat (the occupant's,
+            // 2·m1/c1, is shorter at the defaults and is bounded by it unless c1 is tiny).
+            let c_min = settings.c_range.0.min(settings.c_range.1);
+            let mut tau = 2.0 * column.m_seat / c_min;
+            if column.occupant.model == crate::model::occupant::OccupantModel::OneDof {
+                let o = &column.occupant;
+                if o.c1() > 0.0 {
+                    tau = tau.max(2.0 * o.m1() / o.c1());
+                }
+            }
+            Some(FloorSpectrum::new(floor, 20.0 * tau + WK_RING_S)?)
+        }
+        Domain::Frequency => {
+            return Err(InputError::new(
+                "--domain",
+                msg!(
+                    "the frequency domain gives a_w and SEAT of a seat without end stops \
+                     (seat_stroke) only; use the time domain"
+                ),
+            ));
+        }
+    })
+}
+
+/// One cell: in the frequency domain with `spectrum`, else by a time-domain prediction.
+fn cell_in(
+    column: &SeatColumn,
+    floor: &Floor,
+    metric: FloorMetric,
+    spectrum: Option<&FloorSpectrum>,
+    k: f64,
+    c: f64,
+) -> Result<(f64, f64), InputError> {
+    let Some(sp) = spectrum else {
+        return cell(column, floor, metric, k, c);
+    };
+    let col = SeatColumn {
+        k_seat: k,
+        c_seat: c,
+        ..*column
+    };
+    col.validate()?;
+    let (aw, travel) = sp.aw_and_travel(&col);
+    let v = match metric {
+        FloorMetric::Seat => 100.0 * aw / floor.comfort.aw_rms,
+        _ => aw,
+    };
+    Ok((v, travel))
+}
+
 /// A map on a floor computed cell by cell (for the page: one cell per slice of a frame).
 #[derive(Debug, Clone)]
 pub struct FloorTuneJob {
@@ -231,7 +318,8 @@ pub struct FloorTuneJob {
     /// The floor's transform in the frequency domain.
     spectrum: Option<FloorSpectrum>,
     out: FloorTuneMap,
-    next: usize,
+    /// Which cells are computed.
+    filling: Filling,
 }
 
 impl FloorTuneJob {
@@ -255,57 +343,28 @@ impl FloorTuneJob {
         domain: Domain,
     ) -> Result<Self, InputError> {
         let mut out = empty_map(&column, &floor, settings, metric)?;
-        let spectrum = match domain {
-            Domain::Time => None,
-            Domain::Frequency if Domain::fastest(&column, metric) == Domain::Frequency => {
-                // The pan mode decays with the time constant 2·m_seat/c_seat (the occupant's,
-                // 2·m1/c1, is shorter at the defaults and is bounded by it unless c1 is tiny).
-                let c_min = settings.c_range.0.min(settings.c_range.1);
-                let mut tau = 2.0 * column.m_seat / c_min;
-                if column.occupant.model == crate::model::occupant::OccupantModel::OneDof {
-                    let o = &column.occupant;
-                    if o.c1() > 0.0 {
-                        tau = tau.max(2.0 * o.m1() / o.c1());
-                    }
-                }
-                Some(FloorSpectrum::new(&floor, 20.0 * tau + WK_RING_S)?)
-            }
-            Domain::Frequency => {
-                return Err(InputError::new(
-                    "domain",
-                    "the frequency domain gives a_w and SEAT of a seat without end stops \
-                     (seat_stroke) only; use the time domain",
-                ));
-            }
-        };
+        let spectrum = spectrum_for(&column, &floor, settings, metric, domain)?;
         out.domain = domain;
         Ok(Self {
             column,
             floor,
             metric,
             spectrum,
+            filling: Filling::new(&out.map),
             out,
-            next: 0,
         })
     }
 
     /// One cell in the job's domain.
     fn cell(&self, k: f64, c: f64) -> Result<(f64, f64), InputError> {
-        let Some(sp) = &self.spectrum else {
-            return cell(&self.column, &self.floor, self.metric, k, c);
-        };
-        let col = SeatColumn {
-            k_seat: k,
-            c_seat: c,
-            ..self.column
-        };
-        col.validate()?;
-        let (aw, travel) = sp.aw_and_travel(&col);
-        let v = match self.metric {
-            FloorMetric::Seat => 100.0 * aw / self.floor.comfort.aw_rms,
-            _ => aw,
-        };
-        Ok((v, travel))
+        cell_in(
+            &self.column,
+            &self.floor,
+            self.metric,
+            self.spectrum.as_ref(),
+            k,
+            c,
+        )
     }
 
     /// Number of cells.
@@ -313,36 +372,56 @@ impl FloorTuneJob {
         self.out.map.k_seat.len() * self.out.map.c_seat.len()
     }
 
+    /// Cells per axis.
+    pub fn grid(&self) -> usize {
+        self.out.map.k_seat.len()
+    }
+
     /// Fraction done, 0 to 1.
     pub fn progress(&self) -> f64 {
-        self.next as f64 / self.cells() as f64
+        self.filling.done() as f64 / self.cells() as f64
     }
 
     /// Whether every cell is computed.
     pub fn is_done(&self) -> bool {
-        self.next >= self.cells()
+        self.filling.is_done()
     }
 
-    /// Computes the next cell (a refused cell stays NaN and is counted in the map's
-    /// `failed_cells`); false when already complete.
+    /// Whether every cell of row `i` (k_seat index) is computed.
+    pub fn row_done(&self, i: usize) -> bool {
+        self.filling.row_done(i, self.out.map.c_seat.len())
+    }
+
+    /// Computes row `i` (k_seat index) without storing it (what a worker does).
+    pub fn row(&self, i: usize) -> Row {
+        let k = self.out.map.k_seat.get(i).copied().unwrap_or(f64::NAN);
+        self.out
+            .map
+            .c_seat
+            .iter()
+            .map(|&c| self.cell(k, c))
+            .collect()
+    }
+
+    /// Stores row `i` computed elsewhere ([`FloorTuneJob::row`]); refused when it is not a
+    /// row of this map (nothing changes then). Cells already computed keep their value.
+    pub fn put_row(&mut self, i: usize, row: Row) -> Result<(), InputError> {
+        self.filling.put_row(&mut self.out.map, i, row)
+    }
+
+    /// Computes the next cell not yet computed (a refused cell stays NaN and is counted in
+    /// the map's `failed_cells`); false when already complete.
     pub fn step(&mut self) -> bool {
-        if self.is_done() {
+        let Some(index) = self.filling.next_missing() else {
             return false;
-        }
+        };
         let n = self.out.map.c_seat.len();
-        let (i, j) = (self.next / n, self.next % n);
-        let (k, c) = (self.out.map.k_seat[i], self.out.map.c_seat[j]);
-        match self.cell(k, c) {
-            Ok((v, t)) => {
-                self.out.map.values[i][j] = v;
-                self.out.map.travel[i][j] = t;
-            }
-            Err(e) => self.out.map.record_failure(&e),
-        }
-        self.next += 1;
-        if self.is_done() {
-            self.out.map.best = self.out.map.best_within(self.out.map.travel_limit);
-        }
+        let (k, c) = (
+            self.out.map.k_seat[index / n],
+            self.out.map.c_seat[index % n],
+        );
+        let r = self.cell(k, c);
+        self.filling.put(&mut self.out.map, index, r);
         true
     }
 
@@ -389,6 +468,43 @@ mod tests {
     }
 
     #[test]
+    fn rows_computed_elsewhere_in_any_order_give_the_same_map() {
+        let x = InputClass::from_name("input", "EM1")
+            .unwrap()
+            .generate(12.0, 200.0, 3)
+            .unwrap();
+        let floor = Floor::from_samples(&x, 1.0 / 200.0, "em1").unwrap();
+        let column = SeatColumn::of(&Vehicle::paper());
+        let settings = TuneSettings {
+            grid: 4,
+            ..TuneSettings::default()
+        };
+        let job = || {
+            FloorTuneJob::in_domain(
+                column,
+                floor.clone(),
+                &settings,
+                FloorMetric::Seat,
+                Domain::Frequency,
+            )
+            .unwrap()
+        };
+        let mut here = job();
+        while here.step() {}
+        let mut there = job();
+        // Rows from "workers", last first; one cell stepped here before they arrive.
+        assert!(there.step());
+        for i in (0..there.grid()).rev() {
+            let row = job().row(i);
+            there.put_row(i, row).unwrap();
+            assert!(there.row_done(i));
+        }
+        assert!(there.is_done() && !there.step());
+        assert_eq!(there.map(), here.map());
+        assert!(there.put_row(9, Vec::new()).is_err());
+    }
+
+    #[test]
     fn failed_rows_are_counted_with_their_reason_not_left_silently_nan() {
         let x = InputClass::from_name("input", "EM1")
             .unwrap()
@@ -410,7 +526,7 @@ mod tests {
             map.map
                 .first_failure
                 .as_deref()
-                .is_some_and(|m| m.contains(ROW_FAILED)),
+                .is_some_and(|m| m.contains("a worker computing a row of the map failed")),
             "{:?}",
             map.map.first_failure
         );
@@ -482,7 +598,7 @@ mod tests {
                 Domain::Frequency,
             )
             .unwrap_err();
-            assert_eq!(e.field, "domain");
+            assert_eq!(e.field, "--domain");
             assert_eq!(Domain::fastest(&column, metric), Domain::Time);
         }
     }

@@ -8,6 +8,7 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::error::InputError;
 use crate::model::vehicle::Vehicle;
+use crate::msg;
 use crate::settings::{Key, Settings, Value};
 
 /// The JSON value of one setting: a number, `null` for an unset stroke, or a word.
@@ -24,7 +25,7 @@ fn value_of(key: Key, json: &serde_json::Value) -> Result<Value, InputError> {
     match json {
         serde_json::Value::Number(n) => n
             .as_f64()
-            .ok_or_else(|| InputError::new(key.name(), format!("{n} is not a finite number")))
+            .ok_or_else(|| InputError::new(key.name(), msg!("{n} is not a finite number", n = n)))
             .and_then(|x| key.value(&x.to_string())),
         // Words (`liftoff`, `none`) are strings; a number must be a JSON number.
         serde_json::Value::String(s) if key.kind() != crate::settings::Kind::Number => key.value(s),
@@ -33,7 +34,7 @@ fn value_of(key: Key, json: &serde_json::Value) -> Result<Value, InputError> {
         }
         other => Err(InputError::new(
             key.name(),
-            format!("expected a number, got {other}"),
+            msg!("expected a number, got {other}", other = other),
         )),
     }
 }
@@ -58,13 +59,13 @@ impl Vehicle {
     /// values are refused naming the field; names left out keep the paper's values.
     pub fn from_json(text: &str) -> Result<Self, InputError> {
         let value: serde_json::Value = serde_json::from_str(text)
-            .map_err(|e| InputError::new("parameters", format!("not valid JSON ({e})")))?;
+            .map_err(|e| InputError::new("parameters", msg!("not valid JSON ({e})", e = e)))?;
         Self::from_json_value(&value)
     }
 
     fn from_json_value(value: &serde_json::Value) -> Result<Self, InputError> {
         let obj = value.as_object().ok_or_else(|| {
-            InputError::new("parameters", "expected a JSON object of name: number")
+            InputError::new("parameters", msg!("expected a JSON object of name: number"))
         })?;
         let mut entries = Vec::with_capacity(obj.len());
         for (name, json) in obj {
@@ -73,18 +74,17 @@ impl Vehicle {
                 Some(_) => {
                     return Err(InputError::new(
                         name.as_str(),
-                        "not a vehicle parameter (a scenario setting: give it with --set or in a link)",
+                        msg!(
+                            "not a vehicle parameter (a scenario setting: give it with --set or in a link)"
+                        ),
                     ));
                 }
                 None => {
-                    let hint = Key::closest(name)
-                        .filter(|k| k.is_vehicle())
-                        .map(|k| format!("; did you mean {k}?"))
-                        .unwrap_or_default();
-                    return Err(InputError::new(
-                        name.as_str(),
-                        format!("unknown parameter{hint}"),
-                    ));
+                    let said = match Key::closest(name).filter(|k| k.is_vehicle()) {
+                        Some(k) => msg!("unknown parameter; did you mean {k}?", k = k),
+                        None => msg!("unknown parameter"),
+                    };
+                    return Err(InputError::new(name.as_str(), said));
                 }
             };
             entries.push((key, value_of(key, json)?));

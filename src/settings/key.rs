@@ -5,6 +5,7 @@ use crate::error::{InputError, parse_number};
 use crate::model::contact::TyreContact;
 use crate::model::occupant::{OccupantModel, OccupantParam};
 use crate::model::vehicle::{PARAMETERS, Param};
+use crate::msg;
 use crate::road::{Coherence, IsoClass, RoadKind, RoadParam, Side};
 use crate::settings::Value;
 
@@ -135,15 +136,17 @@ impl Key {
             if name.trim().is_empty() {
                 return InputError::new(
                     "(empty name)",
-                    "a setting needs a name: an entry looks like name=value (e.g. k_seat=9000)",
+                    msg!(
+                        "a setting needs a name: an entry looks like name=value (e.g. k_seat=9000)"
+                    ),
                 );
             }
             let shown = name.trim();
             let message = match Key::closest(name) {
-                Some(k) => format!("unknown setting; did you mean {k}?"),
-                None => format!(
-                    "unknown setting (known: {})",
-                    Key::all().map(Key::name).collect::<Vec<_>>().join(", ")
+                Some(k) => msg!("unknown setting; did you mean {k}?", k = k),
+                None => msg!(
+                    "unknown setting (known: {names})",
+                    names = Key::all().map(Key::name).collect::<Vec<_>>().join(", ")
                 ),
             };
             InputError::new(shown, message)
@@ -223,9 +226,12 @@ impl Key {
         match self.kind() {
             Kind::Number => parse_number(name, t).map(Value::Number),
             Kind::NumberOr(word) if t.eq_ignore_ascii_case(word) => Ok(Value::Unset),
-            Kind::NumberOr(word) => parse_number(name, t)
-                .map(Value::Number)
-                .map_err(|e| InputError::new(name, format!("{} (or '{word}')", e.message))),
+            Kind::NumberOr(word) => parse_number(name, t).map(Value::Number).map_err(|e| {
+                InputError::new(
+                    name,
+                    msg!("{why} (or '{word}')", why => e.message, word = word),
+                )
+            }),
             Kind::Road => RoadKind::from_name(t).map(Value::Road),
             Kind::Side => Side::from_name(t).map(Value::Side),
             Kind::IsoClass => IsoClass::from_name(t).map(Value::IsoClass),
@@ -235,7 +241,11 @@ impl Key {
             Kind::Seed => t.parse().map(Value::Seed).map_err(|_| {
                 InputError::new(
                     name,
-                    format!("'{text}' is not a whole number from 0 to {}", u64::MAX),
+                    msg!(
+                        "'{text}' is not a whole number from 0 to {value}",
+                        text = text,
+                        value = u64::MAX
+                    ),
                 )
             }),
         }

@@ -18,6 +18,7 @@ pub use value::Value;
 use crate::error::InputError;
 use crate::limits::Budget;
 use crate::model::vehicle::{Vehicle, wheel_mass_info};
+use crate::msg;
 use crate::pipeline::prepared::Prepared;
 use crate::pipeline::scenario::{
     Scenario, check_beta, check_dt, check_duration, check_gamma, check_speed,
@@ -42,20 +43,29 @@ pub struct Settings {
 fn bounded(key: Key, x: f64, zero_ok: bool, max: f64, unit: &str) -> Result<f64, InputError> {
     let name = key.name();
     if !x.is_finite() {
-        return Err(InputError::new(name, format!("{x} is not a finite number")));
+        return Err(InputError::new(
+            name,
+            msg!("{x} is not a finite number", x = x),
+        ));
     }
     if x < 0.0 || (x == 0.0 && !zero_ok) {
-        let bound = if zero_ok {
-            "not be negative"
+        let x = format!("{x:?}");
+        let said = if zero_ok {
+            msg!("must not be negative (got {x})", x = x)
         } else {
-            "be greater than 0"
+            msg!("must be greater than 0 (got {x})", x = x)
         };
-        return Err(InputError::new(name, format!("must {bound} (got {x:?})")));
+        return Err(InputError::new(name, said));
     }
     if x > max {
         return Err(InputError::new(
             name,
-            format!("must be at most {max} {unit} (got {x:?})"),
+            msg!(
+                "must be at most {max} {unit} (got {x})",
+                max = max,
+                unit = unit,
+                x = format!("{:?}", x)
+            ),
         ));
     }
     Ok(x)
@@ -115,7 +125,10 @@ impl Settings {
         if !value.fits(key) {
             return Err(InputError::new(
                 name,
-                format!("'{}' is not a value of this setting", value.text(key)),
+                msg!(
+                    "'{value}' is not a value of this setting",
+                    value = value.text(key)
+                ),
             ));
         }
         let number = value.as_number();
@@ -152,8 +165,10 @@ impl Settings {
             (Key::Road, Value::Road(RoadKind::Measured)) => {
                 return Err(InputError::new(
                     "road",
-                    "a measured road comes from a CSV file (x,z_left[,z_right]): open one \
-                     with \"Open road CSV…\" in the page or --road-file on the command line",
+                    msg!(
+                        "a measured road comes from a CSV file (x,z_left[,z_right]): open one \
+                     with \"Open road CSV…\" in the page or --road-file on the command line"
+                    ),
                 ));
             }
             (Key::Road, Value::Road(kind)) => sc.road = RoadSpec::new(kind),
@@ -285,7 +300,7 @@ impl Settings {
                     errors.push(if k.name() == e.field {
                         e
                     } else {
-                        InputError::new(k.name(), format!("{} refused: {e}", v.text(k)))
+                        InputError::new(k.name(), msg!("{value} refused: {field}: {why}", value = v.text(k), field = e.field, why => e.message))
                     });
                 }
             }

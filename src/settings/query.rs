@@ -2,6 +2,8 @@
 //! percent-encoding, and parsing a query into typed entries — each refused entry named.
 
 use crate::error::InputError;
+use crate::message::Message;
+use crate::msg;
 use crate::settings::{Key, Value};
 
 /// Percent-encodes everything but the URL-unreserved characters `A–Z a–z 0–9 - . _ ~`.
@@ -18,7 +20,7 @@ pub fn encode(text: &str) -> String {
 }
 
 /// Decodes `%XX` escapes (and nothing else); refuses a broken escape or invalid UTF-8.
-pub fn decode(text: &str) -> Result<String, String> {
+pub fn decode(text: &str) -> Result<String, Message> {
     let bytes = text.as_bytes();
     let mut out = Vec::with_capacity(bytes.len());
     let mut i = 0;
@@ -31,7 +33,7 @@ pub fn decode(text: &str) -> Result<String, String> {
                 .and_then(|h| u8::from_str_radix(h, 16).ok());
             match hex {
                 Some(b) => out.push(b),
-                None => return Err(format!("bad percent-escape in '{text}'")),
+                None => return Err(msg!("bad percent-escape in '{text}'", text = text)),
             }
             i += 3;
         } else {
@@ -39,7 +41,8 @@ pub fn decode(text: &str) -> Result<String, String> {
             i += 1;
         }
     }
-    String::from_utf8(out).map_err(|_| format!("'{text}' is not valid UTF-8 once decoded"))
+    String::from_utf8(out)
+        .map_err(|_| msg!("'{text}' is not valid UTF-8 once decoded", text = text))
 }
 
 /// Entries as `name=value&…`, percent-encoded, in the given order.
@@ -56,14 +59,17 @@ pub fn to_query(entries: &[(Key, Value)]) -> String {
 pub fn parse_entry(raw: &str) -> Result<(Key, Value), InputError> {
     let Some((n, v)) = raw.split_once('=') else {
         let shown = decode(raw).unwrap_or_else(|_| raw.to_owned());
-        return Err(InputError::new(shown, "not a setting: expected name=value"));
+        return Err(InputError::new(
+            shown,
+            msg!("not a setting: expected name=value"),
+        ));
     };
     let name = decode(n).map_err(|e| InputError::new(n, e))?;
     if name.trim().is_empty() {
         let shown = decode(raw).unwrap_or_else(|_| raw.to_owned());
         return Err(InputError::new(
             shown,
-            "the entry has no name: an entry looks like name=value (e.g. road=paper2)",
+            msg!("the entry has no name: an entry looks like name=value (e.g. road=paper2)"),
         ));
     }
     let key = Key::parse(&name)?;

@@ -10,6 +10,7 @@
 use nalgebra::{SMatrix, SVector};
 
 use crate::error::{InputError, require_positive};
+use crate::msg;
 
 /// The state of the system at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -101,7 +102,7 @@ impl<const N: usize> Newmark<N> {
         if !gamma.is_finite() || gamma < 0.0 {
             return Err(InputError::new(
                 "gamma",
-                format!("must be a finite number ≥ 0 (got {gamma})"),
+                msg!("must be a finite number ≥ 0 (got {gamma})", gamma = gamma),
             ));
         }
         // K_eff = K + a0 M + a1 C with a0 = 1/(β dt²), a1 = γ/(β dt) (MODEL.md); factored
@@ -110,13 +111,16 @@ impl<const N: usize> Newmark<N> {
         let a1 = gamma / (beta * dt);
         let keff = k + m * a0 + c * a1;
         let keff_inv = keff.try_inverse().ok_or_else(|| {
-            InputError::new("dt", "the effective stiffness K + a0·M + a1·C is singular")
+            InputError::new(
+                "dt",
+                msg!("the effective stiffness K + a0·M + a1·C is singular"),
+            )
         })?;
         let gain = keff_inv * a0;
         if !gain.iter().all(|x| x.is_finite()) {
             return Err(InputError::new(
                 "dt",
-                "the effective stiffness is not invertible",
+                msg!("the effective stiffness is not invertible"),
             ));
         }
         Ok(Self {
@@ -156,7 +160,7 @@ impl<const N: usize> Newmark<N> {
         self.m
             .try_inverse()
             .map(|minv| minv * rhs)
-            .ok_or_else(|| InputError::new("mass", "the mass matrix is singular"))
+            .ok_or_else(|| InputError::new("mass", msg!("the mass matrix is singular")))
     }
 
     /// Advances `s` by one step, `f1` being the load vector at the end of the step.

@@ -28,6 +28,7 @@ use nalgebra::{SMatrix, SVector};
 
 use crate::error::InputError;
 use crate::model::element::PiecewiseElement;
+use crate::msg;
 use crate::solver::newmark::{Newmark, State};
 
 /// Most piece switches one step may take before it is refused as cycling.
@@ -194,15 +195,16 @@ impl<const N: usize, const R: usize, E: PiecewiseElement<N, R>> PiecewiseNewmark
         if elements.len() > MAX_ELEMENTS {
             return Err(InputError::new(
                 "elements",
-                format!(
-                    "{} piecewise elements, more than {MAX_ELEMENTS}",
-                    elements.len()
+                msg!(
+                    "{elements_len} piecewise elements, more than {MAX_ELEMENTS}",
+                    elements_len = elements.len(),
+                    MAX_ELEMENTS = MAX_ELEMENTS
                 ),
             ));
         }
         let m_inv = m
             .try_inverse()
-            .ok_or_else(|| InputError::new("mass", "the mass matrix is singular"))?;
+            .ok_or_else(|| InputError::new("mass", msg!("the mass matrix is singular")))?;
         let rows: Vec<SVector<f64, N>> = elements.iter().map(|e| e.row()).collect();
         let pieces = elements
             .iter()
@@ -468,9 +470,11 @@ impl<const N: usize, const R: usize, E: PiecewiseElement<N, R>> PiecewiseNewmark
                 // (the caller puts the pieces back as they were at the step's start)
                 return Err(InputError::new(
                     "dt",
-                    format!(
-                        "the contact and end-stop states do not settle in the step from t = {t0:.6} s: pieces switched {switches} times (last: {}), cycling without a consistent state; try another dt",
-                        self.elements[last].name(),
+                    msg!(
+                        "the contact and end-stop states do not settle in the step from t = {t0} s: pieces switched {switches} times (last: {value}), cycling without a consistent state; try another dt",
+                        t0 = format!("{:.6}", t0),
+                        switches = switches,
+                        value = self.elements[last].name()
                     ),
                 ));
             }
@@ -565,7 +569,7 @@ impl<const N: usize, const R: usize, E: PiecewiseElement<N, R>> PiecewiseNewmark
         let a1 = a_eff.try_inverse().map(|inv| inv * rhs).ok_or_else(|| {
             InputError::new(
                 "dt",
-                "the effective mass M + γhC + βh²K of a sub-step is singular",
+                msg!("the effective mass M + γhC + βh²K of a sub-step is singular"),
             )
         })?;
         Ok(State {

@@ -22,6 +22,8 @@
 use csv::{ReaderBuilder, StringRecord, Terminator};
 
 use crate::error::InputError;
+use crate::message::Message;
+use crate::msg;
 
 /// A CSV text opened for reading: the sniffed delimiter, the header (if the first row is one)
 /// and the data rows, read one at a time with [`next_row`](Sheet::next_row).
@@ -78,9 +80,9 @@ impl<'r> Row<'r> {
 
     /// Cell `i` as a finite number; the error is the reason in words ("missing value",
     /// "'abc' is not a number", …).
-    pub fn number(&self, i: usize) -> Result<f64, String> {
+    pub fn number(&self, i: usize) -> Result<f64, Message> {
         match self.cell(i) {
-            None => Err("missing value (the row is too short)".into()),
+            None => Err(msg!("missing value (the row is too short)")),
             Some(c) => parse_cell(c, self.decimal_comma),
         }
     }
@@ -200,7 +202,7 @@ impl<'a> Sheet<'a> {
                     let line = e.position().map_or(0, |p| p.line());
                     return Err(InputError::new(
                         format!("{} line {line}", self.origin),
-                        format!("broken CSV: {e}"),
+                        msg!("broken CSV: {e}", e = e),
                     ));
                 }
             }
@@ -210,9 +212,9 @@ impl<'a> Sheet<'a> {
 
 /// Parses one trimmed cell as a finite number; with `decimal_comma`, a `,` is the decimal
 /// mark.
-pub fn parse_cell(cell: &str, decimal_comma: bool) -> Result<f64, String> {
+pub fn parse_cell(cell: &str, decimal_comma: bool) -> Result<f64, Message> {
     if cell.is_empty() {
-        return Err("missing value".into());
+        return Err(msg!("missing value"));
     }
     let parsed = if decimal_comma && cell.contains(',') {
         cell.replace(',', ".").parse::<f64>()
@@ -221,8 +223,8 @@ pub fn parse_cell(cell: &str, decimal_comma: bool) -> Result<f64, String> {
     };
     match parsed {
         Ok(v) if v.is_finite() => Ok(v),
-        Ok(_) => Err(format!("'{}' is not a finite number", shown(cell))),
-        Err(_) => Err(format!("'{}' is not a number", shown(cell))),
+        Ok(_) => Err(msg!("'{text}' is not a finite number", text = shown(cell))),
+        Err(_) => Err(msg!("'{text}' is not a number", text = shown(cell))),
     }
 }
 
@@ -483,6 +485,7 @@ mod tests {
         assert_eq!(parse_cell("3.051757813E-5", false), Ok(3.051757813E-5));
         // an unclosed quote swallows the rest of the file: the message stays short, one line
         let e = parse_cell(&"1\n0.01,2\n".repeat(20), false).unwrap_err();
+        let e = e.to_string();
         assert!(!e.contains('\n') && e.chars().count() < 100, "{e}");
     }
 }

@@ -18,8 +18,11 @@ use std::rc::Rc;
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
 
+use crate::InputError;
+use crate::app::floor_request;
 use crate::app::tune_request::{FlatRow, MAX_WORKERS, RowRunner, TuneRequest};
 use crate::pipeline::tune::{TuneJob, TuneRow};
+use crate::seat::tune::FloorTuneJob;
 
 /// The worker script, beside `index.html` (web/index.html copies it; the service worker
 /// precaches it with the other `.js` files).
@@ -382,12 +385,41 @@ fn get(o: &JsValue, key: &str) -> JsValue {
 
 // ---- the worker's side ------------------------------------------------------------------
 
-thread_local! {
-    /// The job of the last text a worker was given (rows of one map come one after another).
-    static JOB: RefCell<Option<(String, TuneJob)>> = const { RefCell::new(None) };
+/// A worker's job: a map on the paper's roads or on a floor.
+enum WorkerJob {
+    Road(Box<TuneJob>),
+    Floor(Box<FloorTuneJob>),
 }
 
-/// Computes row `row` of the map `text` (`TuneRequest::to_text`) in a web worker:
+impl WorkerJob {
+    /// The job of `text`: a floor map's ([`floor_request::PREFIX`]) or a road map's.
+    fn of(text: &str) -> Result<Self, InputError> {
+        if text.starts_with(floor_request::PREFIX) {
+            Ok(WorkerJob::Floor(Box::new(
+                floor_request::FloorMapRequest::from_text(text)?.job()?,
+            )))
+        } else {
+            Ok(WorkerJob::Road(Box::new(
+                TuneRequest::from_text(text)?.job()?,
+            )))
+        }
+    }
+
+    fn row(&self, i: usize) -> TuneRow {
+        match self {
+            WorkerJob::Road(job) => job.row(i),
+            WorkerJob::Floor(job) => job.row(i),
+        }
+    }
+}
+
+thread_local! {
+    /// The job of the last text a worker was given (rows of one map come one after another).
+    static JOB: RefCell<Option<(String, WorkerJob)>> = const { RefCell::new(None) };
+}
+
+/// Computes row `row` of the map `text` (`TuneRequest::to_text`, or a map on a floor:
+/// `FloorMapRequest::to_text`) in a web worker:
 /// `{cells: Float64Array [value, travel, …], errors: [[column, field, message], …]}`. The job
 /// is built once per text. Throws an `Error` (`field: message`) if the text is refused.
 #[wasm_bindgen]
@@ -395,9 +427,7 @@ pub fn ridelab_worker_row(text: &str, row: u32) -> Result<JsValue, JsError> {
     JOB.with(|cell| {
         let mut cell = cell.borrow_mut();
         if cell.as_ref().is_none_or(|(t, _)| t != text) {
-            let job = TuneRequest::from_text(text)
-                .and_then(|r| r.job())
-                .map_err(|e| JsError::new(&e.to_string()))?;
+            let job = WorkerJob::of(text).map_err(|e| JsError::new(&e.to_string()))?;
             *cell = Some((text.to_owned(), job));
         }
         let (_, job) = cell.as_ref().ok_or_else(|| JsError::new("no job"))?;

@@ -23,6 +23,8 @@
 //! Axes: [`super::orientation`]. Totals: a_v = √(Σ k² a_w²) with k = (1, 1, 1) for comfort (classed
 //! on the Annex C bands) and k = (1.4, 1.4, 1) (horizontal, horizontal, vertical) for health.
 
+use crate::message::Message;
+use crate::msg;
 use serde::Serialize;
 
 use super::Axis;
@@ -95,7 +97,7 @@ pub struct TriaxialReport {
     /// Comfort class of `vibration_total_value`.
     pub class: ComfortClass,
     /// Everything the figures should be read with.
-    pub warnings: Vec<String>,
+    pub warnings: Vec<Message>,
     /// SEAT against a floor record (`--floor`), if asked for.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub seat_transmissibility: Option<SeatTransmissibility>,
@@ -117,7 +119,7 @@ pub struct SingleReport {
     #[serde(flatten)]
     pub info: RecordInfo,
     /// Everything the figures should be read with.
-    pub warnings: Vec<String>,
+    pub warnings: Vec<Message>,
     /// SEAT against a floor record (`--floor`), if asked for.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub seat_transmissibility: Option<SeatTransmissibility>,
@@ -189,7 +191,7 @@ pub fn triaxial_report_of(
     warnings.extend(o.warnings.iter().cloned());
     for a in Axis::ALL {
         if let Some(w) = axes.get(a).comfort.crest_warning() {
-            warnings.push(format!("{a} ({}): {w}", o.role(a).label()));
+            warnings.push(msg!("{axis} ({role}): {w}", axis = a, role => o.role(a).said(), w => w));
         }
     }
     TriaxialReport {

@@ -23,6 +23,8 @@
 use serde::Serialize;
 
 use crate::error::InputError;
+use crate::message::Message;
+use crate::msg;
 use crate::text::sheet::{Header, shown};
 
 /// Standard gravity g₀ (m/s²), ISO 80000-3: the factor of g-unit records.
@@ -146,7 +148,7 @@ pub struct Layout {
     /// One channel, or three (x, y, z in that order).
     pub channels: Vec<Channel>,
     /// Remarks for the report's warnings (e.g. ignored columns).
-    pub notes: Vec<String>,
+    pub notes: Vec<Message>,
 }
 
 /// A header cell split into words and unit.
@@ -205,7 +207,7 @@ fn time_unit_symbol(s: &str) -> Option<TimeUnit> {
 
 /// Is `cell` a time column? `Some(Ok(unit))` if so (unit `None` = from the values),
 /// `Some(Err(..))` for a time name with an unknown unit, `None` otherwise.
-fn time_of(cell: &Cell) -> Option<Result<Option<TimeUnit>, String>> {
+fn time_of(cell: &Cell) -> Option<Result<Option<TimeUnit>, Message>> {
     let w: Vec<&str> = cell.words.iter().map(String::as_str).collect();
     let time_name = matches!(
         w.as_slice(),
@@ -216,9 +218,9 @@ fn time_of(cell: &Cell) -> Option<Result<Option<TimeUnit>, String>> {
             return Some(Ok(Some(u)));
         }
         if time_name {
-            return Some(Err(format!(
-                "unknown time unit '{}' (s, ms, us or ns are read)",
-                shown(unit)
+            return Some(Err(msg!(
+                "unknown time unit '{unit}' (s, ms, us or ns are read)",
+                unit = shown(unit)
             )));
         }
         return None;
@@ -356,9 +358,9 @@ impl<'h> Cells<'h> {
         }
         Err(InputError::new(
             (self.field)(self.line),
-            format!(
-                "no time column 't' in the header ({}): name it t, time, t_s or 'Time (s)'",
-                self.listing()
+            msg!(
+                "no time column 't' in the header ({listing}): name it t, time, t_s or 'Time (s)'",
+                listing = self.listing()
             ),
         ))
     }
@@ -370,9 +372,9 @@ impl<'h> Cells<'h> {
                 accel_scale(u).ok_or_else(|| {
                     InputError::new(
                         self.at(i),
-                        format!(
-                            "unknown acceleration unit '{}' (m/s^2, g, mg or cm/s^2 are read)",
-                            shown(u)
+                        msg!(
+                            "unknown acceleration unit '{value}' (m/s^2, g, mg or cm/s^2 are read)",
+                            value = shown(u)
                         ),
                     )
                 })?,
@@ -403,17 +405,17 @@ impl<'h> Cells<'h> {
             .ok_or_else(|| {
                 InputError::new(
                     "--column",
-                    format!(
-                        "no column '{}' in the header ({})",
-                        shown(name),
-                        self.listing()
+                    msg!(
+                        "no column '{value}' in the header ({listing})",
+                        value = shown(name),
+                        listing = self.listing()
                     ),
                 )
             })?;
         if i == time.index {
             return Err(InputError::new(
                 "--column",
-                format!("'{}' is the time column", shown(name)),
+                msg!("'{value}' is the time column", value = shown(name)),
             ));
         }
         self.channel(i, name, axis_of(&c[i]).is_some_and(|(_, g)| g))
@@ -443,16 +445,17 @@ impl<'h> Cells<'h> {
             .filter_map(|(n, a)| a.map(|_| n))
             .collect();
         let found = if found.is_empty() {
-            String::new()
+            Message::verbatim("")
         } else {
-            format!(" (found only {})", found.join(", "))
+            msg!(" (found only {axes})", axes = found.join(", "))
         };
         InputError::new(
             (self.field)(self.line),
-            format!(
-                "no acceleration columns x, y, z or a{found} in the header ({}); name one with \
+            msg!(
+                "no acceleration columns x, y, z or a{found} in the header ({listing}); name one with \
                  --column NAME",
-                self.listing()
+                found => found,
+                listing = self.listing()
             ),
         )
     }
@@ -518,15 +521,18 @@ fn headerless(first_len: usize, column: Option<&str>) -> Result<Layout, InputErr
     {
         return Err(InputError::new(
             "--column",
-            format!("the file has no header line, so there is no column '{name}'"),
+            msg!(
+                "the file has no header line, so there is no column '{name}'",
+                name = name
+            ),
         ));
     }
     let mut notes = Vec::new();
     if first_len > 2 {
-        notes.push(format!(
+        notes.push(msg!(
             "no header line: column 1 is read as t (s) and column 2 as a (m/s²); the other \
-             {} columns are ignored (a header t,x,y,z gives three axes)",
-            first_len - 2
+             {value} columns are ignored (a header t,x,y,z gives three axes)",
+            value = first_len - 2
         ));
     }
     Ok(Layout {

@@ -14,6 +14,8 @@
 use super::bounds::MAX_SAMPLES;
 use super::detect::{Channel, Column, Layout, SourceFormat, TimeUnit};
 use crate::error::InputError;
+use crate::message::Message;
+use crate::msg;
 use crate::text::sheet::{Row, Sheet};
 
 /// 2000-01-01T00:00:00Z and 2100-01-01T00:00:00Z (s since 1970): the window of plausible
@@ -63,7 +65,7 @@ pub struct Record {
     /// One or three (x, y, z) channels.
     pub channels: Vec<ChannelData>,
     /// Remarks for the report's warnings.
-    pub notes: Vec<String>,
+    pub notes: Vec<Message>,
 }
 
 impl Record {
@@ -116,7 +118,10 @@ fn read_at_most(
     };
     let first_len = sheet.first_row_len();
     if header.is_none() && first_len.is_none() {
-        return Err(InputError::new(sheet.file_field(), "the file is empty"));
+        return Err(InputError::new(
+            sheet.file_field(),
+            msg!("the file is empty"),
+        ));
     }
     let layout = super::detect::layout(header.as_ref(), first_len.unwrap_or(0), column, &field)?;
     let mut reader = Reader::new(&layout, &field, max);
@@ -126,7 +131,7 @@ fn read_at_most(
     if reader.rel.is_empty() {
         return Err(InputError::new(
             sheet.file_field(),
-            "the file has a header but no data rows",
+            msg!("the file has a header but no data rows"),
         ));
     }
     reader.finish(name)
@@ -151,7 +156,7 @@ impl std::fmt::Display for RawTime {
 }
 
 impl RawTime {
-    fn parse(cell: &str, decimal_comma: bool) -> Result<RawTime, String> {
+    fn parse(cell: &str, decimal_comma: bool) -> Result<RawTime, Message> {
         if let Ok(i) = cell.parse::<i64>() {
             return Ok(RawTime::Int(i));
         }
@@ -251,20 +256,20 @@ impl<'l> Reader<'l> {
         if row.len() < self.needed {
             return Err(InputError::new(
                 (self.field)(row.line),
-                format!(
-                    "expected at least {} columns, found {}",
-                    self.needed,
-                    row.len()
+                msg!(
+                    "expected at least {needed} columns, found {row_len}",
+                    needed = self.needed,
+                    row_len = row.len()
                 ),
             ));
         }
         if self.rel.len() >= self.max {
             return Err(InputError::new(
                 (self.field)(row.line),
-                format!(
-                    "the record has more than {} samples, the most read from one file: cut it \
+                msg!(
+                    "the record has more than {max} samples, the most read from one file: cut it \
                      into parts",
-                    self.max
+                    max = self.max
                 ),
             ));
         }
@@ -276,9 +281,9 @@ impl<'l> Reader<'l> {
         if matches!(origin, RawTime::Clock(_)) != matches!(raw, RawTime::Clock(_)) {
             return Err(InputError::new(
                 self.at(row.line, tc),
-                format!(
-                    "'{}' mixes clock times and numbers in the time column",
-                    crate::text::sheet::shown(cell)
+                msg!(
+                    "'{value}' mixes clock times and numbers in the time column",
+                    value = crate::text::sheet::shown(cell)
                 ),
             ));
         }
@@ -289,10 +294,13 @@ impl<'l> Reader<'l> {
         {
             return Err(InputError::new(
                 self.at(row.line, tc),
-                format!(
-                    "time t[{i}] = {} does not increase (previous {prev_cell} on line \
+                msg!(
+                    "time t[{i}] = {value} does not increase (previous {prev_cell} on line \
                      {prev_line}): the record must be sorted by time, without repeats",
-                    crate::text::sheet::shown(cell)
+                    i = i,
+                    value = crate::text::sheet::shown(cell),
+                    prev_cell = prev_cell,
+                    prev_line = prev_line
                 ),
             ));
         }
@@ -304,9 +312,11 @@ impl<'l> Reader<'l> {
             if v.abs() > MAX_ACCEL_M_S2 {
                 return Err(InputError::new(
                     self.at(row.line, &ch.column),
-                    format!(
-                        "{v:e} m/s² is beyond ±{MAX_ACCEL_M_S2:e} m/s² (about 10 000 g): not a \
-                         vibration record"
+                    msg!(
+                        "{v} m/s² is beyond ±{MAX_ACCEL_M_S2} m/s² (about 10 000 g): not a \
+                         vibration record",
+                        v = format!("{:e}", v),
+                        MAX_ACCEL_M_S2 = format!("{:e}", MAX_ACCEL_M_S2)
                     ),
                 ));
             }
@@ -326,7 +336,10 @@ impl<'l> Reader<'l> {
                     Some(n) => format!("{n}: csv"),
                     None => "csv".into(),
                 },
-                format!("need at least 2 samples (found {})", self.rel.len()),
+                msg!(
+                    "need at least 2 samples (found {rel_len})",
+                    rel_len = self.rel.len()
+                ),
             ));
         }
         let origin = self.origin.unwrap_or(RawTime::Float(0.0));
@@ -376,9 +389,10 @@ impl<'l> Reader<'l> {
                 .ok_or_else(|| {
                     InputError::new(
                         first_field(),
-                        format!(
+                        msg!(
                             "the first time {t0} cannot be seconds from the start, nor a \
-                             timestamp since 1970 in s, ms, µs or ns (2000–2100)"
+                             timestamp since 1970 in s, ms, µs or ns (2000–2100)",
+                            t0 = t0
                         ),
                     )
                 })?,
@@ -391,20 +405,23 @@ impl<'l> Reader<'l> {
             return Ok(unit);
         }
         let hint = if declared.is_some() {
-            "check the unit in the header".to_owned()
+            msg!("check the unit in the header")
         } else {
-            format!(
-                "if the times are not in {}, declare the unit in the header, e.g. 'time (ms)' \
+            msg!(
+                "if the times are not in {unit}, declare the unit in the header, e.g. 'time (ms)' \
                  or 't_ms'",
-                unit.symbol()
+                unit = unit.symbol()
             )
         };
         Err(InputError::new(
             first_field(),
-            format!(
-                "a median time step of {median} {} (one sample every {step_s:.3e} s) cannot be \
+            msg!(
+                "a median time step of {median} {symbol} (one sample every {step_s} s) cannot be \
                  an accelerometer's time in seconds: {hint}",
-                unit.symbol()
+                median = median,
+                symbol = unit.symbol(),
+                step_s = format!("{:.3e}", step_s),
+                hint => hint
             ),
         ))
     }

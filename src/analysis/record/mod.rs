@@ -54,6 +54,8 @@ pub use seat::SeatTransmissibility;
 pub use series::{AxisSeries, RecordSeries};
 
 use crate::error::InputError;
+use crate::message::Message;
+use crate::msg;
 use orientation::Orientation;
 
 /// An axis of the record (the phone's or the sensor's own x, y, z).
@@ -89,7 +91,7 @@ impl Axis {
             "z" => Ok(Axis::Z),
             _ => Err(InputError::new(
                 field,
-                format!("'{text}' is not an axis (x, y or z)"),
+                msg!("'{text}' is not an axis (x, y or z)", text = text),
             )),
         }
     }
@@ -136,7 +138,7 @@ impl RecordReport {
     }
 
     /// The warnings of the report.
-    pub fn warnings(&self) -> &[String] {
+    pub fn warnings(&self) -> &[Message] {
         match self {
             RecordReport::ThreeAxis(r) => &r.warnings,
             RecordReport::Single(r) => &r.warnings,
@@ -179,10 +181,10 @@ pub fn prepare(
             if given {
                 return Err(InputError::new(
                     flag,
-                    format!(
-                        "applies to three-axis records; {} has the single column '{}'",
-                        name.unwrap_or("this record"),
-                        record.channels[0].name
+                    msg!(
+                        "applies to three-axis records; {file} has the single column '{column}'",
+                        file => name.map_or_else(|| msg!("this record"), Message::verbatim),
+                        column = record.channels[0].name
                     ),
                 ));
             }

@@ -13,6 +13,8 @@ use super::Axis;
 use super::detect::STANDARD_GRAVITY;
 use crate::analysis::weighting::Weighting;
 use crate::error::InputError;
+use crate::message::Message;
+use crate::msg;
 
 /// Gravity is found when the norm of the axis means is within this range of g.
 const GRAVITY_BAND: (f64, f64) = (0.7, 1.3);
@@ -46,6 +48,15 @@ impl Role {
             Role::Lateral => "lateral",
         }
     }
+
+    /// The role in words (a message, so that the page says it in its language).
+    pub fn said(&self) -> Message {
+        match self {
+            Role::Vertical => msg!("vertical"),
+            Role::ForeAft => msg!("fore-aft"),
+            Role::Lateral => msg!("lateral"),
+        }
+    }
 }
 
 /// Which record axis is vertical, fore-aft, lateral, whether gravity was found, and the
@@ -61,7 +72,7 @@ pub struct Orientation {
     /// True if the axis means add up to about 1 g.
     pub gravity: bool,
     /// Remarks for the report.
-    pub warnings: Vec<String>,
+    pub warnings: Vec<Message>,
 }
 
 impl Orientation {
@@ -82,52 +93,56 @@ impl Orientation {
             .unwrap_or(Axis::Z);
         let vertical = match (vertical, gravity) {
             (Some(v), true) if v != strongest => {
-                warnings.push(format!(
-                    "gravity is mostly on {strongest} ({:.2} m/s²), but {v} is taken as vertical \
+                warnings.push(msg!(
+                    "gravity is mostly on {strongest} ({value} m/s²), but {v} is taken as vertical \
                      (--vertical)",
-                    means[strongest.index()]
+                    strongest = strongest,
+                    value = format!("{:.2}", means[strongest.index()]),
+                    v = v
                 ));
                 v
             }
             (Some(v), _) => v,
             (None, true) => strongest,
             (None, false) => {
-                warnings.push(
+                warnings.push(msg!(
                     "no gravity in the record to find the vertical axis: z is taken as vertical \
                      (set --vertical x|y|z if the phone was not lying flat)"
-                        .to_owned(),
-                );
+                ));
                 Axis::Z
             }
         };
         if gravity {
             let share = means[vertical.index()].abs() / norm;
             if share < 20f64.to_radians().cos() {
-                warnings.push(format!(
-                    "gravity is split over the axes (the vertical axis {vertical} holds {:.0} % \
-                     of it: the phone is tilted {:.0}° from it), so the phone's axes are not \
+                warnings.push(msg!(
+                    "gravity is split over the axes (the vertical axis {vertical} holds {value} % \
+                     of it: the phone is tilted {value2}° from it), so the phone's axes are not \
                      the seat's; the figures are per phone axis",
-                    100.0 * share,
-                    share.clamp(-1.0, 1.0).acos().to_degrees()
+                    vertical = vertical,
+                    value = format!("{:.0}", 100.0 * share),
+                    value2 = format!("{:.0}", share.clamp(-1.0, 1.0).acos().to_degrees())
                 ));
             }
         } else if norm >= 0.3 * STANDARD_GRAVITY {
-            warnings.push(format!(
-                "a static offset of {norm:.2} m/s² that is not 1 g: check the units (it was \
-                 removed with the means)"
+            warnings.push(msg!(
+                "a static offset of {norm} m/s² that is not 1 g: check the units (it was \
+                 removed with the means)",
+                norm = format!("{:.2}", norm)
             ));
         } else if !units_declared && (0.7..=1.3).contains(&norm) {
-            warnings.push(format!(
-                "the axis means add up to {norm:.2} m/s², about 1 g if the values were in g: \
+            warnings.push(msg!(
+                "the axis means add up to {norm} m/s², about 1 g if the values were in g: \
                  without a unit in the header they are read as m/s² (name the columns e.g. \
-                 'x (g)')"
+                 'x (g)')",
+                norm = format!("{:.2}", norm)
             ));
         }
         let fore_aft = match fore_aft {
             Some(f) if f == vertical => {
                 return Err(InputError::new(
                     "--fore-aft",
-                    format!("{f} is also the vertical axis"),
+                    msg!("{f} is also the vertical axis", f = f),
                 ));
             }
             Some(f) => f,

@@ -15,6 +15,8 @@ use super::detect::SourceFormat;
 use super::extract::Record;
 use super::resample::{self, Timing};
 use crate::error::InputError;
+use crate::message::Message;
+use crate::msg;
 
 /// Shortest record assessed (s): MTVV needs its 1 s window.
 pub const MIN_DURATION_S: f64 = 1.0;
@@ -78,11 +80,14 @@ impl Prepared {
         if n < MIN_SAMPLES || record.duration() < MIN_DURATION_S {
             return Err(InputError::new(
                 record.file_field(),
-                format!(
-                    "the record is too short for ISO 2631-1 figures: {n} samples over {:.3} s \
+                msg!(
+                    "the record is too short for ISO 2631-1 figures: {n} samples over {duration} s \
                      (needs at least {MIN_SAMPLES} samples and {MIN_DURATION_S} s, the MTVV \
                      window)",
-                    record.duration()
+                    n = n,
+                    duration = format!("{:.3}", record.duration()),
+                    MIN_SAMPLES = MIN_SAMPLES,
+                    MIN_DURATION_S = MIN_DURATION_S
                 ),
             ));
         }
@@ -91,12 +96,15 @@ impl Prepared {
         if !analysis.is_finite() || analysis > MAX_ANALYSIS_SAMPLES {
             return Err(InputError::new(
                 record.time_field(n - 1),
-                format!(
-                    "the record lasts {:.0} s: at the analysis rate of {rate:.0} Hz that is \
-                     {analysis:.3e} samples per axis, more than the {MAX_ANALYSIS_SAMPLES:.0e} \
-                     assessed (about {:.0} h at 1 kHz); cut the record into parts",
-                    record.duration(),
-                    MAX_ANALYSIS_SAMPLES / 1000.0 / 3600.0
+                msg!(
+                    "the record lasts {duration} s: at the analysis rate of {rate} Hz that is \
+                     {analysis} samples per axis, more than the {MAX_ANALYSIS_SAMPLES} \
+                     assessed (about {hours} h at 1 kHz); cut the record into parts",
+                    duration = format!("{:.0}", record.duration()),
+                    rate = format!("{:.0}", rate),
+                    analysis = format!("{:.3e}", analysis),
+                    MAX_ANALYSIS_SAMPLES = format!("{:.0e}", MAX_ANALYSIS_SAMPLES),
+                    hours = format!("{:.0}", MAX_ANALYSIS_SAMPLES / 1000.0 / 3600.0)
                 ),
             ));
         }
@@ -146,29 +154,22 @@ impl Prepared {
     }
 
     /// Warnings that do not depend on the axes: notes from reading, the rate.
-    pub fn warnings(&self) -> Vec<String> {
+    pub fn warnings(&self) -> Vec<Message> {
         let mut w = self.record.notes.clone();
         let fs = 1.0 / self.h;
         if fs < LOW_RATE_HZ {
-            w.push(format!(
-                "sample rate {fs:.1} Hz is below 100 Hz: the record holds nothing above \
-                 {:.1} Hz (its Nyquist frequency) while Wk and Wd weight vibration up to \
-                 80 Hz, so content above {:.1} Hz is missing from the figures, and the \
-                 phone's own anti-alias filtering near {:.1} Hz may lower them further",
-                fs / 2.0,
-                fs / 2.0,
-                fs / 2.0
+            w.push(msg!(
+                "sample rate {fs} Hz is below 100 Hz: the record holds nothing above \
+                 {nyquist} Hz (its Nyquist frequency) while Wk and Wd weight vibration up to \
+                 80 Hz, so content above {nyquist} Hz is missing from the figures, and the \
+                 phone's own anti-alias filtering near {nyquist} Hz may lower them further",
+                fs = format!("{:.1}", fs),
+                nyquist = format!("{:.1}", fs / 2.0)
             ));
         }
         if self.timing.resampled && self.timing.rms_percent > 10.0 {
-            w.push(format!(
-                "uneven sampling (step jitter {:.1} % r.m.s., up to {:.1} %): resampled onto \
-                 a uniform {:.4} s grid; content near {:.0} Hz is less certain",
-                self.timing.rms_percent,
-                self.timing.max_percent,
-                self.h,
-                0.25 / self.h
-            ));
+            w.push(msg!("uneven sampling (step jitter {rms_percent} % r.m.s., up to {max_percent} %): resampled onto \
+                 a uniform {h} s grid; content near {value} Hz is less certain", rms_percent = format!("{:.1}", self.timing.rms_percent), max_percent = format!("{:.1}", self.timing.max_percent), h = format!("{:.4}", self.h), value = format!("{:.0}", 0.25 / self.h)));
         }
         w
     }

@@ -27,6 +27,7 @@
 //!   weighting filters take it (after the mean is removed, see [`super::assess`]).
 
 use crate::error::InputError;
+use crate::msg;
 
 /// Steps within this fraction of the mean step count as uniform (no resampling).
 pub const UNIFORM_TOLERANCE: f64 = 0.01;
@@ -295,17 +296,18 @@ fn bessel_i0(x: f64) -> f64 {
 pub fn gap_error(field: String, t: &[f64], lines: &[usize], i: usize, h: f64) -> InputError {
     InputError::new(
         field,
-        format!(
-            "a gap of {:.4} s ({:.0} sample steps of {:.4} s) between line {} (t = {:.4} s) and \
-             line {} (t = {:.4} s): more than {GAP_FACTOR} steps are missing; cut the record \
+        msg!(
+            "a gap of {gap_s} s ({steps} sample steps of {h} s) between line {line1} (t = {t1} s) and \
+             line {line2} (t = {t2} s): more than {GAP_FACTOR} steps are missing; cut the record \
              there and assess the parts",
-            t[i] - t[i - 1],
-            (t[i] - t[i - 1]) / h,
-            h,
-            lines[i - 1],
-            t[i - 1],
-            lines[i],
-            t[i]
+            gap_s = format!("{:.4}", t[i] - t[i - 1]),
+            steps = format!("{:.0}", (t[i] - t[i - 1]) / h),
+            h = format!("{:.4}", h),
+            line1 = lines[i - 1],
+            t1 = format!("{:.4}", t[i - 1]),
+            line2 = lines[i],
+            t2 = format!("{:.4}", t[i]),
+            GAP_FACTOR = GAP_FACTOR
         ),
     )
 }

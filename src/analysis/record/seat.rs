@@ -18,6 +18,7 @@ use super::detect::SourceFormat;
 use super::prepared::{MIN_DURATION_S, Prepared};
 use crate::analysis::weighting::Weighting;
 use crate::error::InputError;
+use crate::msg;
 
 /// How the seat and floor records were put on one time axis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -88,16 +89,19 @@ pub fn common_span(seat: &Prepared, floor: &Prepared) -> Result<Span, InputError
     if hi - lo < MIN_DURATION_S {
         return Err(InputError::new(
             floor.record.file_field(),
-            format!(
-                "the seat and floor records share {:.3} s (seat 0 … {ts:.3} s, floor \
-                 {shift:.3} … {:.3} s on the seat's clock, aligned by {}); SEAT needs at least \
+            msg!(
+                "the seat and floor records share {common_s} s (seat 0 … {ts} s, floor \
+                 {shift} … {floor_end} s on the seat's clock, aligned by {how}); SEAT needs at least \
                  {MIN_DURATION_S} s in common",
-                (hi - lo).max(0.0),
-                shift + tf,
-                match aligned_by {
-                    Alignment::Epoch => "their timestamps",
-                    Alignment::Start => "their starts",
-                }
+                common_s = format!("{:.3}", (hi - lo).max(0.0)),
+                ts = format!("{:.3}", ts),
+                shift = format!("{:.3}", shift),
+                floor_end = format!("{:.3}", shift + tf),
+                how => match aligned_by {
+                    Alignment::Epoch => msg!("their timestamps"),
+                    Alignment::Start => msg!("their starts"),
+                },
+                MIN_DURATION_S = MIN_DURATION_S
             ),
         ));
     }
@@ -136,7 +140,7 @@ pub fn transmissibility(
     if !(ff.aw_rms > 0.0 && ff.vdv > 0.0) {
         return Err(InputError::new(
             floor.record.file_field(),
-            "the floor record has no vibration on the common span: SEAT is undefined",
+            msg!("the floor record has no vibration on the common span: SEAT is undefined"),
         ));
     }
     Ok(SeatTransmissibility {

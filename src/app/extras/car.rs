@@ -107,13 +107,15 @@ impl CarView {
         let speed = (response.speed > 0.0).then_some(response.speed);
 
         let CarCanvas {
+            id,
             painter,
             rect,
             side,
             rear,
             pal,
-            ..
         } = CarCanvas::allocate(ui, 0.36, 180.0, 380.0);
+        let said = crate::app::describe::car(&pose, speed.map(|v| v * 3.6));
+        crate::app::describe::expose(ui, id, tr("Drawing of the car"), &said);
 
         let e = self.exaggeration;
         let t = *time_s;

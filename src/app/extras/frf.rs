@@ -106,7 +106,7 @@ impl FrfView {
         self.data = Some(
             frequency_response(vehicle, speed_kmh, F_MIN, F_MAX, POINTS)
                 .map(|r| (r, Modes::of(&Assembly::new(vehicle))))
-                .map_err(|e| e.to_string()),
+                .map_err(|e| crate::app::i18n::error_text(&e)),
         );
         self.key = Some(key);
     }
@@ -183,10 +183,18 @@ struct Marks<'a> {
 }
 
 /// The curves' colours (colour-blind-safe) and the legend entry of one.
-const SEAT_C: egui::Color32 = egui::Color32::from_rgb(213, 94, 0);
-const BODY_C: egui::Color32 = egui::Color32::from_rgb(0, 114, 178);
-const PITCH_C: egui::Color32 = egui::Color32::from_rgb(0, 158, 115);
-const WK_C: egui::Color32 = egui::Color32::from_rgb(110, 110, 110);
+fn seat_c() -> egui::Color32 {
+    crate::app::theme::speeds()[3]
+}
+fn body_c() -> egui::Color32 {
+    crate::app::theme::live()
+}
+fn pitch_c() -> egui::Color32 {
+    crate::app::theme::speeds()[1]
+}
+fn wk_c() -> egui::Color32 {
+    crate::app::theme::baseline()
+}
 const MODE_C: egui::Color32 = egui::Color32::GRAY;
 
 fn entry(label: &str, color: egui::Color32, dashed: bool) -> LegendEntry {
@@ -250,12 +258,12 @@ fn transmissibility_plot(
         .fold(1.0f64, f64::max);
     ui.label(tr("Transmissibility"));
     let mut entries = vec![
-        entry(tr("seat |z_seat/z_road|"), SEAT_C, false),
-        entry(tr("body |z_body/z_road|"), BODY_C, false),
-        entry(tr("pitch |θ/z_road| (rad/m)"), PITCH_C, false),
+        entry(tr("seat |z_seat/z_road|"), seat_c(), false),
+        entry(tr("body |z_body/z_road|"), body_c(), false),
+        entry(tr("pitch |θ/z_road| (rad/m)"), pitch_c(), false),
     ];
     if show_wk {
-        entries.push(entry("|Wk| (1)", WK_C, true));
+        entries.push(entry("|Wk| (1)", wk_c(), true));
     }
     entries.push(entry(tr("natural frequencies"), MODE_C, true));
     legend(ui, &entries);
@@ -269,20 +277,20 @@ fn transmissibility_plot(
         .include_y(top * 1.15)
         .label_formatter(|hover| hover_label(hover, ""))
         .show(ui, |plot| {
-            plot.line(Line::new(tr("seat |z_seat/z_road|"), series(fr, &fr.seat)).color(SEAT_C));
-            plot.line(Line::new(tr("body |z_body/z_road|"), series(fr, &fr.body)).color(BODY_C));
+            plot.line(Line::new(tr("seat |z_seat/z_road|"), series(fr, &fr.seat)).color(seat_c()));
+            plot.line(Line::new(tr("body |z_body/z_road|"), series(fr, &fr.body)).color(body_c()));
             plot.line(
                 Line::new(
                     tr("pitch |θ/z_road| (rad/m)"),
                     series(fr, &fr.pitch_rad_per_m),
                 )
-                .color(PITCH_C),
+                .color(pitch_c()),
             );
             if show_wk {
                 plot.line(
                     Line::new("|Wk| (1)", series(fr, &wk_line(fr, 1.0)))
                         .style(LineStyle::dashed_dense())
-                        .color(WK_C),
+                        .color(wk_c()),
                 );
             }
             mode_items(plot, marks, top * 1.12);
@@ -308,9 +316,9 @@ fn weighted_plot(
     ui.label(tr(
         "Seat acceleration, Wk-weighted: |Wk|·ω²·|z_seat/z_road| (m/s² per m of road)",
     ));
-    let mut entries = vec![entry(tr("seat, Wk-weighted acceleration"), SEAT_C, false)];
+    let mut entries = vec![entry(tr("seat, Wk-weighted acceleration"), seat_c(), false)];
     if show_wk && peak_w > 0.0 {
-        entries.push(entry(tr("|Wk| (scaled to the peak)"), WK_C, true));
+        entries.push(entry(tr("|Wk| (scaled to the peak)"), wk_c(), true));
     }
     entries.push(entry(tr("natural frequencies"), MODE_C, true));
     legend(ui, &entries);
@@ -329,7 +337,7 @@ fn weighted_plot(
                     tr("seat, Wk-weighted acceleration"),
                     series(fr, &fr.seat_weighted_accel),
                 )
-                .color(SEAT_C),
+                .color(seat_c()),
             );
             if show_wk && peak_w > 0.0 {
                 plot.line(
@@ -338,7 +346,7 @@ fn weighted_plot(
                         series(fr, &wk_line(fr, peak_w)),
                     )
                     .style(LineStyle::dashed_dense())
-                    .color(WK_C),
+                    .color(wk_c()),
                 );
             }
             mode_items(plot, marks, peak_w * 1.12);

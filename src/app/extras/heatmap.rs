@@ -99,8 +99,129 @@ impl Heatmap<'_> {
             self.best.as_ref(),
             (vehicle.k_seat, vehicle.c_seat),
         );
-        crate::app::describe::expose(ui, response.id, tr("Seat tuning map"), &said);
-        (g.rect, interact(response, &painter, &g, map, label))
+        let chosen = keyboard_cell(ui, &response, &g, vehicle);
+        if response.has_focus() {
+            ring(&painter, cell_rect(g.rect, g.n, chosen.0, chosen.1));
+        }
+        // A button (Enter or a screen reader's click uses the chosen cell; the arrows choose
+        // it: the page's mirror passes them on for this class of node), named by its cell.
+        let cell = cell_words(map, chosen, label);
+        let name = trf("Seat tuning map: {cell}", &[("cell", &cell)]);
+        let hint = tr("The arrow keys choose a cell, Enter uses its k_seat and c_seat.");
+        ui.ctx().accesskit_node_builder(response.id, |b| {
+            b.set_role(egui::accesskit::Role::Button);
+            b.set_class_name(KEYBOARD_MAP_CLASS);
+            b.set_label(name.as_str());
+            b.set_description(format!("{said} {hint}"));
+        });
+        // Enter or Space on the focused map use the chosen cell, wherever the pointer is.
+        let keyed = response.has_focus()
+            && ui.input(|i| i.key_pressed(egui::Key::Enter) || i.key_pressed(egui::Key::Space));
+        let chosen = (chosen, keyed);
+        (g.rect, interact(response, &painter, &g, map, label, chosen))
+    }
+}
+
+/// The AccessKit class of a map whose cells the arrow keys choose (`web/a11y` passes the
+/// arrows of its DOM node on to egui).
+pub const KEYBOARD_MAP_CLASS: &str = "ridelab-keyboard-map";
+
+/// The cell the keyboard has chosen: kept per map in egui's memory, first the one nearest
+/// the current setting; the arrows move it while the map has the focus (Home / End: the
+/// softest / stiffest k_seat).
+fn keyboard_cell(
+    ui: &egui::Ui,
+    response: &egui::Response,
+    g: &MapGeometry,
+    vehicle: &Vehicle,
+) -> (usize, usize) {
+    let n = g.n.max(1);
+    let nearest = |v: f64, r: (f64, f64)| {
+        let u = g.pos_of(v, r).round();
+        if u.is_finite() {
+            u.clamp(0.0, (n - 1) as f64) as usize
+        } else {
+            0
+        }
+    };
+    let id = response.id.with("keyboard cell");
+    let (mut i, mut j) = ui
+        .data(|d| d.get_temp::<(usize, usize)>(id))
+        .unwrap_or((nearest(vehicle.k_seat, g.kr), nearest(vehicle.c_seat, g.cr)));
+    (i, j) = (i.min(n - 1), j.min(n - 1));
+    if response.has_focus() {
+        ui.memory_mut(|m| {
+            m.set_focus_lock_filter(
+                response.id,
+                egui::EventFilter {
+                    horizontal_arrows: true,
+                    vertical_arrows: true,
+                    ..Default::default()
+                },
+            );
+        });
+        ui.input(|input| {
+            use egui::Key;
+            for (key, di, dj) in [
+                (Key::ArrowLeft, -1, 0),
+                (Key::ArrowRight, 1, 0),
+                (Key::ArrowDown, 0, -1),
+                (Key::ArrowUp, 0, 1),
+            ] {
+                let times = input.num_presses(key) as i64;
+                i = (i as i64 + di * times).clamp(0, n as i64 - 1) as usize;
+                j = (j as i64 + dj * times).clamp(0, n as i64 - 1) as usize;
+            }
+            if input.key_pressed(Key::Home) {
+                i = 0;
+            }
+            if input.key_pressed(Key::End) {
+                i = n - 1;
+            }
+        });
+    }
+    ui.data_mut(|d| d.insert_temp(id, (i, j)));
+    (i, j)
+}
+
+/// A ring around `cell` that shows on every cell colour (black inside white).
+fn ring(painter: &egui::Painter, cell: Rect) {
+    painter.rect_stroke(
+        cell,
+        0.0,
+        Stroke::new(3.0, Color32::BLACK),
+        StrokeKind::Outside,
+    );
+    painter.rect_stroke(
+        cell.expand(3.0),
+        0.0,
+        Stroke::new(2.0, Color32::WHITE),
+        StrokeKind::Outside,
+    );
+}
+
+/// "k_seat 8000 N/m, c_seat 500 N·s/m: SEAT 52,3 %, travel 31,0 mm" (or "not computed yet").
+fn cell_words(map: &TuneMap, (i, j): (usize, usize), (name, unit): (&str, &str)) -> String {
+    let (k, c, v, t) = (
+        map.k_seat[i],
+        map.c_seat[j],
+        map.values[i][j],
+        map.travel[i][j],
+    );
+    let at = num(&format!("k_seat {k:.0} N/m, c_seat {c:.0} N·s/m"));
+    if v.is_finite() {
+        trf(
+            "{at}: {name} {value} {unit}, travel {travel} mm",
+            &[
+                ("at", &at),
+                ("name", &name),
+                ("value", &num(&format!("{v:.4}"))),
+                ("unit", &unit),
+                ("travel", &num(&format!("{:.1}", t * 1000.0))),
+            ],
+        )
+    } else {
+        trf("{at}: not computed yet", &[("at", &at)])
     }
 }
 
@@ -403,6 +524,7 @@ fn interact(
     g: &MapGeometry,
     map: &TuneMap,
     (name, unit): (&str, &str),
+    (chosen, keyed): ((usize, usize), bool),
 ) -> Vec<ExtrasAction> {
     let mut actions = Vec::new();
     let mut response = response;
@@ -436,10 +558,15 @@ fn interact(
             ui.weak(tr("click to use this setting"));
         });
     }
-    if response.clicked()
-        && let Some(pos) = response.interact_pointer_pos()
-        && let Some((i, j)) = cell_at(g.rect, g.n, pos)
-    {
+    // A click on a cell, or Enter / a screen reader's click on the map: its chosen cell.
+    let clicked =
+        response.clicked().then(
+            || match response.interact_pointer_pos().filter(|_| !keyed) {
+                Some(pos) => cell_at(g.rect, g.n, pos),
+                None => Some(chosen),
+            },
+        );
+    if let Some(Some((i, j))) = clicked {
         actions.push(ExtrasAction::SetVehicle {
             param: Param::KSeat,
             value: map.k_seat[i],

@@ -10,7 +10,7 @@ pub mod car;
 mod car_drawing;
 pub mod car_pose;
 pub mod frf;
-mod heatmap;
+pub mod heatmap;
 pub mod modes;
 pub mod tune;
 

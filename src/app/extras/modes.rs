@@ -38,21 +38,7 @@ impl Default for ModesView {
     }
 }
 
-/// A mode's name (`crate::analysis::modes::label`: "body bounce", "wheel hop front", …) in
-/// the page's language; a name the list does not know is shown as it is.
-pub fn mode_label(label: &str) -> &str {
-    match label {
-        "seat" => tr("seat"),
-        "body bounce" => tr("body bounce"),
-        "pitch" => tr("pitch"),
-        "roll" => tr("roll"),
-        "wheel hop front" => tr("wheel hop front"),
-        "wheel hop rear" => tr("wheel hop rear"),
-        "wheel tramp front" => tr("wheel tramp front"),
-        "wheel tramp rear" => tr("wheel tramp rear"),
-        other => other,
-    }
-}
+pub use crate::app::i18n::labels::mode_label;
 
 /// The mode shape scaled so that the largest motion of a drawn point (seat, G, a body corner,
 /// a wheel) is 1 m.

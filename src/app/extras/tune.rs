@@ -168,7 +168,7 @@ impl TuneView {
             }
             Err(e) => {
                 self.job = None;
-                self.error = Some(e.to_string());
+                self.error = Some(crate::app::i18n::error_text(&e));
                 self.running = false;
             }
         }
@@ -197,10 +197,7 @@ impl TuneView {
 
     fn fall_back(&mut self, reason: &str) {
         self.remote = None;
-        self.notice = Some(trf(
-            "The map is computed on the page's thread (slower): the workers did not run ({reason}).",
-            &[("reason", &reason)],
-        ));
+        self.notice = Some(workers_failed(reason));
     }
 
     /// Collects the rows the runner finished; false when the map is computed here.
@@ -483,6 +480,15 @@ impl TuneView {
 /// The edges of the grid a best cell lies on, in the page's words (what
 /// [`Edges::describe`] says in English): "k_seat is at the low end of its range and c_seat is
 /// at the high end of its range"; empty inside the grid.
+/// Why a map is computed on the page's thread although a runner was given (this map's and the
+/// map on a floor's notice).
+pub(crate) fn workers_failed(reason: &str) -> String {
+    trf(
+        "The map is computed on the page's thread (slower): the workers did not run ({reason}).",
+        &[("reason", &reason)],
+    )
+}
+
 pub(crate) fn edges_in_words(e: &Edges) -> String {
     let k = if e.k_seat_low {
         Some(tr("k_seat is at the low end of its range"))

@@ -164,6 +164,53 @@ pub fn trf(key: &str, args: &[(&str, &dyn Display)]) -> String {
     out
 }
 
+/// An engine message in the current language: its template looked up like a key (English
+/// where the table has none), its numbers with the language's decimal mark.
+pub fn say(m: &crate::message::Message) -> String {
+    m.render(&|t| tr(t).to_owned(), &|s| num(s))
+}
+
+/// A refusal in the current language: `field: reason`, with a record's `line N` and
+/// `column N` in the field said in the language too.
+pub fn error_text(e: &crate::InputError) -> String {
+    format!("{}: {}", field_text(&e.field), say(&e.message))
+}
+
+/// An error's field as the page shows it: `line 3` and `column 2` (a record's or a file's
+/// place) in the current language, the rest (names, files) as it is.
+fn field_text(field: &str) -> String {
+    if current() == Lang::En {
+        return field.to_owned();
+    }
+    let mut out = String::with_capacity(field.len());
+    let mut rest = field;
+    while let Some((at, word)) = ["line ", "column "]
+        .into_iter()
+        .filter_map(|w| rest.find(w).map(|at| (at, w)))
+        .min()
+    {
+        let after = &rest[at + word.len()..];
+        let digits = after.len() - after.trim_start_matches(|c: char| c.is_ascii_digit()).len();
+        let starts_word = !rest[..at].ends_with(|c: char| c.is_alphanumeric());
+        if digits == 0 || !starts_word {
+            // Not a place ("pipeline 3", "column x"): as it is.
+            out.push_str(&rest[..at + word.len()]);
+            rest = after;
+            continue;
+        }
+        out.push_str(&rest[..at]);
+        let n: &dyn Display = &&after[..digits];
+        out.push_str(&if word == "line " {
+            trf("line {n}", &[("n", n)])
+        } else {
+            trf("column {n}", &[("n", n)])
+        });
+        rest = &after[digits..];
+    }
+    out.push_str(rest);
+    out
+}
+
 /// `text` (a number, or a text with numbers in it as formatted by Rust) with the current
 /// language's decimal mark: each `.` between two digits becomes `,` where the language
 /// writes a comma. Only for text shown on screen.
@@ -258,5 +305,35 @@ mod tests {
         );
         set_current(Lang::En);
         assert_eq!(num("0.29"), "0.29");
+    }
+
+    #[test]
+    fn an_error_s_place_and_reason_are_said_in_the_language() {
+        install(
+            Lang::Fr,
+            r#"{"line {n}": "ligne {n}", "column {n}": "colonne {n}",
+                "'{text}' is not a number": "« {text} » n'est pas un nombre"}"#,
+        )
+        .unwrap();
+        let e = crate::InputError::new(
+            "floor.csv: line 3, column 2 (a)",
+            crate::msg!("'{text}' is not a number", text = "1.5x"),
+        );
+        assert_eq!(
+            error_text(&e),
+            "floor.csv: line 3, column 2 (a): '1.5x' is not a number"
+        );
+        set_current(Lang::Fr);
+        assert_eq!(
+            error_text(&e),
+            "floor.csv: ligne 3, colonne 2 (a): « 1,5x » n'est pas un nombre"
+        );
+        // Not a place: a name that only contains the word, or the word without a number.
+        let odd = crate::InputError::new(
+            "pipeline 3, column x",
+            crate::message::Message::verbatim("1.5"),
+        );
+        assert_eq!(error_text(&odd), "pipeline 3, column x: 1.5");
+        set_current(Lang::En);
     }
 }

@@ -15,6 +15,7 @@
 use egui::{RichText, Ui, Vec2b};
 use egui_plot::{Line, LineStyle, Plot, Span};
 
+pub mod floor_request;
 mod readout;
 mod seat_floor;
 mod seat_map;
@@ -184,7 +185,7 @@ fn model_lines(run: &RunData) -> Result<ModelLines, String> {
     let dt = run.plan.dt;
     let t: Vec<f64> = run.response.column(0).collect();
     let a: Vec<f64> = run.response.column(COL_A).collect();
-    let aw = weighted(dt, &a).map_err(|e| e.to_string())?;
+    let aw = weighted(dt, &a).map_err(|e| crate::app::i18n::error_text(&e))?;
     let rms = running_rms(dt, &aw);
     Ok(ModelLines {
         speed_kmh: run.settings.scenario.speed_kmh,
@@ -216,7 +217,10 @@ impl RideLabApp {
             }
             Err(e) => self.notice(trf(
                 "Could not open {name} as a record (nothing changed): {error}",
-                &[("name", &name), ("error", &e)],
+                &[
+                    ("name", &name),
+                    ("error", &crate::app::i18n::error_text(&e)),
+                ],
             )),
         }
     }
@@ -262,7 +266,10 @@ impl RideLabApp {
         }
         let lines = match &self.run {
             Ok(run) => model_lines(run),
-            Err(e) => Err(trf("the engine refused the run — {error}", &[("error", e)])),
+            Err(e) => Err(trf(
+                "the engine refused the run — {error}",
+                &[("error", &crate::app::i18n::error_text(e))],
+            )),
         };
         self.record.model = Some((id, lines));
     }
@@ -325,7 +332,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
     };
     if let Some(Err(e)) = model {
         ui.colored_label(
-            theme::ERROR,
+            theme::error(),
             trf("No model run to compare: {error}", &[("error", e)]),
         );
     }
@@ -441,8 +448,12 @@ fn empty_state(_app: &RideLabApp, ui: &mut Ui) {
 
 /// The colours of the record's curves and of the model's.
 const RAW_C: egui::Color32 = egui::Color32::from_rgb(160, 160, 160);
-const MODEL_C: egui::Color32 = theme::SPEEDS[1];
-const MODEL_RMS_C: egui::Color32 = theme::SPEEDS[3];
+fn model_c() -> egui::Color32 {
+    theme::speeds()[1]
+}
+fn model_rms_c() -> egui::Color32 {
+    theme::speeds()[3]
+}
 
 /// One legend above the axes' plots (none inside a plot, where it would hide the curves).
 fn record_legend(model: Option<&ModelLines>) -> Vec<LegendEntry> {
@@ -456,14 +467,14 @@ fn record_legend(model: Option<&ModelLines>) -> Vec<LegendEntry> {
         entry(tr("recorded − mean").to_owned(), RAW_C, false),
         entry(
             tr("weighted (Wd on x, y; Wk on z)").to_owned(),
-            theme::LIVE,
+            theme::live(),
             false,
         ),
-        entry(tr("1 s running r.m.s.").to_owned(), theme::TEXT, false),
+        entry(tr("1 s running r.m.s.").to_owned(), theme::text(), false),
     ];
     if let Some(m) = model {
-        e.push(entry(model_seat_name(m), MODEL_C, false));
-        e.push(entry(model_rms_name(m), MODEL_RMS_C, true));
+        e.push(entry(model_seat_name(m), model_c(), false));
+        e.push(entry(model_rms_name(m), model_rms_c(), true));
     }
     e
 }
@@ -508,22 +519,22 @@ fn axis_plot(
             ),
             axis.weighted.clone(),
         )
-        .color(theme::LIVE)
+        .color(theme::live())
         .width(1.4),
         Line::new(tr("1 s running r.m.s."), axis.rms.clone())
-            .color(theme::TEXT)
+            .color(theme::text())
             .width(2.4),
     ];
     if let Some(m) = model {
         let moved = |p: &[[f64; 2]]| p.iter().map(|[t, v]| [t + shift, *v]).collect::<Vec<_>>();
         lines.push(
             Line::new(model_seat_name(m), moved(&m.a_seat))
-                .color(MODEL_C)
+                .color(model_c())
                 .width(1.4),
         );
         lines.push(
             Line::new(model_rms_name(m), moved(&m.rms))
-                .color(MODEL_RMS_C)
+                .color(model_rms_c())
                 .style(LineStyle::dashed_dense())
                 .width(2.4),
         );

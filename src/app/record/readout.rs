@@ -53,9 +53,14 @@ pub(in crate::app) fn show(app: &mut RideLabApp, ui: &mut Ui) -> bool {
             let warnings = l.report.warnings();
             if !warnings.is_empty() {
                 ui.add_space(6.0);
-                ui.label(RichText::new(tr("Warnings")).strong().color(theme::WARN));
+                ui.label(RichText::new(tr("Warnings")).strong().color(theme::warn()));
                 for w in warnings {
-                    ui.add(egui::Label::new(RichText::new(w.as_str()).color(theme::WARN)).wrap());
+                    ui.add(
+                        egui::Label::new(
+                            RichText::new(crate::app::i18n::say(w)).color(theme::warn()),
+                        )
+                        .wrap(),
+                    );
                 }
             }
         });
@@ -218,7 +223,7 @@ fn axis_table(ui: &mut Ui, axes: &[AxisRow<'_>]) {
 fn model_frame(ui: &mut Ui, m: &ModelLines, vertical: Option<&AxisRow<'_>>, record_s: f64) {
     let c = &m.comfort;
     egui::Frame::new()
-        .stroke(egui::Stroke::new(1.5, theme::SPEEDS[1]))
+        .stroke(egui::Stroke::new(1.5, theme::speeds()[1]))
         .inner_margin(6.0)
         .corner_radius(4.0)
         .show(ui, |ui| {

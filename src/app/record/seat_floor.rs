@@ -13,6 +13,7 @@
 use egui::{RichText, Ui};
 use egui_plot::{Line, Plot};
 
+pub use super::floor_request::InputChoice;
 use super::seat_map::FloorMapView;
 use super::seat_pair::Pair;
 use super::sig;
@@ -20,7 +21,7 @@ use crate::analysis::record::RecordOptions;
 use crate::app::i18n::{tr, trf};
 use crate::app::legend::{LegendEntry, legend};
 use crate::app::{PlatformRequest, RideLabApp, decimate, describe, theme};
-use crate::seat::inputs::{self, CLASSES, InputClass};
+use crate::seat::inputs::CLASSES;
 use crate::seat::predict::Sample;
 use crate::seat::{Floor, SeatColumn, SeatReport};
 
@@ -32,49 +33,6 @@ pub enum FloorSource {
     /// A standard seat-test input made here ([`InputChoice`]).
     #[default]
     Standard,
-}
-
-/// A standard input: class, length, seed and rate, with `ridelab seat --input`'s defaults.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct InputChoice {
-    /// Index into [`CLASSES`]. Default 0 (EM1).
-    pub class: usize,
-    /// Length (s). Default [`inputs::DEFAULT_DURATION_S`] (120).
-    pub duration_s: f64,
-    /// Seed of the random phases. Default [`inputs::DEFAULT_SEED`] (1).
-    pub seed: u64,
-    /// Sample rate (Hz). Default [`inputs::DEFAULT_RATE_HZ`] (200).
-    pub rate_hz: f64,
-}
-
-impl Default for InputChoice {
-    fn default() -> Self {
-        Self {
-            class: 0,
-            duration_s: inputs::DEFAULT_DURATION_S,
-            seed: inputs::DEFAULT_SEED,
-            rate_hz: inputs::DEFAULT_RATE_HZ,
-        }
-    }
-}
-
-impl InputChoice {
-    /// The class's name (`EM1`, …).
-    pub fn name(&self) -> &'static str {
-        CLASSES[self.class.min(CLASSES.len() - 1)].name
-    }
-
-    /// The floor record of this choice, made by the engine ([`InputClass::generate`]).
-    fn floor(&self) -> Result<Floor, String> {
-        let class = InputClass::of(CLASSES[self.class.min(CLASSES.len() - 1)]);
-        let x = class
-            .generate(self.duration_s, self.rate_hz, self.seed)
-            .map_err(|e| e.to_string())?;
-        let mut floor = Floor::from_samples(&x, 1.0 / self.rate_hz, "standard input")
-            .map_err(|e| e.to_string())?;
-        floor.channel = class.spec.name.to_owned();
-        Ok(floor)
-    }
 }
 
 /// A floor made ready by the engine, with the id its results are cached under.
@@ -167,7 +125,7 @@ impl SeatFloorView {
     /// A record was opened in the tab: its vertical axis becomes the seat's floor.
     pub(super) fn record_opened(&mut self, name: &str, text: &str) {
         let floor = Floor::from_text(text, Some(name), &RecordOptions::default())
-            .map_err(|e| e.to_string());
+            .map_err(|e| crate::app::i18n::error_text(&e));
         let label = FloorLabel::Record {
             name: name.to_owned(),
             axis: floor.as_ref().ok().map(|f| f.channel.clone()),
@@ -184,6 +142,18 @@ impl SeatFloorView {
     }
 
     /// The floor in use, made if it is a standard input not made yet.
+    /// Where the floor in use comes from, for a worker to make it again.
+    pub(super) fn floor_text(&self) -> Option<super::floor_request::FloorText> {
+        use super::floor_request::FloorText;
+        match self.source {
+            FloorSource::Standard => self.standard.as_ref().map(|(c, _)| FloorText::Standard(*c)),
+            FloorSource::Record => self.record_floor.as_ref().map(|r| FloorText::Record {
+                name: r.name.clone(),
+                text: r.text.clone(),
+            }),
+        }
+    }
+
     pub(super) fn floor(&mut self) -> Option<&Built> {
         self.make_standard();
         self.current()
@@ -235,7 +205,7 @@ fn predict_lines(column: &SeatColumn, floor: &Floor) -> Result<Lines, String> {
             aseat.push(s.a_seat);
         }
     })
-    .map_err(|e| e.to_string())?;
+    .map_err(|e| crate::app::i18n::error_text(&e))?;
     Ok(Lines {
         report,
         floor: decimate::min_max(&t, &af, decimate::MAX_POINTS),
@@ -325,7 +295,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
                 Some(Ok(l)) => history_plot(ui, l),
                 Some(Err(e)) => {
                     ui.colored_label(
-                        theme::ERROR,
+                        theme::error(),
                         trf("No prediction on this floor: {error}", &[("error", e)]),
                     );
                 }
@@ -453,7 +423,9 @@ fn column_line(app: &RideLabApp, ui: &mut Ui) {
 }
 
 const FLOOR_C: egui::Color32 = egui::Color32::from_rgb(160, 160, 160);
-const SEAT_C: egui::Color32 = theme::LIVE;
+fn seat_c() -> egui::Color32 {
+    theme::live()
+}
 
 /// The predicted seat acceleration over the floor's.
 fn history_plot(ui: &mut Ui, l: &Lines) {
@@ -467,7 +439,7 @@ fn history_plot(ui: &mut Ui, l: &Lines) {
         ui,
         &[
             entry(tr("floor a_f (measured or standard)"), FLOOR_C),
-            entry(tr("predicted seat pan a_s"), SEAT_C),
+            entry(tr("predicted seat pan a_s"), seat_c()),
         ],
     );
     let h = (ui.available_height() * 0.5).clamp(180.0, 360.0);
@@ -485,7 +457,7 @@ fn history_plot(ui: &mut Ui, l: &Lines) {
             );
             p.line(
                 Line::new(tr("predicted seat a_s"), l.seat.clone())
-                    .color(SEAT_C)
+                    .color(seat_c())
                     .width(1.4),
             );
         });
@@ -531,7 +503,7 @@ pub(super) fn readout(app: &mut RideLabApp, ui: &mut Ui) {
             match app.record.seat.lines() {
                 Some(Ok(l)) => figures(ui, &l.report),
                 Some(Err(e)) => {
-                    ui.colored_label(theme::ERROR, e);
+                    ui.colored_label(theme::error(), e);
                 }
                 None => {
                     ui.label(tr("Open a record, or choose a standard input."));
@@ -595,6 +567,8 @@ fn figures(ui: &mut Ui, r: &SeatReport) {
         .small(),
     );
     for w in &r.warnings {
-        ui.add(egui::Label::new(RichText::new(w.as_str()).color(theme::WARN)).wrap());
+        ui.add(
+            egui::Label::new(RichText::new(crate::app::i18n::say(w)).color(theme::warn())).wrap(),
+        );
     }
 }

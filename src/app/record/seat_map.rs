@@ -9,8 +9,9 @@
 
 use egui::Ui;
 
+use super::floor_request::FloorMapRequest;
 use crate::analysis::tune::{Best, TuneSettings};
-use crate::app::extras::tune::{edges_in_words, grid_picker, travel_limit_field};
+use crate::app::extras::tune::{edges_in_words, grid_picker, travel_limit_field, workers_failed};
 use crate::app::extras::{ExtrasAction, Heatmap};
 use crate::app::i18n::{num, tr, trf};
 use crate::app::{RideLabApp, describe};
@@ -43,6 +44,10 @@ pub(in crate::app) struct FloorMapView {
     job: Option<FloorTuneJob>,
     key: Option<MapKey>,
     error: Option<String>,
+    /// The job's id while its rows are with the page's workers (the tuning tab's runner).
+    remote: Option<u64>,
+    /// Why the map is computed on the page's thread although there are workers.
+    notice: Option<String>,
 }
 
 impl Default for FloorMapView {
@@ -54,6 +59,8 @@ impl Default for FloorMapView {
             job: None,
             key: None,
             error: None,
+            remote: None,
+            notice: None,
         }
     }
 }
@@ -100,25 +107,75 @@ impl RideLabApp {
                 .seat
                 .floor()
                 .map_or_else(|| Err(tr("no floor").to_owned()), |b| b.floor.clone());
+            // A linear seat's a_w and SEAT in the frequency domain (one inverse FFT a cell).
+            let domain = Domain::fastest(&column, key.metric);
             let job = floor.and_then(|f| {
-                // A linear seat's a_w and SEAT in the frequency domain (one inverse FFT a cell).
-                let domain = Domain::fastest(&column, key.metric);
                 FloorTuneJob::in_domain(column, f, &key.settings, key.metric, domain)
-                    .map_err(|e| e.to_string())
+                    .map_err(|e| crate::app::i18n::error_text(&e))
+            });
+            // The text for the page's workers, when there are some that work (it carries a
+            // record's whole CSV).
+            let workers = self.tabs.tune.runner.is_some() && self.record.seat.map.notice.is_none();
+            let source = workers.then(|| self.record.seat.floor_text()).flatten();
+            let request = source.map(|floor| FloorMapRequest {
+                settings: self.settings.clone(),
+                tune: key.settings.clone(),
+                metric: key.metric,
+                domain,
+                floor,
             });
             let view = &mut self.record.seat.map;
+            if let (Some(id), Some(runner)) = (view.remote.take(), self.tabs.tune.runner.as_mut()) {
+                runner.cancel(id);
+            }
             (view.job, view.error) = match job {
                 Ok(j) => (Some(j), None),
                 Err(e) => (None, Some(e)),
             };
             view.key = Some(key);
+            // The rows to the page's workers, when there are some that work.
+            if let (Some(runner), Some(job), Some(request), None) = (
+                self.tabs.tune.runner.as_mut(),
+                view.job.as_ref(),
+                request,
+                view.notice.as_ref(),
+            ) {
+                let rows: Vec<usize> = (0..job.grid()).collect();
+                match runner.start(&request.to_text(), &rows, runner.workers()) {
+                    Ok(id) => view.remote = Some(id),
+                    Err(reason) => view.notice = Some(workers_failed(&reason)),
+                }
+            }
         }
         let view = &mut self.record.seat.map;
         let Some(job) = view.job.as_mut() else {
             return;
         };
         if job.is_done() {
+            view.remote = None;
             return;
+        }
+        if let (Some(id), Some(runner)) = (view.remote, self.tabs.tune.runner.as_mut()) {
+            for (i, row) in runner.poll(id) {
+                // A row that does not fit is left to be computed here.
+                let _ = job.put_row(i, row);
+            }
+            match runner.failure() {
+                Some(reason) => {
+                    view.remote = None;
+                    view.notice = Some(workers_failed(&reason));
+                }
+                None => {
+                    if job.is_done() {
+                        view.remote = None;
+                    } else {
+                        // The runner asks for a frame when a row arrives; this is the net.
+                        ui.ctx()
+                            .request_repaint_after(std::time::Duration::from_millis(100));
+                    }
+                    return;
+                }
+            }
         }
         match clock {
             Some(now) => {
@@ -157,6 +214,9 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
     let Some(job) = &view.job else {
         return;
     };
+    if let Some(n) = &view.notice {
+        ui.colored_label(ui.visuals().warn_fg_color, n);
+    }
     let done = job.is_done();
     let p = job.progress() as f32;
     let text = progress_text(done, p, job.map().domain);
@@ -201,7 +261,10 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
         match a {
             ExtrasAction::SetVehicle { param, value } => {
                 if let Err(e) = app.set(Key::Param(param), Value::Number(value)) {
-                    app.notice(trf("Tuning map on this floor: {error}", &[("error", &e)]));
+                    app.notice(trf(
+                        "Tuning map on this floor: {error}",
+                        &[("error", &crate::app::i18n::error_text(&e))],
+                    ));
                 }
             }
         }

@@ -105,7 +105,7 @@ impl RideLabApp {
                 &self.settings.vehicle,
                 &RecordOptions::default(),
             )
-            .map_err(|e| e.to_string())
+            .map_err(|e| crate::app::i18n::error_text(&e))
             .and_then(|r| match (r.identified, r.measured) {
                 (Some(identified), Some(measured)) => Ok(Identification {
                     identified,
@@ -130,16 +130,25 @@ impl RideLabApp {
     fn use_identified(&mut self, k: f64, c: f64) {
         for (param, v) in [(Param::KSeat, k), (Param::CSeat, c)] {
             if let Err(e) = self.set(Key::Param(param), Value::Number(v)) {
-                self.notice(trf("Use these values: {error}", &[("error", &e)]));
+                self.notice(trf(
+                    "Use these values: {error}",
+                    &[("error", &crate::app::i18n::error_text(&e))],
+                ));
                 return;
             }
         }
     }
 }
 
-const MEASURED_C: egui::Color32 = theme::LIVE;
-const FITTED_C: egui::Color32 = theme::SPEEDS[1];
-const COHERENCE_C: egui::Color32 = theme::SPEEDS[3];
+fn measured_c() -> egui::Color32 {
+    theme::live()
+}
+fn fitted_c() -> egui::Color32 {
+    theme::speeds()[1]
+}
+fn coherence_c() -> egui::Color32 {
+    theme::speeds()[3]
+}
 
 /// The transfer plots, in the central area.
 pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
@@ -164,7 +173,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
             ui.add(
                 egui::Label::new(
                     RichText::new(trf("Not identified: {error}", &[("error", &e)]))
-                        .color(theme::ERROR),
+                        .color(theme::error()),
                 )
                 .wrap(),
             );
@@ -201,9 +210,9 @@ fn h1_plot(ui: &mut Ui, id: &Identified, h: f32) {
     legend(
         ui,
         &[
-            entry(tr("measured |H1| = |G_fs / G_ff|"), MEASURED_C, false),
-            entry(tr("its random-error band"), MEASURED_C, true),
-            entry(tr("fitted 1-DOF seat |T|"), FITTED_C, false),
+            entry(tr("measured |H1| = |G_fs / G_ff|"), measured_c(), false),
+            entry(tr("its random-error band"), measured_c(), true),
+            entry(tr("fitted 1-DOF seat |T|"), fitted_c(), false),
         ],
     );
     let resp = Plot::new("ridelab_seat_pair_h1")
@@ -216,20 +225,20 @@ fn h1_plot(ui: &mut Ui, id: &Identified, h: f32) {
         .show(ui, |p| {
             p.line(
                 Line::new(tr("measured |H1|"), points(id, &s.h1_abs))
-                    .color(MEASURED_C)
+                    .color(measured_c())
                     .width(1.4),
             );
             for (label, y) in [(tr("|H1| low"), &s.h1_low), (tr("|H1| high"), &s.h1_high)] {
                 p.line(
                     Line::new(label, points(id, y))
-                        .color(MEASURED_C)
+                        .color(measured_c())
                         .style(LineStyle::dashed_dense())
                         .width(0.8),
                 );
             }
             p.line(
                 Line::new(tr("fitted |T|"), points(id, &s.fitted_abs))
-                    .color(FITTED_C)
+                    .color(fitted_c())
                     .width(2.0),
             );
         });
@@ -255,8 +264,8 @@ fn coherence_plot(ui: &mut Ui, id: &Identified, h: f32) {
     legend(
         ui,
         &[
-            entry(tr("coherence γ²"), COHERENCE_C, false),
-            entry(tr("γ² needed to enter the fit"), theme::TEXT, true),
+            entry(tr("coherence γ²"), coherence_c(), false),
+            entry(tr("γ² needed to enter the fit"), theme::text(), true),
         ],
     );
     let resp = Plot::new("ridelab_seat_pair_coherence")
@@ -270,14 +279,14 @@ fn coherence_plot(ui: &mut Ui, id: &Identified, h: f32) {
         .show(ui, |p| {
             p.line(
                 Line::new(tr("coherence"), points(id, &id.spectrum.coherence))
-                    .color(COHERENCE_C)
+                    .color(coherence_c())
                     .width(1.4),
             );
             let f = &id.spectrum.f_hz;
             let ends = [f.first(), f.last()].map(|x| [x.copied().unwrap_or(0.0), MIN_COHERENCE]);
             p.line(
                 Line::new(tr("fit threshold"), ends.to_vec())
-                    .color(theme::TEXT)
+                    .color(theme::text())
                     .style(LineStyle::dashed_dense()),
             );
         });
@@ -309,7 +318,7 @@ pub(super) fn readout(app: &mut RideLabApp, ui: &mut Ui) {
     let id = match result {
         Ok(id) => id,
         Err(e) => {
-            ui.add(egui::Label::new(RichText::new(e).color(theme::ERROR)).wrap());
+            ui.add(egui::Label::new(RichText::new(e).color(theme::error())).wrap());
             return;
         }
     };

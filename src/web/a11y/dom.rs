@@ -177,6 +177,30 @@ fn key_on_node(e: &KeyboardEvent, id: u64, role: Role) {
         push_action(id, Action::Focus, None);
         return;
     }
+    // The seat-tuning map: the arrows (and Home, End) choose its cell in egui.
+    let keyboard_map = with_state(|s| {
+        s.mirror
+            .node(id)
+            .map(|n| n.class_name() == Some(crate::app::extras::heatmap::KEYBOARD_MAP_CLASS))
+    })
+    .flatten()
+    .unwrap_or(false);
+    if keyboard_map {
+        let arrow = match key.as_str() {
+            "ArrowLeft" => Some(egui::Key::ArrowLeft),
+            "ArrowRight" => Some(egui::Key::ArrowRight),
+            "ArrowUp" => Some(egui::Key::ArrowUp),
+            "ArrowDown" => Some(egui::Key::ArrowDown),
+            "Home" => Some(egui::Key::Home),
+            "End" => Some(egui::Key::End),
+            _ => None,
+        };
+        if let Some(k) = arrow {
+            e.prevent_default();
+            forward_key(k, None);
+            return;
+        }
+    }
     let forwarded = match key.as_str() {
         "Escape" => Some((egui::Key::Escape, None)),
         "?" => Some((egui::Key::Questionmark, Some("?"))),

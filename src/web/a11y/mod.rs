@@ -40,6 +40,8 @@ struct State {
     ctx: egui::Context,
     /// eframe's hidden text agent `<input>`, which takes the keyboard in a text field.
     text_agent: Option<HtmlElement>,
+    /// The language its label was last said in.
+    text_agent_lang: Option<crate::app::i18n::Lang>,
     /// When the mirror last applied a tree (`performance.now()`, ms).
     applied_at: f64,
     /// An action from the DOM went into this frame's input: its result is applied at once.
@@ -68,11 +70,6 @@ pub fn install(ctx: &egui::Context, canvas: &HtmlElement) -> Result<(), String> 
         .dyn_into()
         .map_err(|_| format!("#{CONTAINER_ID} is not an HTML element"))?;
     let text_agent = text_agent(&document, &container);
-    if let Some(input) = &text_agent {
-        input
-            .set_attribute("aria-label", crate::app::i18n::tr("Text entry"))
-            .map_err(|e| format!("text agent label: {e:?}"))?;
-    }
     // The canvas is a picture of what the mirror says: out of the Tab order and hidden from
     // screen readers (a click still focuses it, for egui's own keyboard handling).
     canvas.set_tab_index(-1);
@@ -86,6 +83,7 @@ pub fn install(ctx: &egui::Context, canvas: &HtmlElement) -> Result<(), String> 
             events: Vec::new(),
             ctx: ctx.clone(),
             text_agent,
+            text_agent_lang: None,
             applied_at: f64::NEG_INFINITY,
             acted: false,
         });
@@ -94,6 +92,26 @@ pub fn install(ctx: &egui::Context, canvas: &HtmlElement) -> Result<(), String> 
     ctx.add_plugin(plugin::MirrorPlugin);
     ctx.request_repaint();
     Ok(())
+}
+
+impl State {
+    /// Names eframe's text agent ("Text entry") in the page's language, again after the
+    /// language changed.
+    fn name_text_agent(&mut self) {
+        let lang = crate::app::i18n::current();
+        if self.text_agent_lang == Some(lang) {
+            return;
+        }
+        if let Some(input) = &self.text_agent {
+            // A failure leaves the previous label; the next frame tries again.
+            if input
+                .set_attribute("aria-label", crate::app::i18n::tr("Text entry"))
+                .is_ok()
+            {
+                self.text_agent_lang = Some(lang);
+            }
+        }
+    }
 }
 
 /// eframe's text agent: the page's one `<input>` outside the mirror.

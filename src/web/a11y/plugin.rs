@@ -44,6 +44,7 @@ impl egui::Plugin for MirrorPlugin {
             }
             s.applied_at = t0;
             s.acted = false;
+            s.name_text_agent();
             Some(s.mirror.apply(update, zoom))
         });
         match moved {
