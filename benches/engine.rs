@@ -31,6 +31,18 @@ fn newmark_step(c: &mut Criterion) {
             black_box(s.d[0])
         })
     });
+    g.bench_function("8dof_step_carried_x10000", |b| {
+        b.iter(|| {
+            let mut s = State::<8>::rest();
+            s.d[1] = 0.01;
+            let mut p = nm.predictors(&s);
+            let f = SVector::<f64, 8>::zeros();
+            for _ in 0..STEPS {
+                nm.step_carried(&mut p, &mut s, black_box(&f));
+            }
+            black_box(s.d[0])
+        })
+    });
     g.finish();
 }
 

@@ -339,3 +339,50 @@ fn fused_and_portable_steps_agree_to_round_off() {
         assert!(r.amax() < 1e-6, "residual {:e} N", r.amax());
     }
 }
+
+/// The carried-predictor step (the linear run's loop) against the step that recomputes the
+/// predictors from (d, v, a): the same trajectory to round-off over 40 000 steps of the 8-DOF
+/// vehicle under harmonic wheel loads, for average acceleration and for a damped member
+/// (γ = 0.6, β = 0.3), and the equations of motion hold at the end.
+#[test]
+fn carried_predictors_follow_the_plain_step() {
+    use ridelab::model::assembly::Assembly;
+    use ridelab::model::vehicle::Vehicle;
+    let asm = Assembly::new(&Vehicle::paper());
+    let dt = 1e-4;
+    for (gamma, beta) in [(0.5, 0.25), (0.6, 0.3)] {
+        let nm = Newmark::with_parameters(asm.m, asm.c, asm.k, dt, gamma, beta).unwrap();
+        let load = |t: f64| {
+            let mut f = SVector::<f64, 8>::zeros();
+            f[4] = 500.0 * (2.0 * PI * 3.0 * t).sin();
+            f[7] = 300.0 * (2.0 * PI * 7.0 * t).cos();
+            f
+        };
+        let mut plain = State::<8>::rest();
+        plain.d[1] = 0.01;
+        plain.a = nm
+            .initial_acceleration(&load(0.0), &plain.d, &plain.v)
+            .unwrap();
+        let mut carried = plain;
+        let mut p = nm.predictors(&carried);
+        let (mut worst, mut scale) = (0.0_f64, 0.0_f64);
+        for n in 1..=40_000 {
+            let f = load(n as f64 * dt);
+            nm.step(&mut plain, &f);
+            nm.step_carried(&mut p, &mut carried, &(nm.load_gain() * f));
+            for i in 0..8 {
+                worst = worst.max((plain.d[i] - carried.d[i]).abs());
+                worst = worst.max(dt * (plain.v[i] - carried.v[i]).abs());
+                scale = scale.max(plain.d[i].abs());
+            }
+        }
+        assert!(scale > 1e-3, "γ = {gamma}: the vehicle moved ({scale} m)");
+        assert!(
+            worst <= 1e-11 * scale,
+            "γ = {gamma}: {worst:e} apart on {scale:e} m"
+        );
+        let f = load(40_000.0 * dt);
+        let r = asm.m * carried.a + asm.c * carried.v + asm.k * carried.d - f;
+        assert!(r.amax() < 1e-6, "γ = {gamma}: residual {:e} N", r.amax());
+    }
+}

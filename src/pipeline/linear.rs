@@ -1,5 +1,6 @@
 //! The paper's linear model: a premultiplied Newmark loop, the effective stiffness factored
-//! once (in the prepared run), each step a few fixed-size products and one row.
+//! once (in the prepared run), the predictors carried from step to step
+//! ([`Newmark::step_carried`]), each step a few fixed-size products and one row.
 
 use nalgebra::SMatrix;
 
@@ -75,11 +76,12 @@ impl Loop<'_> {
     #[inline(always)]
     fn steps<O: Observer>(&self, s: &mut State<8>, row: &mut [f64; NCOL], observer: &mut O) {
         let speed = self.plan.speed;
+        let mut p = self.nm.predictors(s);
         for n in 1..=self.plan.steps {
             let t = n as f64 * self.plan.dt;
             let (u, ud) = wheel_inputs(self.road, speed * t, self.wheelbase, speed);
             let g = self.gk * nalgebra::Vector4::from(u) + self.gc * nalgebra::Vector4::from(ud);
-            self.nm.step_premultiplied(s, &g);
+            self.nm.step_carried(&mut p, s, &g);
             fill_row(row, t, s, &u, &ud, self.inertia, self.forces);
             observer.observe(row);
         }

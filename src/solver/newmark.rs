@@ -34,6 +34,18 @@ impl<const N: usize> State<N> {
     }
 }
 
+/// The predictors of the next step, `d̃ = d + dt v + (½ − β) dt² a` and `ṽ = v + (1 − γ) dt a`,
+/// carried from one step to the next by [`Newmark::step_carried`]: each step then waits on the
+/// last one's acceleration for one multiply-add only, where recomputing them from `(d, v, a)`
+/// costs three in a row.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Predictors<const N: usize> {
+    /// d̃ (m or rad).
+    dp: [f64; N],
+    /// ṽ (m/s or rad/s).
+    vp: [f64; N],
+}
+
 /// A configured Newmark integrator for an N-DOF system with step `dt`.
 ///
 /// ```
@@ -201,6 +213,97 @@ impl<const N: usize> Newmark<N> {
             return;
         }
         self.kernel::<false>(s, g1);
+    }
+
+    /// The predictors of the step after state `s` (to start [`Newmark::step_carried`]).
+    pub fn predictors(&self, s: &State<N>) -> Predictors<N> {
+        let (dt, g, b) = (self.dt, self.gamma, self.beta);
+        let mut p = Predictors {
+            dp: [0.0; N],
+            vp: [0.0; N],
+        };
+        for i in 0..N {
+            p.dp[i] = s.d[i] + dt * s.v[i] + (0.5 - b) * dt * dt * s.a[i];
+            p.vp[i] = s.v[i] + (1.0 - g) * dt * s.a[i];
+        }
+        p
+    }
+
+    /// As [`Newmark::step_premultiplied`], the predictors carried in `p` (from
+    /// [`Newmark::predictors`] of the state before the first step, then from the last step):
+    /// the same update, with the next predictors written in terms of this step's
+    ///
+    /// ```text
+    /// a₁ = g₁ − gain·(K d̃ + C ṽ),   d₁ = d̃ + β dt² a₁,   v₁ = ṽ + γ dt a₁
+    /// d̃₁ = d₁ + dt v₁ + (½ − β) dt² a₁ = (d̃ + dt ṽ) + (½ + γ) dt² a₁,   ṽ₁ = ṽ + dt a₁
+    /// ```
+    ///
+    /// so that only the last multiply-add waits on a₁, and a₁'s products go into eight partial
+    /// sums added pairwise. `s` receives (d₁, v₁, a₁): the same figures to round-off, and the
+    /// same equilibrium M a₁ + C v₁ + K d₁ = F₁ (a₁ still solves the step's equation for d̃, ṽ).
+    /// `s` is only written: the state goes on in `p`.
+    #[inline(always)]
+    pub fn step_carried(&self, p: &mut Predictors<N>, s: &mut State<N>, g1: &SVector<f64, N>) {
+        #[cfg(target_arch = "x86_64")]
+        if self.fma {
+            // SAFETY: `fma` is true only when the CPU was found to support AVX2 and FMA
+            // (`has_fma`), the only requirements of `carried_fma`.
+            unsafe { self.carried_fma(p, s, g1) };
+            return;
+        }
+        self.kernel_carried::<false>(p, s, g1);
+    }
+
+    /// [`Newmark::step_carried`] compiled for AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn carried_fma(&self, p: &mut Predictors<N>, s: &mut State<N>, g1: &SVector<f64, N>) {
+        self.kernel_carried::<true>(p, s, g1);
+    }
+
+    /// The carried step; `FUSED` as in [`Newmark::kernel`].
+    #[inline(always)]
+    fn kernel_carried<const FUSED: bool>(
+        &self,
+        p: &mut Predictors<N>,
+        s: &mut State<N>,
+        g1: &SVector<f64, N>,
+    ) {
+        let madd = |x: f64, y: f64, z: f64| if FUSED { x.mul_add(y, z) } else { x * y + z };
+        let (dt, g, b) = (self.dt, self.gamma, self.beta);
+        let (pk, pc) = (&self.pk.data.0, &self.pc.data.0);
+        let (dp, vp) = (p.dp, p.vp);
+        // Eight partial sums: column j of pk goes to sum 2j mod 8, of pc to sum 2j + 1 mod 8.
+        let mut sums = [[0.0; N]; 8];
+        sums[0] = g1.data.0[0];
+        for j in 0..N {
+            let (kj, cj) = ((2 * j) % 8, (2 * j + 1) % 8);
+            for i in 0..N {
+                sums[kj][i] = madd(pk[j][i], dp[j], sums[kj][i]);
+                sums[cj][i] = madd(pc[j][i], vp[j], sums[cj][i]);
+            }
+        }
+        let mut a1 = [0.0; N];
+        let mut base = [0.0; N];
+        for i in 0..N {
+            // Off the chain: the part of the next predictor known before a₁.
+            base[i] = madd(dt, vp[i], dp[i]);
+            let s = &sums;
+            a1[i] = ((s[0][i] + s[1][i]) + (s[2][i] + s[3][i]))
+                + ((s[4][i] + s[5][i]) + (s[6][i] + s[7][i]));
+        }
+        let (cd, cv, cn) = (b * dt * dt, g * dt, (0.5 + g) * dt * dt);
+        let mut d1 = [0.0; N];
+        let mut v1 = [0.0; N];
+        for i in 0..N {
+            d1[i] = madd(cd, a1[i], dp[i]);
+            v1[i] = madd(cv, a1[i], vp[i]);
+            p.dp[i] = madd(cn, a1[i], base[i]);
+            p.vp[i] = madd(dt, a1[i], vp[i]);
+        }
+        s.d = SVector::from(d1);
+        s.v = SVector::from(v1);
+        s.a = SVector::from(a1);
     }
 
     /// [`Newmark::step_premultiplied`] compiled for AVX2 and FMA.
