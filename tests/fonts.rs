@@ -56,7 +56,7 @@ fn both_families_cover_every_character_of_the_five_languages() {
             "{c:?} not found in assets/lang: the scan is broken"
         );
     }
-    let mut page = fonts_of(fonts::definitions());
+    let mut page = fonts_of(fonts::definitions(true));
     for font in [BODY, MONO] {
         let gaps = missing(&mut page, &font, chars.iter().copied());
         assert!(
@@ -110,7 +110,7 @@ fn the_program_text_has_non_ascii_characters_to_check() {
 #[test]
 fn both_families_cover_every_character_of_the_program_text() {
     let chars: Vec<char> = (' '..='~').chain(program_chars()).collect();
-    let mut page = fonts_of(fonts::definitions());
+    let mut page = fonts_of(fonts::definitions(true));
     for font in [BODY, MONO] {
         let gaps = missing(&mut page, &font, chars.iter().copied());
         assert!(
@@ -126,7 +126,7 @@ fn both_families_cover_the_scientific_characters() {
     // What a course page or a new label may use: units, Greek, operators, arrows,
     // super- and subscripts, quotes, egui's replacement glyph.
     let wanted = "²³¹⁰⁴⁵⁶⁷⁸⁹⁻⁺₀₁₂₃₄₅₆₇₈₉·×÷±°µμ½¼¾√∫∑∂∞≈≠≤≥−→←↑↓⇒ΔΣΩαβγδζθλπφψωé€“”‘’—–…•◻";
-    let mut page = fonts_of(fonts::definitions());
+    let mut page = fonts_of(fonts::definitions(true));
     for font in [BODY, MONO] {
         let gaps = missing(&mut page, &font, wanted.chars());
         assert!(gaps.is_empty(), "{:?}: no glyph for {gaps:?}", font.family);
@@ -191,7 +191,7 @@ fn the_ubuntu_subset_is_named_a_derivative() {
 
 #[test]
 fn the_page_fonts_put_each_face_in_egui_default_roles() {
-    let defs = fonts::definitions();
+    let defs = fonts::definitions(true);
     assert_eq!(
         defs.families[&FontFamily::Proportional],
         [fonts::PROPORTIONAL_NAME, fonts::MONOSPACE_NAME]
@@ -200,4 +200,19 @@ fn the_page_fonts_put_each_face_in_egui_default_roles() {
         defs.families[&FontFamily::Monospace],
         [fonts::MONOSPACE_NAME, fonts::PROPORTIONAL_NAME]
     );
+}
+
+/// Hinting is each face's own setting: on where asked (below devicePixelRatio 2), off
+/// otherwise, and nothing else of the faces changes.
+#[test]
+fn the_page_fonts_hint_only_where_asked() {
+    for hinting in [true, false] {
+        let defs = fonts::definitions(hinting);
+        for name in [fonts::PROPORTIONAL_NAME, fonts::MONOSPACE_NAME] {
+            let tweak = &defs.font_data[name].tweak;
+            assert_eq!(tweak.hinting, Some(hinting), "{name}");
+            assert_eq!(tweak.scale, egui::FontTweak::default().scale, "{name}");
+        }
+    }
+    assert!(fonts::UNHINTED_FROM_DPR > 1.0);
 }

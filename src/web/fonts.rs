@@ -24,16 +24,26 @@ pub const PROPORTIONAL_NAME: &str = "Ubuntu Light derivative RideLab";
 /// egui's name of the monospace face.
 pub const MONOSPACE_NAME: &str = "Hack";
 
+/// Device pixels per CSS px from which glyphs are drawn unhinted: at two or more pixels per
+/// point grid-fitting the outlines changes little that can be seen (macOS never hints; egui
+/// drew unhinted before 0.33), and skrifa's autohinter was a third of the glyph rasterising
+/// of the first frame on a phone (CPU profile of the page's start at devicePixelRatio 3, CPU
+/// throttled 4×).
+pub const UNHINTED_FROM_DPR: f64 = 2.0;
+
 /// egui's font set for the page: the two faces above in egui's default roles, each the
-/// other's fallback.
-pub fn definitions() -> FontDefinitions {
+/// other's fallback; `hinting`: grid-fit the glyphs (see [`UNHINTED_FROM_DPR`]).
+pub fn definitions(hinting: bool) -> FontDefinitions {
     let mut defs = FontDefinitions::empty();
     for (name, bytes) in [
         (PROPORTIONAL_NAME, PROPORTIONAL),
         (MONOSPACE_NAME, MONOSPACE),
     ] {
-        defs.font_data
-            .insert(name.to_owned(), Arc::new(FontData::from_static(bytes)));
+        let data = FontData::from_static(bytes).tweak(egui::FontTweak {
+            hinting: Some(hinting),
+            ..egui::FontTweak::default()
+        });
+        defs.font_data.insert(name.to_owned(), Arc::new(data));
     }
     let family = |names: &[&str]| names.iter().map(|n| (*n).to_owned()).collect();
     defs.families.insert(

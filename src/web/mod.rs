@@ -246,13 +246,15 @@ async fn run() -> Result<(), String> {
         pool,
     }));
     let for_app = Rc::clone(&shared);
+    let hinting =
+        web_sys::window().map_or(1.0, |w| w.device_pixel_ratio()) < fonts::UNHINTED_FROM_DPR;
     // `WebRunner::new` installs eframe's own panic hook, which chains to ours above.
     eframe::WebRunner::new()
         .start(
             canvas,
             eframe::WebOptions::default(),
             Box::new(move |cc| {
-                cc.egui_ctx.set_fonts(fonts::definitions());
+                cc.egui_ctx.set_fonts(fonts::definitions(hinting));
                 for_app.borrow_mut().ctx = Some(cc.egui_ctx.clone());
                 *repaint.borrow_mut() = Some(cc.egui_ctx.clone());
                 Ok(Box::new(WebApp { shared: for_app }))

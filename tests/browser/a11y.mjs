@@ -191,10 +191,24 @@ try {
     }
     const quiet = JSON.parse(await page.evaluate(() => window.wasmBindings.ridelab_a11y_stats(true)));
     figure("mirror per frame (laptop, controls open, pointer moving)", quiet);
+    // A setting changed in every frame for 2 s, as a slider dragged at the display's rate: egui builds its tree only
+    // in the frames the mirror applies (at most every 100 ms), the others cost one comparison.
+    await page.evaluate(() => new Promise((done) => {
+      const t0 = performance.now();
+      let i = 0;
+      const f = () => {
+        window.ridelab.set("k_seat", 8000 + 10 * (i++ % 40));
+        if (performance.now() - t0 < 2000) requestAnimationFrame(f);
+        else done();
+      };
+      requestAnimationFrame(f);
+    }));
+    const drag = JSON.parse(await page.evaluate(() => window.wasmBindings.ridelab_a11y_stats(true)));
+    figure("mirror per frame (laptop, controls open, a setting changed every frame for 2 s)", drag);
     // A measurement, not a timed test (the target, under 1 ms per frame, is judged from these figures): here only
     // that it was taken over a mirrored tree with the panel open.
-    check("the mirror's cost per frame is measured with the controls open", stats.frames >= 20 && quiet.frames >= 10 && stats.nodes > 100,
-      `runs changing: ${stats.mean_ms} ms mean, ${stats.p50_ms} median, ${stats.p90_ms} p90, ${stats.max_ms} max over ${stats.frames} frames; pointer moving: ${quiet.mean_ms} mean, ${quiet.p50_ms} median; ${stats.nodes} nodes`);
+    check("the mirror's cost per frame is measured with the controls open", stats.frames >= 20 && quiet.frames >= 10 && drag.frames >= 10 && stats.nodes > 100,
+      `runs changing: ${stats.mean_ms} ms mean, ${stats.p50_ms} median, ${stats.p90_ms} p90, ${stats.max_ms} max over ${stats.frames} frames; pointer moving: ${quiet.mean_ms} mean, ${quiet.p50_ms} median; every frame: ${drag.mean_ms} mean over ${drag.frames} frames (${drag.applied} applied); ${stats.nodes} nodes`);
     await context.close();
   }
 

@@ -147,11 +147,6 @@ impl Mirror {
         &self.container
     }
 
-    /// Whether `update` moves egui's focus from where the mirror last put it.
-    pub fn focus_differs(&self, update: &TreeUpdate) -> bool {
-        update.focus.0 != self.focus
-    }
-
     /// Applies one frame's tree (egui sends the whole tree each frame); `zoom` converts egui
     /// points to CSS px.
     pub fn apply(&mut self, update: TreeUpdate, zoom: f64) -> (Applied, FocusMove) {

@@ -46,6 +46,14 @@ struct State {
     applied_at: f64,
     /// An action from the DOM went into this frame's input: its result is applied at once.
     acted: bool,
+    /// The next frame builds and applies a tree whatever the interval (egui's focus moved on
+    /// a frame without one).
+    want_tree: bool,
+    /// Whether egui builds its AccessKit tree in this frame (`plugin`: only when it will be
+    /// applied).
+    building: bool,
+    /// egui's focus (an `Id`'s value) when the mirror last applied a tree.
+    egui_focus: Option<u64>,
 }
 
 thread_local! {
@@ -86,6 +94,9 @@ pub fn install(ctx: &egui::Context, canvas: &HtmlElement) -> Result<(), String> 
             text_agent_lang: None,
             applied_at: f64::NEG_INFINITY,
             acted: false,
+            want_tree: true,
+            building: true,
+            egui_focus: None,
         });
     });
     ctx.enable_accesskit();

@@ -1,5 +1,5 @@
-//! What the mirror costs per frame (`performance.now()` around the output hook, frames whose
-//! tree was held back included), read by the browser tests through
+//! What the mirror costs per frame (`performance.now()` around the output hook, frames without
+//! a tree included: egui builds none in them, `plugin`), read by the browser tests through
 //! `window.wasmBindings.ridelab_a11y_stats()`.
 
 use std::cell::RefCell;
@@ -20,6 +20,8 @@ struct Stats {
     /// Frames whose tree was applied (the others were held back: `plugin::INTERVAL_MS`).
     applied: u64,
     total_ms: f64,
+    /// Time spent in the frames whose tree was applied.
+    applied_ms: f64,
     max_ms: f64,
     last_ms: f64,
     nodes: usize,
@@ -46,6 +48,7 @@ pub fn record(ms: f64, applied: Option<Applied>) {
         s.last_ms = ms;
         if let Some(a) = applied {
             s.applied += 1;
+            s.applied_ms += ms;
             s.nodes = a.nodes;
             s.changed = a.changed;
         }
@@ -61,8 +64,9 @@ fn quantile(sorted: &[f64], q: f64) -> f64 {
     sorted[rank.clamp(1, sorted.len()) - 1]
 }
 
-/// The mirror's figures as JSON: `frames`, `applied` (frames whose tree was applied), `mean_ms`, `p50_ms`, `p90_ms` (over the last 512
-/// frames), `max_ms`, `last_ms`, `nodes` (in the last frame's tree), `changed` (elements
+/// The mirror's figures as JSON: `frames`, `applied` (frames whose tree was built and applied),
+/// `mean_ms` (over all frames), `applied_mean_ms` (over the applied ones), `p50_ms`, `p90_ms`
+/// (over the last 512 frames), `max_ms`, `last_ms`, `nodes` (in the last frame's tree), `changed` (elements
 /// created or changed in it). `reset` starts over.
 #[wasm_bindgen]
 pub fn ridelab_a11y_stats(reset: bool) -> String {
@@ -77,10 +81,15 @@ pub fn ridelab_a11y_stats(reset: bool) -> String {
         } else {
             st.total_ms / st.frames as f64
         };
+        let applied_mean = if st.applied == 0 {
+            0.0
+        } else {
+            st.applied_ms / st.applied as f64
+        };
         let mut sorted = st.recent.clone();
         sorted.sort_by(f64::total_cmp);
         format!(
-            "{{\"frames\":{},\"applied\":{},\"mean_ms\":{mean:.4},\"p50_ms\":{:.4},\"p90_ms\":{:.4},\"max_ms\":{:.4},\"last_ms\":{:.4},\"nodes\":{},\"changed\":{}}}",
+            "{{\"frames\":{},\"applied\":{},\"mean_ms\":{mean:.4},\"applied_mean_ms\":{applied_mean:.4},\"p50_ms\":{:.4},\"p90_ms\":{:.4},\"max_ms\":{:.4},\"last_ms\":{:.4},\"nodes\":{},\"changed\":{}}}",
             st.frames,
             st.applied,
             quantile(&sorted, 0.5),
