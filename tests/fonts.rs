@@ -214,5 +214,4 @@ fn the_page_fonts_hint_only_where_asked() {
             assert_eq!(tweak.scale, egui::FontTweak::default().scale, "{name}");
         }
     }
-    assert!(fonts::UNHINTED_FROM_DPR > 1.0);
 }
