@@ -206,6 +206,8 @@ fn the_page_fonts_put_each_face_in_egui_default_roles() {
 /// otherwise, and nothing else of the faces changes.
 #[test]
 fn the_page_fonts_hint_only_where_asked() {
+    assert!(fonts::hinting_at(1.0) && fonts::hinting_at(1.5));
+    assert!(!fonts::hinting_at(2.0) && !fonts::hinting_at(3.0));
     for hinting in [true, false] {
         let defs = fonts::definitions(hinting);
         for name in [fonts::PROPORTIONAL_NAME, fonts::MONOSPACE_NAME] {

@@ -31,6 +31,11 @@ pub const MONOSPACE_NAME: &str = "Hack";
 /// throttled 4×).
 pub const UNHINTED_FROM_DPR: f64 = 2.0;
 
+/// Whether glyphs are hinted on a screen of `dpr` device pixels per CSS px.
+pub fn hinting_at(dpr: f64) -> bool {
+    dpr < UNHINTED_FROM_DPR
+}
+
 /// egui's font set for the page: the two faces above in egui's default roles, each the
 /// other's fallback; `hinting`: grid-fit the glyphs (see [`UNHINTED_FROM_DPR`]).
 pub fn definitions(hinting: bool) -> FontDefinitions {

@@ -246,8 +246,7 @@ async fn run() -> Result<(), String> {
         pool,
     }));
     let for_app = Rc::clone(&shared);
-    let hinting =
-        web_sys::window().map_or(1.0, |w| w.device_pixel_ratio()) < fonts::UNHINTED_FROM_DPR;
+    let hinting = fonts::hinting_at(web_sys::window().map_or(1.0, |w| w.device_pixel_ratio()));
     // `WebRunner::new` installs eframe's own panic hook, which chains to ours above.
     eframe::WebRunner::new()
         .start(
