@@ -73,20 +73,14 @@ impl Message {
         } else {
             lookup(self.template)
         };
-        let mut out = words;
-        for (name, arg) in &self.args {
-            let hole = format!("{{{name}}}");
-            if !out.contains(&hole) {
-                continue;
-            }
-            let value = match arg {
+        fill(&words, &mut |name| {
+            let (_, arg) = self.args.iter().find(|(n, _)| *n == name)?;
+            Some(match arg {
                 Arg::Plain(s) if self.is_verbatim() => s.clone(),
                 Arg::Plain(s) => plain(s),
                 Arg::Nested(m) => m.render(lookup, plain),
-            };
-            out = out.replace(&hole, &value);
-        }
-        out
+            })
+        })
     }
 
     /// The English text.
@@ -141,6 +135,36 @@ impl serde::Serialize for Message {
     }
 }
 
+/// `words` with each `{name}` hole replaced by `value(name)`, in one pass: a value is never
+/// searched for holes again (a typed name such as `{known}` inside a refusal stays as typed).
+/// A `{…}` that `value` does not fill, or that is not a name (letters, digits, `_`), stays as
+/// written.
+pub fn fill(words: &str, value: &mut dyn FnMut(&str) -> Option<String>) -> String {
+    let mut out = String::with_capacity(words.len());
+    let mut rest = words;
+    while let Some(open) = rest.find('{') {
+        out.push_str(&rest[..open]);
+        let after = &rest[open + 1..];
+        let hole = after.find('}').and_then(|close| {
+            let name = &after[..close];
+            let is_name = !name.is_empty() && name.chars().all(|c| c.is_alphanumeric() || c == '_');
+            is_name.then(|| value(name)).flatten().map(|v| (v, close))
+        });
+        match hole {
+            Some((v, close)) => {
+                out.push_str(&v);
+                rest = &after[close + 1..];
+            }
+            None => {
+                out.push('{');
+                rest = after;
+            }
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
 /// A [`Message`](crate::message::Message): `msg!("must be greater than 0 (got {value})", value
 /// = v)`. `name = value` fills a hole with anything `Display`; `name => message` with another
 /// [`Message`](crate::message::Message), said in the page's language too. The template must
@@ -187,6 +211,26 @@ mod tests {
         assert_eq!(said, "muss größer als 0 sein (-5,5) — k_seat abgelehnt");
         assert!(m.contains("got -5.5") && m.starts_with("k_seat") && !m.is_empty());
         assert_eq!(inner, "must be greater than 0 (got -5.5)");
+    }
+
+    #[test]
+    fn holes_are_filled_in_one_pass_so_a_value_is_never_read_as_a_hole() {
+        let m = crate::msg!(
+            "'{name}' is not a setting (known: {known})",
+            name = "{known}",
+            known = "k_seat, c_seat"
+        );
+        assert_eq!(
+            m.english(),
+            "'{known}' is not a setting (known: k_seat, c_seat)"
+        );
+        let mut seen = Vec::new();
+        let out = fill("{a} {b} {a} {c} {} {x y} {unclosed", &mut |n| {
+            seen.push(n.to_owned());
+            (n != "c").then(|| format!("<{n}{{b}}>"))
+        });
+        assert_eq!(out, "<a{b}> <b{b}> <a{b}> {c} {} {x y} {unclosed");
+        assert_eq!(seen, ["a", "b", "a", "c"]);
     }
 
     #[test]

@@ -1,6 +1,7 @@
 // RideLab's map worker (src/web/pool.rs): instantiates the page's own wasm module, posted once compiled, and computes
 // rows of the seat-tuning map. Messages in: {type: "init", module, glue} (a WebAssembly.Module and the address of the
-// wasm-bindgen glue), then {type: "row", job, row, text}. Out: {type: "ready"}, {type: "row", job, row, cells, errors}
+// wasm-bindgen glue), then {type: "row", job, row, text?} (the map's text with a job's first row to this worker only: the
+// worker keeps the job built from it for the rows that follow). Out: {type: "ready"}, {type: "row", job, row, cells, errors}
 // (cells a Float64Array, transferred), or {type: "failed", reason} after which the page computes on its own thread.
 let glue = null;
 const failed = (err) => postMessage({ type: "failed", reason: String((err && (err.message || err)) || "unknown error") });
@@ -18,7 +19,8 @@ self.onmessage = async (e) => {
     }
   } else if (m.type === "row") {
     try {
-      const r = glue.ridelab_worker_row(m.text, m.row);
+      if (m.text !== undefined) glue.ridelab_worker_job(m.text);
+      const r = glue.ridelab_worker_row(m.row);
       postMessage({ type: "row", job: m.job, row: m.row, cells: r.cells, errors: r.errors }, [r.cells.buffer]);
     } catch (err) {
       failed(err);

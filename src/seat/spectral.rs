@@ -105,7 +105,9 @@ impl FloorSpectrum {
                 msg!(
                     "a ring-out of {ring_s} s needs more than {MAX_POINTS} points: use the \
                      time-domain map",
-                    ring_s = ring_s,
+                    // Four significant figures: a seat with next to no damping rings for
+                    // years, which in full would be a number of twenty digits.
+                    ring_s = format!("{:.4}", Sig4(ring_s)),
                     MAX_POINTS = MAX_POINTS
                 ),
             ));
@@ -180,5 +182,44 @@ impl FloorSpectrum {
             sq += c.im * c.im;
         }
         ((sq / self.n as f64).sqrt() * scale, travel * scale)
+    }
+}
+
+/// A number with four significant figures, in exponent form outside 0.001 ..< 100 000
+/// (`format!("{:.4}", Sig4(x))`; the precision is the figures' count).
+struct Sig4(f64);
+
+impl std::fmt::Display for Sig4 {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let x = self.0;
+        let figures = f.precision().unwrap_or(4).max(1);
+        if x == 0.0 || !x.is_finite() {
+            return write!(f, "{x}");
+        }
+        let exp = x.abs().log10().floor() as i32;
+        if (-3..=4).contains(&exp) {
+            let decimals = (figures as i32 - 1 - exp).max(0) as usize;
+            write!(f, "{x:.decimals$}")
+        } else {
+            write!(f, "{x:.prec$e}", prec = figures - 1)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Sig4;
+
+    #[test]
+    fn four_figures_with_an_exponent_only_for_huge_or_tiny_numbers() {
+        let f = |x: f64| format!("{:.4}", Sig4(x));
+        assert_eq!(f(150.0), "150.0");
+        assert_eq!(f(2.5), "2.500");
+        assert_eq!(f(-0.01234), "-0.01234");
+        assert_eq!(f(1_234_567.0), "1.235e6");
+        assert_eq!(f(3.2e19), "3.200e19");
+        assert_eq!(f(1.234_5e-4), "1.234e-4");
+        assert_eq!(f(0.0), "0");
+        assert_eq!(f(f64::INFINITY), "inf");
     }
 }

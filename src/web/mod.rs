@@ -180,7 +180,7 @@ pub fn ridelab_test_panic() {
 #[wasm_bindgen(start)]
 pub fn start() {
     // The same module runs in the map's web workers (`pool`), which have no window: there is
-    // no page to start there, only `pool::ridelab_worker_row` to answer.
+    // no page to start there, only `pool::ridelab_worker_job` and `ridelab_worker_row` to answer.
     if web_sys::window().is_none() {
         console_error_panic_hook::set_once();
         return;

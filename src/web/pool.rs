@@ -8,7 +8,8 @@
 //! workers start when the first map asks for them and stay. If one cannot start or fails, the
 //! pool says why ([`Pool::failure`]) and the callers compute on the page's thread.
 //!
-//! On the worker's side the same module runs [`ridelab_worker_row`]; the
+//! On the worker's side the same module runs [`ridelab_worker_job`] (once per job and worker)
+//! and [`ridelab_worker_row`] (per row); the
 //! `#[wasm_bindgen(start)]` entry sees no `window` there and starts nothing (`super::start`).
 
 use std::cell::RefCell;
@@ -45,6 +46,9 @@ struct Slot {
     ready: bool,
     /// The (job, row) it computes.
     busy: Option<(u64, usize)>,
+    /// The job whose text it holds (sent with its first row only: a map on a measured floor
+    /// carries the whole record).
+    holds: Option<u64>,
     _on_message: Closure<dyn FnMut(web_sys::MessageEvent)>,
     _on_error: Closure<dyn FnMut(web_sys::ErrorEvent)>,
 }
@@ -225,6 +229,7 @@ impl Pool {
             worker,
             ready: false,
             busy: None,
+            holds: None,
             _on_message: on_message,
             _on_error: on_error,
         })
@@ -309,10 +314,13 @@ impl Pool {
             set(&msg, "type", &"row".into());
             set(&msg, "job", &(id as f64).into());
             set(&msg, "row", &(row as f64).into());
-            set(&msg, "text", &job.text.as_str().into());
+            if slot.holds != Some(id) {
+                set(&msg, "text", &job.text.as_str().into());
+            }
             if slot.worker.post_message(&msg).is_ok() {
                 job.in_flight += 1;
                 slot.busy = Some((id, row));
+                slot.holds = Some(id);
             } else {
                 job.queue.push_front(row);
             }
@@ -414,23 +422,29 @@ impl WorkerJob {
 }
 
 thread_local! {
-    /// The job of the last text a worker was given (rows of one map come one after another).
-    static JOB: RefCell<Option<(String, WorkerJob)>> = const { RefCell::new(None) };
+    /// The job a worker was last given ([`ridelab_worker_job`]); its rows follow.
+    static JOB: RefCell<Option<WorkerJob>> = const { RefCell::new(None) };
 }
 
-/// Computes row `row` of the map `text` (`TuneRequest::to_text`, or a map on a floor:
-/// `FloorMapRequest::to_text`) in a web worker:
-/// `{cells: Float64Array [value, travel, …], errors: [[column, field, message], …]}`. The job
-/// is built once per text. Throws an `Error` (`field: message`) if the text is refused.
+/// Makes the map `text` (`TuneRequest::to_text`, or a map on a floor:
+/// `FloorMapRequest::to_text`) the worker's job, built once for all the rows that follow.
+/// Throws an `Error` (`field: message`) if the text is refused.
 #[wasm_bindgen]
-pub fn ridelab_worker_row(text: &str, row: u32) -> Result<JsValue, JsError> {
+pub fn ridelab_worker_job(text: &str) -> Result<(), JsError> {
+    let job = WorkerJob::of(text).map_err(|e| JsError::new(&e.to_string()))?;
+    JOB.with(|cell| *cell.borrow_mut() = Some(job));
+    Ok(())
+}
+
+/// Computes row `row` of the worker's job ([`ridelab_worker_job`]) in a web worker:
+/// `{cells: Float64Array [value, travel, …], errors: [[column, field, message], …]}`.
+#[wasm_bindgen]
+pub fn ridelab_worker_row(row: u32) -> Result<JsValue, JsError> {
     JOB.with(|cell| {
-        let mut cell = cell.borrow_mut();
-        if cell.as_ref().is_none_or(|(t, _)| t != text) {
-            let job = WorkerJob::of(text).map_err(|e| JsError::new(&e.to_string()))?;
-            *cell = Some((text.to_owned(), job));
-        }
-        let (_, job) = cell.as_ref().ok_or_else(|| JsError::new("no job"))?;
+        let cell = cell.borrow();
+        let job = cell
+            .as_ref()
+            .ok_or_else(|| JsError::new("no job: ridelab_worker_job first"))?;
         let flat = FlatRow::of(&job.row(row as usize));
         let out = js_sys::Object::new();
         set(

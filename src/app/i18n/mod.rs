@@ -154,14 +154,11 @@ pub fn tr(key: &str) -> &str {
 
 /// [`tr`] of `key`, then each `{name}` hole filled with its argument.
 pub fn trf(key: &str, args: &[(&str, &dyn Display)]) -> String {
-    let mut out = tr(key).to_owned();
-    for (name, value) in args {
-        let hole = format!("{{{name}}}");
-        if out.contains(&hole) {
-            out = out.replace(&hole, &value.to_string());
-        }
-    }
-    out
+    crate::message::fill(tr(key), &mut |name| {
+        args.iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, v)| v.to_string())
+    })
 }
 
 /// An engine message in the current language: its template looked up like a key (English
