@@ -343,15 +343,23 @@ fn fused_and_portable_steps_agree_to_round_off() {
 /// The carried-predictor step (the linear run's loop) against the step that recomputes the
 /// predictors from (d, v, a): the same trajectory to round-off over 40 000 steps of the 8-DOF
 /// vehicle under harmonic wheel loads, for average acceleration and for a damped member
-/// (γ = 0.6, β = 0.3), and the equations of motion hold at the end.
+/// (γ = 0.6, β = 0.3), with and without fused multiply-adds, and the equations of motion hold
+/// at the end.
 #[test]
 fn carried_predictors_follow_the_plain_step() {
     use ridelab::model::assembly::Assembly;
     use ridelab::model::vehicle::Vehicle;
     let asm = Assembly::new(&Vehicle::paper());
     let dt = 1e-4;
-    for (gamma, beta) in [(0.5, 0.25), (0.6, 0.3)] {
+    for (gamma, beta, portable) in [
+        (0.5, 0.25, false),
+        (0.6, 0.3, false),
+        (0.5, 0.25, true),
+        (0.6, 0.3, true),
+    ] {
         let nm = Newmark::with_parameters(asm.m, asm.c, asm.k, dt, gamma, beta).unwrap();
+        // Both kernels: the fused one (where the CPU has FMA) and wasm32's arithmetic.
+        let nm = if portable { nm.portable() } else { nm };
         let load = |t: f64| {
             let mut f = SVector::<f64, 8>::zeros();
             f[4] = 500.0 * (2.0 * PI * 3.0 * t).sin();

@@ -1,6 +1,6 @@
 //! The paper's linear model: a premultiplied Newmark loop, the effective stiffness factored
-//! once (in the prepared run), the predictors carried from step to step
-//! ([`Newmark::step_carried`]), each step a few fixed-size products and one row.
+//! once (in the prepared run), each step a few fixed-size products and one row (the
+//! predictors carried from step to step with the fused kernel, [`Newmark::step_carried`]).
 
 use nalgebra::SMatrix;
 
@@ -72,16 +72,36 @@ struct Loop<'a> {
 }
 
 impl Loop<'_> {
-    /// Steps 1 ..= plan.steps: one Newmark step and one row each.
+    /// Steps 1 ..= plan.steps: one Newmark step and one row each. With the fused kernel
+    /// ([`Newmark::is_fused`]) the predictors are carried from step to step
+    /// ([`Newmark::step_carried`]: 1.29× the steps per second); without it (wasm32) each step
+    /// recomputes them, which measured faster there.
     #[inline(always)]
     fn steps<O: Observer>(&self, s: &mut State<8>, row: &mut [f64; NCOL], observer: &mut O) {
+        if self.nm.is_fused() {
+            let mut p = self.nm.predictors(s);
+            self.each_step(s, row, observer, |nm, s, g| nm.step_carried(&mut p, s, g));
+        } else {
+            self.each_step(s, row, observer, |nm, s, g| nm.step_premultiplied(s, g));
+        }
+    }
+
+    /// The loop of [`Loop::steps`], `step` advancing the state by one step under the
+    /// premultiplied load.
+    #[inline(always)]
+    fn each_step<O: Observer>(
+        &self,
+        s: &mut State<8>,
+        row: &mut [f64; NCOL],
+        observer: &mut O,
+        mut step: impl FnMut(&Newmark<8>, &mut State<8>, &nalgebra::SVector<f64, 8>),
+    ) {
         let speed = self.plan.speed;
-        let mut p = self.nm.predictors(s);
         for n in 1..=self.plan.steps {
             let t = n as f64 * self.plan.dt;
             let (u, ud) = wheel_inputs(self.road, speed * t, self.wheelbase, speed);
             let g = self.gk * nalgebra::Vector4::from(u) + self.gc * nalgebra::Vector4::from(ud);
-            self.nm.step_carried(&mut p, s, &g);
+            step(self.nm, s, &g);
             fill_row(row, t, s, &u, &ud, self.inertia, self.forces);
             observer.observe(row);
         }

@@ -238,8 +238,8 @@ impl<const N: usize> Newmark<N> {
     /// d̃₁ = d₁ + dt v₁ + (½ − β) dt² a₁ = (d̃ + dt ṽ) + (½ + γ) dt² a₁,   ṽ₁ = ṽ + dt a₁
     /// ```
     ///
-    /// so that only the last multiply-add waits on a₁, and a₁'s products go into eight partial
-    /// sums added pairwise. `s` receives (d₁, v₁, a₁): the same figures to round-off, and the
+    /// so that only the last multiply-add waits on a₁; with fused multiply-adds a₁'s products
+    /// go into eight partial sums added pairwise. `s` receives (d₁, v₁, a₁): the same figures to round-off, and the
     /// same equilibrium M a₁ + C v₁ + K d₁ = F₁ (a₁ still solves the step's equation for d̃, ṽ).
     /// `s` is only written: the state goes on in `p`.
     #[inline(always)]
@@ -252,6 +252,15 @@ impl<const N: usize> Newmark<N> {
             return;
         }
         self.kernel_carried::<false>(p, s, g1);
+    }
+
+    /// Whether [`Newmark::step_carried`] and [`Newmark::step_premultiplied`] take the fused
+    /// kernel (an x86-64 CPU with AVX2 and FMA, and not [`Newmark::portable`]).
+    pub fn is_fused(&self) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        return self.fma;
+        #[cfg(not(target_arch = "x86_64"))]
+        false
     }
 
     /// [`Newmark::step_carried`] compiled for AVX2 and FMA.
@@ -273,24 +282,37 @@ impl<const N: usize> Newmark<N> {
         let (dt, g, b) = (self.dt, self.gamma, self.beta);
         let (pk, pc) = (&self.pk.data.0, &self.pc.data.0);
         let (dp, vp) = (p.dp, p.vp);
-        // Eight partial sums: column j of pk goes to sum 2j mod 8, of pc to sum 2j + 1 mod 8.
-        let mut sums = [[0.0; N]; 8];
-        sums[0] = g1.data.0[0];
-        for j in 0..N {
-            let (kj, cj) = ((2 * j) % 8, (2 * j + 1) % 8);
+        let mut a1 = g1.data.0[0];
+        let mut base = [0.0; N];
+        if FUSED {
+            // Eight partial sums: column j of pk goes to sum 2j mod 8, of pc to 2j + 1 mod 8.
+            let mut sums = [[0.0; N]; 8];
+            sums[0] = a1;
+            for j in 0..N {
+                let (kj, cj) = ((2 * j) % 8, (2 * j + 1) % 8);
+                for i in 0..N {
+                    sums[kj][i] = pk[j][i].mul_add(dp[j], sums[kj][i]);
+                    sums[cj][i] = pc[j][i].mul_add(vp[j], sums[cj][i]);
+                }
+            }
             for i in 0..N {
-                sums[kj][i] = madd(pk[j][i], dp[j], sums[kj][i]);
-                sums[cj][i] = madd(pc[j][i], vp[j], sums[cj][i]);
+                let s = &sums;
+                a1[i] = ((s[0][i] + s[1][i]) + (s[2][i] + s[3][i]))
+                    + ((s[4][i] + s[5][i]) + (s[6][i] + s[7][i]));
+            }
+        } else {
+            // One sum per row, as in [`Newmark::kernel`]. (Without fused multiply-adds the
+            // linear run takes `step_premultiplied`: in wasm32 the carried step, with either
+            // sum, made `study(1e-4)` slower, best 45–49 ms against 42–43 ms.)
+            for j in 0..N {
+                for i in 0..N {
+                    a1[i] += pk[j][i] * dp[j] + pc[j][i] * vp[j];
+                }
             }
         }
-        let mut a1 = [0.0; N];
-        let mut base = [0.0; N];
         for i in 0..N {
             // Off the chain: the part of the next predictor known before a₁.
             base[i] = madd(dt, vp[i], dp[i]);
-            let s = &sums;
-            a1[i] = ((s[0][i] + s[1][i]) + (s[2][i] + s[3][i]))
-                + ((s[4][i] + s[5][i]) + (s[6][i] + s[7][i]));
         }
         let (cd, cv, cn) = (b * dt * dt, g * dt, (0.5 + g) * dt * dt);
         let mut d1 = [0.0; N];

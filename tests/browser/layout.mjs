@@ -207,6 +207,12 @@ try {
     figure("phone 390x844 dpr 3, CPU throttled 4x, first frame (ms since navigation start)", Math.round(slow.firstDraw));
     check("phone, CPU 4x slower: the app draws its first frame", slow.firstDraw > 0, `${Math.round(slow.firstDraw)} ms`);
     await slow.page.screenshot({ path: join(artifacts, "layout-phone-throttled.png") });
+    // A second visit (a reload, still throttled): the browser has the wasm's compiled code cached (V8 keeps the
+    // optimised code of a module compiled by streaming), so nothing runs in the baseline tier. A figure, not a check.
+    await slow.page.waitForTimeout(3000);
+    await slow.page.reload({ waitUntil: "load" });
+    await slow.page.waitForFunction(() => window.ridelab && window.__ridelab && window.__ridelab.firstDraw !== null, null, { timeout: 90000 });
+    figure("phone 390x844 dpr 3, CPU throttled 4x, second visit (reload), first frame (ms since navigation start)", Math.round(await slow.page.evaluate(() => window.__ridelab.firstDraw)));
     await slow.context.close();
   }
 
