@@ -312,6 +312,40 @@ fn bad_saved_settings_and_links_are_named_in_notices() {
     assert_eq!(h.state().notices().len(), 1);
 }
 
+/// A clock that advances 1 ms each time it is read, counting its reads.
+fn ticking_clock() -> f64 {
+    use std::sync::atomic::{AtomicU64, Ordering};
+    static READS: AtomicU64 = AtomicU64::new(0);
+    READS.fetch_add(1, Ordering::SeqCst) as f64
+}
+
+#[test]
+fn restoring_with_a_clock_is_restoring_then_setting_it() {
+    // The page restores with its clock in place (one run, timed); the result must be what
+    // restoring and then setting the clock gave: the same settings, notices and run.
+    for stored in [
+        None,
+        Some("speed_kmh=90"),
+        Some("k_seat=abc&bogus=1&c_seat=700"),
+        Some("lang=es&k_seat=9000&road=paper2"),
+        Some("lang=xx&speed_kmh=-5"),
+    ] {
+        let mut before = RideLabApp::from_settings(stored);
+        before.set_clock(ticking_clock);
+        let now = RideLabApp::restore(stored, Some(ticking_clock));
+        assert_eq!(
+            now.settings_string(),
+            before.settings_string(),
+            "{stored:?}"
+        );
+        assert_eq!(now.notices(), before.notices(), "{stored:?}");
+        assert_eq!(now.handle_summary(), before.handle_summary(), "{stored:?}");
+        // The run was timed by the clock: two reads, 1 ms apart (reads interleave only
+        // within this test, which holds the only reference to the clock).
+        assert_eq!(now.last_run_ms(), 1.0, "{stored:?}");
+    }
+}
+
 #[test]
 fn empty_hash_keeps_restored_settings() {
     let mut app = RideLabApp::from_settings(Some("k_seat=9000"));

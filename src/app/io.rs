@@ -16,28 +16,33 @@ impl RideLabApp {
     /// and the cleaned settings are saved so that it does not come back. Never panics; the
     /// page always has a run.
     pub fn from_settings(text: Option<&str>) -> Self {
-        let mut app = Self::default();
-        if let Some(text) = text {
-            // The view entries saved with the settings (`lang`): taken out before the codec.
-            let (view, model) = split_view(text);
-            let mut s = Settings::default();
-            let mut errors: Vec<String> = app
-                .apply_view(&view, ViewSource::Saved)
-                .into_iter()
-                .collect();
-            errors.extend(
-                apply_text(&mut s, &model)
-                    .iter()
-                    .map(super::i18n::error_text),
-            );
-            for e in &errors {
-                app.notice(trf("Saved settings: ignored {entry}", &[("entry", e)]));
-            }
-            app.settings = s;
-            app.recompute();
-            if !errors.is_empty() {
-                app.settings_dirty = true;
-            }
+        Self::restore(text, None)
+    }
+
+    /// [`RideLabApp::from_settings`] with a millisecond clock in place from the start
+    /// ([`RideLabApp::set_clock`]): the restored settings are run once, and that run is
+    /// timed (the page's start-up makes one run, not one for the defaults, one for the
+    /// stored settings and one more to time it).
+    pub fn restore(text: Option<&str>, clock: Option<fn() -> f64>) -> Self {
+        let Some(text) = text else {
+            return Self::assemble(Settings::default(), clock);
+        };
+        // The view entries saved with the settings (`lang`): taken out before the codec.
+        let (view, model) = split_view(text);
+        let mut s = Settings::default();
+        let refused = apply_text(&mut s, &model);
+        let mut app = Self::assemble(s, clock);
+        // The view first (the language the notices are said in), then the model's refusals.
+        let mut errors: Vec<String> = app
+            .apply_view(&view, ViewSource::Saved)
+            .into_iter()
+            .collect();
+        errors.extend(refused.iter().map(super::i18n::error_text));
+        for e in &errors {
+            app.notice(trf("Saved settings: ignored {entry}", &[("entry", e)]));
+        }
+        if !errors.is_empty() {
+            app.settings_dirty = true;
         }
         app
     }

@@ -180,8 +180,17 @@ pub struct RideLabApp {
 
 impl Default for RideLabApp {
     fn default() -> Self {
-        let settings = Settings::default();
-        let run = runs::compute(1, &settings, None);
+        Self::assemble(Settings::default(), None)
+    }
+}
+
+impl RideLabApp {
+    /// The app on `settings` with everything else at its start, the run of `settings` made
+    /// (the one run of start-up, timed when `clock` is given).
+    fn assemble(settings: Settings, clock: Option<fn() -> f64>) -> Self {
+        let run = runs::compute(1, &settings, clock);
+        let mut tabs = tabs::TabViews::default();
+        tabs.tune.clock = clock;
         Self {
             settings,
             run,
@@ -198,11 +207,11 @@ impl Default for RideLabApp {
             outbox: Vec::new(),
             settings_dirty: false,
             hash_dirty: false,
-            clock: None,
+            clock,
             next_id: 1,
             layout: layout::ViewState::default(),
             plot_cache: decimate::PlotCache::default(),
-            tabs: tabs::TabViews::default(),
+            tabs,
             record: record::RecordView::default(),
             announce: false,
             shortcuts_open: false,

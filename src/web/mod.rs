@@ -195,8 +195,11 @@ pub fn start() {
 
 /// The app from localStorage, with the URL hash on top (a deep link wins).
 fn restore_app() -> RideLabApp {
-    let mut app = RideLabApp::from_settings(platform::saved_settings().as_deref());
-    app.set_clock(platform::now_ms);
+    // One run at start-up, timed (lastRunMs() is real from the first frame).
+    let mut app = RideLabApp::restore(
+        platform::saved_settings().as_deref(),
+        Some(platform::now_ms),
+    );
     // The class link's QR code starts with the page's own address.
     app.set_page_address(&platform::page_address());
     app.set_touch_screen(platform::touch_screen());
