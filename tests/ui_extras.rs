@@ -573,3 +573,51 @@ fn the_keyboard_chooses_a_cell_and_enter_uses_it() {
         );
     }
 }
+
+#[test]
+fn the_tuning_tab_says_how_many_cells_were_refused_and_why() {
+    // A conditionally stable Newmark member (β < γ/2) at a fixed step: the stiffest seats
+    // make the fastest mode too fast for the step, and their cells are refused. The tab must
+    // say so, not leave the blank cells unexplained.
+    let vehicle = Vehicle::paper();
+    let mut scenario = Scenario::default().with_dt(0.02).with_newmark(0.5, 0.01);
+    scenario.duration = Some(2.0);
+    let mut extras = small_extras(4);
+    extras.tune.settings.k_range = (2000.0, 2e6);
+    extras.tune.settings.c_range = (100.0, 4000.0);
+    // Which cells the engine refuses, one run each.
+    let s = &extras.tune.settings;
+    let refused = s
+        .axis(s.k_range)
+        .iter()
+        .flat_map(|&k| s.axis(s.c_range).into_iter().map(move |c| (k, c)))
+        .filter(|&(k, c)| {
+            let v = vehicle.clone().with(Param::KSeat, k).with(Param::CSeat, c);
+            summarize(&v, &scenario).is_err()
+        })
+        .count();
+    assert!(refused > 0 && refused < 16, "{refused} refused");
+    let mut h = tune_harness(TuneState {
+        extras,
+        vehicle,
+        scenario,
+        actions: Vec::new(),
+    });
+    let mut frames = 0;
+    while !h.state().extras.tune.is_done() {
+        h.step();
+        frames += 1;
+        assert!(frames < 200, "the map did not complete");
+    }
+    h.step();
+    let node = h.get_by_label_contains("cells refused (left blank)");
+    let ak = node.accesskit_node();
+    let line = ak.label().or_else(|| ak.value()).unwrap_or_default();
+    assert!(
+        line.starts_with(&format!(
+            "{refused} of 16 cells refused (left blank); the first: dt: "
+        )),
+        "{line}"
+    );
+    assert!(line.contains("only stable for dt"), "{line}");
+}

@@ -323,6 +323,7 @@ impl Filling {
                 if index < self.first_failed {
                     self.first_failed = index;
                     map.first_failure = Some(e.to_string());
+                    map.first_refusal = Some(e);
                 }
             }
         }
@@ -382,6 +383,10 @@ pub struct TuneMap {
     pub failed_cells: usize,
     /// Why the first refused cell was refused (`field: message`), if one was.
     pub first_failure: Option<String>,
+    /// The same refusal as a value, for an interface to say in its own language (not in
+    /// the JSON, which has `first_failure`).
+    #[serde(skip)]
+    pub first_refusal: Option<InputError>,
 }
 
 impl TuneMap {
@@ -424,13 +429,17 @@ impl TuneMap {
             best: None,
             failed_cells: 0,
             first_failure: None,
+            first_refusal: None,
         })
     }
 
     /// Records the refusal of a cell's run: the count, and the first reason.
     pub fn record_failure(&mut self, e: &InputError) {
         self.failed_cells += 1;
-        self.first_failure.get_or_insert_with(|| e.to_string());
+        if self.first_refusal.is_none() {
+            self.first_failure = Some(e.to_string());
+            self.first_refusal = Some(e.clone());
+        }
     }
 
     /// Sets `best` to [`TuneMap::best_within`] its travel limit.

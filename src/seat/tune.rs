@@ -169,6 +169,7 @@ fn empty_map(
             best: None,
             failed_cells: 0,
             first_failure: None,
+            first_refusal: None,
         },
     })
 }

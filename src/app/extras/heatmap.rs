@@ -11,6 +11,29 @@ use crate::analysis::tune::{Best, Metric, TuneMap};
 use crate::app::i18n::{num, tr, trf};
 use crate::model::vehicle::{Param, Vehicle};
 
+/// Says how many of `map`'s cells the engine refused (they are left blank) and why the first
+/// was, in the interface's language; nothing when none was.
+pub fn refused_cells_line(ui: &mut egui::Ui, map: &TuneMap) {
+    if map.failed_cells == 0 {
+        return;
+    }
+    let reason = map
+        .first_refusal
+        .as_ref()
+        .map_or_else(|| "?".to_owned(), crate::app::i18n::error_text);
+    ui.colored_label(
+        ui.visuals().warn_fg_color,
+        trf(
+            "{failed} of {cells} cells refused (left blank); the first: {reason}",
+            &[
+                ("failed", &map.failed_cells),
+                ("cells", &(map.k_seat.len() * map.c_seat.len())),
+                ("reason", &reason),
+            ],
+        ),
+    );
+}
+
 /// The cell `(i, j)` (i along k_seat, left to right; j along c_seat, bottom to top) of a
 /// `grid × grid` map drawn in `map_rect`.
 pub fn cell_rect(map_rect: Rect, grid: usize, i: usize, j: usize) -> Rect {

@@ -289,6 +289,9 @@ impl TuneView {
         if let Some(a) = self.heatmap(ui, vehicle) {
             actions = a;
         }
+        if let Some(job) = &self.job {
+            super::heatmap::refused_cells_line(ui, job.map());
+        }
         self.best_line(ui);
         actions
     }

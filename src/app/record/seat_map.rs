@@ -238,19 +238,7 @@ pub(super) fn show(app: &mut RideLabApp, ui: &mut Ui) {
         label: Some((name, unit)),
     }
     .ui(ui, &vehicle);
-    if map.failed_cells > 0 {
-        ui.colored_label(
-            ui.visuals().warn_fg_color,
-            trf(
-                "{failed} of {cells} cells refused (left blank); the first: {reason}",
-                &[
-                    ("failed", &map.failed_cells),
-                    ("cells", &(map.k_seat.len() * map.c_seat.len())),
-                    ("reason", &map.first_failure.as_deref().unwrap_or("?")),
-                ],
-            ),
-        );
-    }
+    crate::app::extras::heatmap::refused_cells_line(ui, map);
     let by = if stroke.is_some() {
         "seat_stroke"
     } else {
