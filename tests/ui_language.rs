@@ -12,7 +12,7 @@ use egui::vec2;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT, Queryable};
 use ridelab::app::i18n::Lang;
-use ridelab::app::{PlatformRequest, RideLabApp};
+use ridelab::app::{PlatformRequest, RideLabApp, Tab};
 
 fn table_text(code: &str) -> String {
     let path = format!("{}/assets/lang/{code}.json", env!("CARGO_MANIFEST_DIR"));
@@ -313,4 +313,34 @@ fn the_readout_names_the_modes_in_the_page_s_language() {
     );
     assert!(h.query_by_label_contains(" Hz body bounce").is_none());
     ridelab::app::i18n::set_current(Lang::En);
+}
+
+#[test]
+fn a_phone_has_its_tabs_on_one_row_in_every_language() {
+    for code in ["en", "de", "es", "fr", "tr"] {
+        let mut app = quiet();
+        app.apply_hash(&format!("#lang={code}"));
+        if code != "en" {
+            app.language_loaded(code, Ok(&table_text(code)));
+        }
+        let mut h = Harness::builder()
+            .with_size(vec2(390.0, 844.0))
+            .build_ui_state(|ui, app: &mut RideLabApp| app.ui(ui), app);
+        h.run();
+        let rects: Vec<_> = Tab::ALL
+            .iter()
+            .map(|t| h.get_by_label(t.short_label()).rect())
+            .collect();
+        let top = rects[0].min.y;
+        for (t, r) in Tab::ALL.iter().zip(&rects) {
+            assert!(
+                (r.min.y - top).abs() < 1.0 && r.max.x <= 390.0,
+                "{code}: tab {} at {r:?}, the first at y = {top}",
+                t.short_label()
+            );
+            // Still a comfortable target for a finger (WCAG 2.5.8: 24 × 24 CSS px).
+            assert!(r.width() >= 24.0 && r.height() >= 24.0, "{code}: {r:?}");
+        }
+        ridelab::app::i18n::set_current(Lang::En);
+    }
 }

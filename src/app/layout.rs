@@ -630,6 +630,53 @@ fn tab_labels(ui: &Ui, mode: Mode) -> (fn(Tab) -> &'static str, bool) {
     }
 }
 
+/// How the short tab titles are set on one row: button padding and spacing (points), and the
+/// titles' size if it must be smaller than the buttons' own.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct ShortTabs {
+    padding: f32,
+    spacing: f32,
+    size: Option<f32>,
+}
+
+/// The smallest the tab titles get to stay on one row: 0.8 of the buttons' size (16 px
+/// buttons give 12.8 px titles, about the interface's small text, 13 px; Material's tabs are
+/// 14 sp, iOS's tab bar 10 pt); narrower, the row wraps.
+const SMALLEST_TAB_TITLES: f32 = 0.8;
+
+/// The roomiest of a few paddings and spacings that puts every short tab title on one row of
+/// the width available; if none does, the tightest with the titles made just small enough
+/// (down to [`SMALLEST_TAB_TITLES`]); if even that does not, the roomiest, and the row wraps
+/// (each tab still easy to tap).
+fn short_tabs(ui: &Ui, label: fn(Tab) -> &'static str) -> ShortTabs {
+    const STEPS: [(f32, f32); 3] = [(6.0, 4.0), (4.5, 3.0), (3.5, 2.0)];
+    // Strong text is a little wider than the regular one measured here.
+    let text: f32 = Tab::ALL
+        .iter()
+        .map(|t| text_width(ui, label(*t), egui::TextStyle::Button) * 1.06)
+        .sum();
+    let n = Tab::ALL.len() as f32;
+    let room = ui.available_width();
+    let chrome = |(p, s): (f32, f32)| n * 2.0 * p + (n - 1.0) * s;
+    let set = |(padding, spacing): (f32, f32), size| ShortTabs {
+        padding,
+        spacing,
+        size,
+    };
+    if let Some(step) = STEPS.into_iter().find(|&st| text + chrome(st) <= room) {
+        return set(step, None);
+    }
+    let tightest = STEPS[STEPS.len() - 1];
+    let scale = (room - chrome(tightest)) / text.max(1.0);
+    if scale >= SMALLEST_TAB_TITLES {
+        let size = egui::TextStyle::Button.resolve(ui.style()).size;
+        // A little under the exact fit: the measure is an estimate.
+        set(tightest, Some(size * scale * 0.98))
+    } else {
+        set(STEPS[0], None)
+    }
+}
+
 /// Narrowest central area (CSS px) that gets the 2 × 2 grid; narrower, one scrolling column.
 pub const COLUMN_BELOW: f32 = 560.0;
 
@@ -638,6 +685,7 @@ fn central(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
     if !app.layout.present {
         // (Presentation mode has them in a menu of its bar.)
         let (label, short) = tab_labels(ui, mode);
+        let mut size = None;
         ui.horizontal_wrapped(|ui| {
             // The tabs form a tab list for screen readers (the page's mirror: role=tablist).
             ui.ctx().accesskit_node_builder(ui.unique_id(), |b| {
@@ -645,12 +693,19 @@ fn central(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
                 b.set_label(tr("Views"));
             });
             if short {
-                // Six short tabs on one row of a 390 px phone (or a squeezed centre).
-                ui.spacing_mut().button_padding.x = 6.0;
-                ui.spacing_mut().item_spacing.x = 4.0;
+                // The short tabs on one row of a 390 px phone (or a squeezed centre), set as
+                // close as their language needs (French and Turkish need closer than English).
+                let set = short_tabs(ui, label);
+                ui.spacing_mut().button_padding.x = set.padding;
+                ui.spacing_mut().item_spacing.x = set.spacing;
+                size = set.size;
             }
             for tab in Tab::ALL {
-                ui.selectable_value(&mut app.tab, tab, RichText::new(label(tab)).strong())
+                let mut title = RichText::new(label(tab)).strong();
+                if let Some(size) = size {
+                    title = title.size(size);
+                }
+                ui.selectable_value(&mut app.tab, tab, title)
                     .on_hover_text(tab.label());
             }
         });
