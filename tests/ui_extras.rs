@@ -44,6 +44,17 @@ fn quick_scenario() -> Scenario {
     Scenario::new(RoadSpec::new(RoadKind::Paper1), 120.0)
 }
 
+/// Steps the harness until its map is complete; the frames it took.
+fn complete(h: &mut Harness<'static, TuneState>) -> usize {
+    let mut frames = 0;
+    while !h.state().extras.tune.is_done() {
+        h.step();
+        frames += 1;
+        assert!(frames < 200, "the map did not complete");
+    }
+    frames
+}
+
 fn small_extras(grid: usize) -> Extras {
     let mut extras = Extras::default();
     extras.tune.settings.grid = grid;
@@ -93,12 +104,7 @@ fn best_cell_agrees_with_brute_force() {
         scenario,
         actions: Vec::new(),
     });
-    let mut frames = 0;
-    while !h.state().extras.tune.is_done() {
-        h.step();
-        frames += 1;
-        assert!(frames < 200, "the map did not complete");
-    }
+    let frames = complete(&mut h);
     assert!(
         frames > 2,
         "the map should be spread over frames, took {frames}"
@@ -603,12 +609,7 @@ fn the_tuning_tab_says_how_many_cells_were_refused_and_why() {
         scenario,
         actions: Vec::new(),
     });
-    let mut frames = 0;
-    while !h.state().extras.tune.is_done() {
-        h.step();
-        frames += 1;
-        assert!(frames < 200, "the map did not complete");
-    }
+    complete(&mut h);
     h.step();
     let node = h.get_by_label_contains("cells refused (left blank)");
     let ak = node.accesskit_node();
