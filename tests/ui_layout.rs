@@ -7,7 +7,7 @@
 
 use egui::{Pos2, Rect, pos2, vec2};
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use ridelab::app::layout::Mode;
 use ridelab::app::{PlatformRequest, RideLabApp, Tab};
 
@@ -633,4 +633,43 @@ fn on_a_phone_a_swipe_after_a_slider_drag_scrolls_the_controls_at_once() {
         moved,
         "the first swipe did not scroll: Paper defaults at {top:?}"
     );
+}
+
+#[test]
+fn no_two_texts_of_the_controls_overlap_at_any_size() {
+    // A three-line name ("Suspension end-stop stiffness" over k_susp_stop) once ran into the
+    // next row at laptop and projector sizes.
+    // (A tall window too, so that every group's rows are on screen. Not a phone: its sheet
+    // lies over the plots, whose texts are under it.)
+    for (w, ht) in [(1280.0, 720.0), (1920.0, 1080.0), (1280.0, 3000.0)] {
+        let mut h = harness_at(w, ht, quiet());
+        h.run();
+        // (Once the arrangement for the size is known: on a phone, the sheet.)
+        h.state_mut().set_controls_open(true);
+        h.run();
+        let panel = h.state().regions().controls.expect("the controls are open");
+        let texts: Vec<(String, Rect)> = h
+            .query_all_by_role(egui::accesskit::Role::Label)
+            .map(|n| {
+                let ak = n.accesskit_node();
+                let text = ak.label().or_else(|| ak.value()).unwrap_or_default();
+                (text, n.rect())
+            })
+            .filter(|(_, r)| panel.contains_rect(*r))
+            .collect();
+        assert!(
+            texts.len() > 12,
+            "{w}: {} texts in the controls",
+            texts.len()
+        );
+        for (i, (a, ra)) in texts.iter().enumerate() {
+            for (b, rb) in &texts[i + 1..] {
+                let o = ra.intersect(*rb);
+                assert!(
+                    !(o.width() > 1.0 && o.height() > 1.0),
+                    "{w} px: {a:?} at {ra:?} overlaps {b:?} at {rb:?}"
+                );
+            }
+        }
+    }
 }

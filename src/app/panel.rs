@@ -295,7 +295,21 @@ fn name_label(app: &RideLabApp, ui: &mut Ui, key: Key, meaning: &str) -> egui::R
     } else {
         NAME_W
     };
-    let h = ui.spacing().interact_size.y.max(22.0);
+    // The words laid out first, so that the cell is as tall as they and the name under them
+    // (a three-line label centred in a one-line cell ran into the next row).
+    let words = egui::WidgetText::from(fitted_words(ui, labels::word(key), w)).into_galley(
+        ui,
+        Some(egui::TextWrapMode::Wrap),
+        w,
+        egui::TextStyle::Body,
+    );
+    let name_h = ui.text_style_height(&egui::TextStyle::Small);
+    let h = ui
+        .spacing()
+        .interact_size
+        .y
+        .max(22.0)
+        .max(words.size().y + name_h);
     ui.allocate_ui_with_layout(
         egui::vec2(w, h),
         egui::Layout::left_to_right(egui::Align::Center),
@@ -303,7 +317,7 @@ fn name_label(app: &RideLabApp, ui: &mut Ui, key: Key, meaning: &str) -> egui::R
             ui.set_min_width(w);
             ui.vertical(|ui| {
                 ui.spacing_mut().item_spacing.y = 0.0;
-                ui.add(egui::Label::new(fitted_words(ui, labels::word(key), w)).wrap());
+                ui.add(egui::Label::new(words));
                 ui.label(RichText::new(key.name()).monospace().small().weak())
             })
             .inner
