@@ -167,7 +167,7 @@ fn failed_tuning_cells_are_counted_with_their_reason() {
         "{} failed",
         map.failed_cells
     );
-    let why = map.first_failure.as_deref().unwrap();
+    let why = map.first_failure.as_ref().unwrap().to_string();
     assert!(
         why.starts_with("dt: ") && why.contains("only stable"),
         "{why}"

@@ -322,8 +322,7 @@ impl Filling {
                 map.failed_cells += 1;
                 if index < self.first_failed {
                     self.first_failed = index;
-                    map.first_failure = Some(e.to_string());
-                    map.first_refusal = Some(e);
+                    map.first_failure = Some(e);
                 }
             }
         }
@@ -381,12 +380,18 @@ pub struct TuneMap {
     pub best: Option<Best>,
     /// Cells whose run was refused (left NaN).
     pub failed_cells: usize,
-    /// Why the first refused cell was refused (`field: message`), if one was.
-    pub first_failure: Option<String>,
-    /// The same refusal as a value, for an interface to say in its own language (not in
-    /// the JSON, which has `first_failure`).
-    #[serde(skip)]
-    pub first_refusal: Option<InputError>,
+    /// Why the first refused cell was refused, if one was: a value, for an interface to say
+    /// in its own language; in the JSON its English text (`field: message`).
+    #[serde(serialize_with = "english_text")]
+    pub first_failure: Option<InputError>,
+}
+
+/// A refusal in the JSON: its English text (`field: message`), or `null`.
+fn english_text<S: serde::Serializer>(e: &Option<InputError>, s: S) -> Result<S::Ok, S::Error> {
+    match e {
+        Some(e) => s.collect_str(e),
+        None => s.serialize_none(),
+    }
 }
 
 impl TuneMap {
@@ -429,17 +434,13 @@ impl TuneMap {
             best: None,
             failed_cells: 0,
             first_failure: None,
-            first_refusal: None,
         })
     }
 
     /// Records the refusal of a cell's run: the count, and the first reason.
     pub fn record_failure(&mut self, e: &InputError) {
         self.failed_cells += 1;
-        if self.first_refusal.is_none() {
-            self.first_failure = Some(e.to_string());
-            self.first_refusal = Some(e.clone());
-        }
+        self.first_failure.get_or_insert_with(|| e.clone());
     }
 
     /// Sets `best` to [`TuneMap::best_within`] its travel limit.

@@ -685,13 +685,13 @@ fn central(app: &mut RideLabApp, ui: &mut Ui, mode: Mode) {
     if !app.layout.present {
         // (Presentation mode has them in a menu of its bar.)
         let (label, short) = tab_labels(ui, mode);
-        let mut size = None;
         ui.horizontal_wrapped(|ui| {
             // The tabs form a tab list for screen readers (the page's mirror: role=tablist).
             ui.ctx().accesskit_node_builder(ui.unique_id(), |b| {
                 b.set_role(egui::accesskit::Role::TabList);
                 b.set_label(tr("Views"));
             });
+            let mut size = None;
             if short {
                 // The short tabs on one row of a 390 px phone (or a squeezed centre), set as
                 // close as their language needs (French and Turkish need closer than English).

@@ -110,7 +110,9 @@ fn summary(map: &TuneMap) -> String {
             "{} of {} cells refused (left blank); the first: {}",
             map.failed_cells,
             map.k_seat.len() * map.c_seat.len(),
-            map.first_failure.as_deref().unwrap_or("?")
+            map.first_failure
+                .as_ref()
+                .map_or_else(|| "?".to_owned(), ToString::to_string)
         );
     }
     match map.best {

@@ -169,7 +169,6 @@ fn empty_map(
             best: None,
             failed_cells: 0,
             first_failure: None,
-            first_refusal: None,
         },
     })
 }
@@ -524,10 +523,9 @@ mod tests {
         .unwrap();
         assert_eq!(map.map.failed_cells, 3);
         assert!(
-            map.map
-                .first_failure
-                .as_deref()
-                .is_some_and(|m| m.contains("a worker computing a row of the map failed")),
+            map.map.first_failure.as_ref().is_some_and(|e| e
+                .to_string()
+                .contains("a worker computing a row of the map failed")),
             "{:?}",
             map.map.first_failure
         );

@@ -18,7 +18,7 @@ pub fn refused_cells_line(ui: &mut egui::Ui, map: &TuneMap) {
         return;
     }
     let reason = map
-        .first_refusal
+        .first_failure
         .as_ref()
         .map_or_else(|| "?".to_owned(), crate::app::i18n::error_text);
     ui.colored_label(
