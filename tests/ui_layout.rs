@@ -644,7 +644,7 @@ fn no_two_texts_of_the_controls_overlap_at_any_size() {
     for (w, ht) in [(1280.0, 720.0), (1920.0, 1080.0), (1280.0, 3000.0)] {
         let mut h = harness_at(w, ht, quiet());
         h.run();
-        // (Once the arrangement for the size is known: on a phone, the sheet.)
+        // (Once the arrangement for the size is known.)
         h.state_mut().set_controls_open(true);
         h.run();
         let panel = h.state().regions().controls.expect("the controls are open");
