@@ -407,6 +407,77 @@ fn handle_study_matches_the_report() {
     assert!(app.handle_study(Some(-1.0)).unwrap_err().contains("dt"));
 }
 
+/// `studyAsync`'s parts: the study rebuilt from its text (as a web worker does), run by run,
+/// and put together, is `study(dt)` byte for byte; with a vehicle off the paper's (so the text
+/// must carry it) and tyres that leave the road, at a step and at the automatic step.
+#[test]
+fn the_study_by_parts_is_the_study() {
+    use ridelab::app::study_request::{StudyRequest, workers_option};
+    let mut app = RideLabApp::default();
+    app.handle_set("k_seat", "12345.678").unwrap();
+    app.handle_set("c_tire_rear", "321.5").unwrap();
+    app.handle_set("tyre_contact", "liftoff").unwrap();
+    for dt in [Some(2e-3), Some(0.1 / 37.0), None] {
+        let whole = app.handle_study(dt).unwrap();
+        let request = app.handle_study_request(dt).unwrap();
+        let text = request.to_text();
+        let rebuilt = StudyRequest::from_text(&text).unwrap();
+        assert_eq!(rebuilt.dt.map(f64::to_bits), dt.map(f64::to_bits), "{text}");
+        assert_eq!(rebuilt.settings.vehicle, *app.vehicle(), "{text}");
+        // Backwards, as workers may finish in any order: the order is the index's.
+        let mut runs: Vec<_> = (0..rebuilt.runs())
+            .rev()
+            .map(|i| (i, rebuilt.run_json(i)))
+            .collect();
+        runs.sort_by_key(|(i, _)| *i);
+        let runs: Vec<_> = runs.into_iter().map(|(_, r)| r).collect();
+        assert_eq!(runs.len(), 10);
+        assert_eq!(request.report_json(&runs).unwrap(), whole, "dt {dt:?}");
+        // A refused run is the study's error; a run missing is said, not filled in.
+        let mut refused = runs.clone();
+        refused[3] = Err("dt: the run was refused".to_owned());
+        refused[7] = Err("other".to_owned());
+        assert_eq!(
+            request.report_json(&refused).unwrap_err(),
+            "dt: the run was refused"
+        );
+        assert!(
+            request
+                .report_json(&runs[..9])
+                .unwrap_err()
+                .contains("9 of 10 runs")
+        );
+    }
+    // Refused before any run, as study(dt) refuses.
+    for dt in [-1.0, 2e-6, f64::NAN, 0.5] {
+        assert_eq!(
+            app.handle_study_request(Some(dt)).unwrap_err(),
+            app.handle_study(Some(dt)).unwrap_err()
+        );
+    }
+    assert!(
+        StudyRequest::from_text("settings=k_seat%3D1")
+            .unwrap_err()
+            .to_string()
+            .contains("study")
+    );
+    let bad = StudyRequest::from_text("study=1&settings=&dt=0.001&grid=3").unwrap_err();
+    assert_eq!(bad.field, "grid");
+    let bad = StudyRequest::from_text("study=1&settings=&dt=-3").unwrap_err();
+    assert_eq!(bad.field, "dt");
+    // The options: workers only, 1 to the most.
+    let opt = |n: &str, v: &str| vec![(n.to_owned(), v.to_owned())];
+    assert_eq!(workers_option(&[]).unwrap(), None);
+    assert_eq!(workers_option(&opt("workers", "3")).unwrap(), Some(3));
+    assert_eq!(
+        workers_option(&opt("workers", "0")).unwrap_err().field,
+        "workers"
+    );
+    let e = workers_option(&opt("grid", "8")).unwrap_err();
+    assert_eq!(e.field, "grid");
+    assert!(e.to_string().contains("known: workers"), "{e}");
+}
+
 #[test]
 fn opened_files_are_checked() {
     let mut app = RideLabApp::default();

@@ -2,6 +2,7 @@
 //! [`RideLabApp`], so it is tested natively and behaves exactly like the interface.
 
 use super::RideLabApp;
+use super::study_request::StudyRequest;
 use super::tune_request::{TuneRequest, from_options};
 use crate::analysis::record::{RecordOptions, assess_record};
 use crate::analysis::tune::TuneMap;
@@ -56,6 +57,12 @@ impl RideLabApp {
         let report =
             paper_study_within(vehicle, dt, super::runs::PAGE_BUDGET).map_err(|e| e.to_string())?;
         serde_json::to_string(&report).map_err(|e| format!("study: {e}"))
+    }
+
+    /// `window.ridelab.studyAsync(dt, options)`: the study of [`RideLabApp::handle_study`],
+    /// checked here (the same refusals, before any run) and made by parts elsewhere.
+    pub fn handle_study_request(&self, dt: Option<f64>) -> Result<StudyRequest, String> {
+        StudyRequest::new(&self.settings, dt).map_err(|e| e.to_string())
     }
 }
 

@@ -38,6 +38,7 @@ mod readout;
 mod record;
 mod runs;
 pub mod share;
+pub mod study_request;
 mod tab;
 mod table;
 mod tabs;

@@ -27,8 +27,14 @@ pub fn summarize_within(
     scenario: &Scenario,
     budget: Budget,
 ) -> Result<RunSummary, InputError> {
+    summarize_prepared(&Prepared::new(vehicle, scenario, budget)?)
+}
+
+/// As [`summarize`], the run already prepared (within its own budget).
+pub fn summarize_prepared(prepared: &Prepared) -> Result<RunSummary, InputError> {
     let mut summary = Summary::new();
-    let plan = Prepared::new(vehicle, scenario, budget)?.run(&mut summary)?;
+    let plan = prepared.run(&mut summary)?;
+    let scenario = &prepared.scenario;
     RunSummary::new(scenario.road.name(), scenario.speed_kmh, &plan, &summary)
 }
 
@@ -44,13 +50,14 @@ pub fn simulate(
     Ok((plan, obs.0, summary))
 }
 
-/// The whole study, as `ridelab report --format json` prints it.
+/// The whole study, as `ridelab report --format json` prints it. (`R`, the runs' type, is
+/// [`RunSummary`] but where the runs were made elsewhere, e.g. their JSON from web workers.)
 #[derive(Debug, Clone, Serialize)]
-pub struct Report {
+pub struct Report<R = RunSummary> {
     /// Undamped natural frequencies (Hz), lowest first.
     pub natural_frequencies_hz: Vec<f64>,
     /// One entry per road and speed: paper1 at the five speeds, then paper2.
-    pub runs: Vec<RunSummary>,
+    pub runs: Vec<R>,
     /// The tyre contact and end-stop settings of the runs (beyond the paper).
     pub contact: Contact,
 }
@@ -97,13 +104,17 @@ pub fn run_study_within(
     budget: Budget,
 ) -> Result<Report, InputError> {
     vehicle.validate()?;
-    let modes = Modes::of(&Assembly::new(vehicle));
-    let runs = run_all(vehicle, scenarios, budget)?;
-    Ok(Report {
-        natural_frequencies_hz: modes.frequencies_hz(),
+    Ok(report_of(vehicle, run_all(vehicle, scenarios, budget)?))
+}
+
+/// The report of `runs` made with `vehicle` (already validated): its natural frequencies and
+/// contact settings beside the runs.
+pub fn report_of<R>(vehicle: &Vehicle, runs: Vec<R>) -> Report<R> {
+    Report {
+        natural_frequencies_hz: Modes::of(&Assembly::new(vehicle)).frequencies_hz(),
         runs,
         contact: vehicle.contact,
-    })
+    }
 }
 
 fn run_all(

@@ -10,6 +10,7 @@
 //! | `study(dt)` | JSON string of the paper study computed here (`dt` a number, `"auto"` or omitted = automatic) |
 //! | `notices()` | JSON array of the notices shown on the page |
 //! | `lastRunMs()` | wall time (ms, `performance.now()`) of the last run of the current scenario |
+//! | `studyAsync(dt, options)` | a Promise of the JSON of `study(dt)`, its ten runs on the page's web workers (`workers`, default all; see `study`); rejected with an `Error` as `study(dt)` throws |
 //! | `tuneProgress()` | progress of the seat-tuning map, 0 to 1 |
 //! | `tuneMap(options)` | a Promise of the JSON of `ridelab tune --json` for the page's settings with the same options (`grid`, `metric`, `k_seat_range`, `c_seat_range`, `travel_limit`, `paper_speeds`, `combine`) and `workers` (how many web workers, default all; see `tune_map`); rejected with an `Error` naming the option |
 //! | `layout()` | JSON string of the last frame's arrangement: `{mode, present, touch, tab, embed, reveal, controls, screen, regions: {controls, plots, readout}}`, each region `{x, y, width, height}` in CSS px or `null` when hidden ([`crate::app::RideLabApp::layout_json`]) |
@@ -119,6 +120,26 @@ impl RideLab {
         options: Option<JsValue>,
     ) -> js_sys::Promise {
         super::tune_map::tune_map(&self.shared, &options.unwrap_or(JsValue::UNDEFINED))
+    }
+
+    /// A Promise of the paper's study with the current vehicle: exactly the JSON of
+    /// `study(dt)`, its ten runs made on `workers` web workers (default all; on the page's
+    /// thread where there are none); rejected with an `Error` naming the field or the option,
+    /// as `study(dt)` would throw. Changes nothing on the page.
+    #[wasm_bindgen(js_name = studyAsync, unchecked_return_type = "Promise<string>")]
+    pub fn study_async(
+        &self,
+        #[wasm_bindgen(unchecked_optional_param_type = "number | \"auto\"")] dt: Option<JsValue>,
+        #[wasm_bindgen(unchecked_optional_param_type = "{workers?: number}")] options: Option<
+            JsValue,
+        >,
+    ) -> js_sys::Promise {
+        match dt.map_or(Ok(None), |dt| step(&dt)) {
+            Ok(dt) => {
+                super::study::study_async(&self.shared, dt, &options.unwrap_or(JsValue::UNDEFINED))
+            }
+            Err(e) => js_sys::Promise::reject(&e.into()),
+        }
     }
 
     /// Wall time (ms) of the last run of the current scenario.

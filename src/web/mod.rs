@@ -8,6 +8,7 @@
 //! | `fonts` | the fonts the page ships: subsets of egui's Ubuntu Light and Hack (`assets/fonts/`) |
 //! | `a11y` | accessibility: the DOM mirror of egui's AccessKit tree (`#ridelab_a11y`), the live region (`#ridelab_status`) |
 //! | `pool` | the worker pool: the module compiled once, posted to `navigator.hardwareConcurrency` web workers (`web/ridelab-worker.js`) computing rows of the seat-tuning map |
+//! | `study` | `window.ridelab.studyAsync(dt, options)`: the study of `study(dt)`, its runs on the pool |
 //! | `tune_map` | `window.ridelab.tuneMap(options)`: the map as `ridelab tune --json`, on the pool |
 //! | `locator` | `window.ridelab.widgetRect(text)`, the widget locator of the browser tests: only with the cargo feature `test-locator` |
 //! | `embed` | embedding in an `<iframe>`: `ridelab:ready` / `ridelab:run` / `ridelab:error` posted to the parent page, its `ridelab:set` messages applied as `window.ridelab.set` |
@@ -34,6 +35,7 @@ mod heap;
 mod locator;
 mod platform;
 mod pool;
+mod study;
 mod tune_map;
 
 use std::cell::RefCell;

@@ -1,6 +1,7 @@
 //! The page's worker pool: the app's own wasm module, compiled once, posted to
-//! `navigator.hardwareConcurrency` web workers (`web/ridelab-worker.js`), each computing rows of
-//! a seat-tuning map ([`crate::pipeline::tune::TuneJob::row`]) from a job's text.
+//! `navigator.hardwareConcurrency` web workers (`web/ridelab-worker.js`), each computing pieces
+//! of a job from the job's text: rows of a seat-tuning map ([`crate::pipeline::tune::TuneJob::row`])
+//! or runs of the paper's study ([`StudyRequest::run_json`]).
 //!
 //! No `SharedArrayBuffer`: a worker gets the `WebAssembly.Module` (structured clone, no
 //! cross-origin isolation, so no COOP/COEP headers: any static host, a USB stick, the offline
@@ -9,7 +10,7 @@
 //! pool says why ([`Pool::failure`]) and the callers compute on the page's thread.
 //!
 //! On the worker's side the same module runs [`ridelab_worker_job`] (once per job and worker)
-//! and [`ridelab_worker_row`] (per row); the
+//! and [`ridelab_worker_row`] (per row or run); the
 //! `#[wasm_bindgen(start)]` entry sees no `window` there and starts nothing (`super::start`).
 
 use std::cell::RefCell;
@@ -21,6 +22,7 @@ use wasm_bindgen::prelude::*;
 
 use crate::InputError;
 use crate::app::floor_request;
+use crate::app::study_request::{self, StudyRequest};
 use crate::app::tune_request::{FlatRow, MAX_WORKERS, RowRunner, TuneRequest};
 use crate::pipeline::tune::{TuneJob, TuneRow};
 use crate::seat::tune::FloorTuneJob;
@@ -53,16 +55,26 @@ struct Slot {
     _on_error: Closure<dyn FnMut(web_sys::ErrorEvent)>,
 }
 
-/// A job's rows: waiting, being computed, finished.
+/// What a worker computed: a map's row, or a study's run (its JSON, or why it was refused).
+enum Piece {
+    Row(TuneRow),
+    Run(Result<String, String>),
+}
+
+/// A job's pieces (a map's rows, a study's runs): waiting, being computed, finished.
 #[derive(Default)]
 struct Job {
     text: String,
     max_workers: usize,
     in_flight: usize,
     queue: VecDeque<usize>,
-    done: Vec<(usize, TuneRow)>,
+    done: Vec<(usize, Piece)>,
     /// Resolves the promise a caller awaits ([`Pool::changed`]).
     waker: Option<js_sys::Function>,
+    /// Whether a piece's arrival asks the app for a frame (the tuning view's progress); the
+    /// handle's jobs change nothing on the page, and a frame drawn per piece (software GL on
+    /// a phone) would take the cores the workers compute on.
+    repaint: bool,
 }
 
 #[derive(Default)]
@@ -74,7 +86,8 @@ struct Inner {
     order: Vec<u64>,
     next_id: u64,
     failure: Option<String>,
-    /// Called when a row arrives or the pool fails (asks the app for a frame).
+    /// Called when a piece of a job that asks for frames arrives or the pool fails (asks the
+    /// app for a frame).
     on_change: Option<Rc<dyn Fn()>>,
 }
 
@@ -86,7 +99,7 @@ pub(super) struct Pool {
 
 impl Pool {
     /// A pool of `navigator.hardwareConcurrency` workers (1 to [`MAX_WORKERS`]), none started
-    /// yet; `on_change` is called when a row arrives or the pool fails.
+    /// yet; `on_change` is called when a piece of a job started with `repaint` arrives or the pool fails.
     pub(super) fn new(on_change: Rc<dyn Fn()>) -> Self {
         let cores = web_sys::window()
             .map(|w| w.navigator().hardware_concurrency())
@@ -111,9 +124,16 @@ impl Pool {
         self.inner.borrow().failure.clone()
     }
 
-    /// Starts computing `rows` of the map `text` on at most `workers` workers at once (the
-    /// pool grows to `workers` if it is smaller); returns the job's id.
-    pub(super) fn start(&self, text: &str, rows: &[usize], workers: usize) -> Result<u64, String> {
+    /// Starts computing pieces `rows` of the job `text` on at most `workers` workers at once
+    /// (the pool grows to `workers` if it is smaller), asking the app for a frame as each
+    /// arrives if `repaint`; returns the job's id.
+    pub(super) fn start(
+        &self,
+        text: &str,
+        rows: &[usize],
+        workers: usize,
+        repaint: bool,
+    ) -> Result<u64, String> {
         if let Some(f) = self.failure() {
             return Err(f);
         }
@@ -132,6 +152,7 @@ impl Pool {
                     text: text.to_owned(),
                     max_workers: workers.max(1),
                     queue: rows.iter().copied().collect(),
+                    repaint,
                     ..Job::default()
                 },
             );
@@ -142,8 +163,29 @@ impl Pool {
         Ok(id)
     }
 
-    /// Rows of job `id` finished since the last call.
+    /// Rows of map job `id` finished since the last call.
     pub(super) fn poll(&self, id: u64) -> Vec<(usize, TuneRow)> {
+        self.take(id)
+            .into_iter()
+            .filter_map(|(i, p)| match p {
+                Piece::Row(row) => Some((i, row)),
+                Piece::Run(_) => None,
+            })
+            .collect()
+    }
+
+    /// Runs of study job `id` finished since the last call: each its JSON or its refusal.
+    pub(super) fn poll_runs(&self, id: u64) -> Vec<(usize, Result<String, String>)> {
+        self.take(id)
+            .into_iter()
+            .filter_map(|(i, p)| match p {
+                Piece::Run(run) => Some((i, run)),
+                Piece::Row(_) => None,
+            })
+            .collect()
+    }
+
+    fn take(&self, id: u64) -> Vec<(usize, Piece)> {
         let mut inner = self.inner.borrow_mut();
         inner
             .jobs
@@ -235,7 +277,8 @@ impl Pool {
         })
     }
 
-    /// A worker's message: `{type: "ready"}`, `{type: "row", job, row, cells, errors}`, or
+    /// A worker's message: `{type: "ready"}`, `{type: "row", job, row, cells, errors}` (a map's
+    /// row), `{type: "row", job, row, json}` or `{…, error}` (a study's run), or
     /// `{type: "failed", reason}`.
     fn message(&self, index: usize, data: &JsValue) {
         let kind = get(data, "type").as_string().unwrap_or_default();
@@ -246,37 +289,21 @@ impl Pool {
                 }
             }
             "row" => {
-                let flat = FlatRow {
-                    cells: get(data, "cells")
-                        .dyn_into::<js_sys::Float64Array>()
-                        .map(|a| a.to_vec())
-                        .unwrap_or_default(),
-                    errors: js_sys::Array::from(&get(data, "errors"))
-                        .iter()
-                        .map(|e| {
-                            let e = js_sys::Array::from(&e);
-                            (
-                                e.get(0).as_f64().unwrap_or(0.0) as usize,
-                                e.get(1).as_string().unwrap_or_default(),
-                                e.get(2).as_string().unwrap_or_default(),
-                            )
-                        })
-                        .collect(),
-                };
+                let piece = piece(data);
                 let row = get(data, "row").as_f64().unwrap_or(-1.0) as usize;
-                let waker = {
+                let (waker, repaint) = {
                     let mut inner = self.inner.borrow_mut();
                     let busy = inner.slots.get_mut(index).and_then(|s| s.busy.take());
                     match busy.and_then(|(id, _)| inner.jobs.get_mut(&id)) {
                         Some(job) => {
                             job.in_flight = job.in_flight.saturating_sub(1);
-                            job.done.push((row, flat.row()));
-                            job.waker.take()
+                            job.done.push((row, piece));
+                            (job.waker.take(), job.repaint)
                         }
-                        None => None,
+                        None => (None, false),
                     }
                 };
-                self.notify(waker.into_iter().collect());
+                self.notify(waker.into_iter().collect(), repaint);
             }
             _ => {
                 let reason = get(data, "reason")
@@ -347,16 +374,16 @@ impl Pool {
                 .filter_map(|j| j.waker.take())
                 .collect()
         };
-        self.notify(wakers);
+        self.notify(wakers, true);
     }
 
-    /// Wakes `wakers` and asks the app for a frame, outside the pool's borrow.
-    fn notify(&self, wakers: Vec<js_sys::Function>) {
+    /// Wakes `wakers` and, if `repaint`, asks the app for a frame, outside the pool's borrow.
+    fn notify(&self, wakers: Vec<js_sys::Function>, repaint: bool) {
         for w in wakers {
             let _ = w.call0(&JsValue::NULL);
         }
         let on_change = self.inner.borrow().on_change.clone();
-        if let Some(f) = on_change {
+        if let Some(f) = on_change.filter(|_| repaint) {
             f();
         }
     }
@@ -367,7 +394,7 @@ pub(super) struct Runner(pub(super) Pool);
 
 impl RowRunner for Runner {
     fn start(&mut self, text: &str, rows: &[usize], workers: usize) -> Result<u64, String> {
-        self.0.start(text, rows, workers)
+        self.0.start(text, rows, workers, true)
     }
     fn poll(&mut self, id: u64) -> Vec<(usize, TuneRow)> {
         self.0.poll(id)
@@ -383,6 +410,35 @@ impl RowRunner for Runner {
     }
 }
 
+/// The piece in a worker's `row` message: a study's run (`json` or `error`, a string) or a
+/// map's row (`cells`, `errors`).
+fn piece(data: &JsValue) -> Piece {
+    if let Some(json) = get(data, "json").as_string() {
+        return Piece::Run(Ok(json));
+    }
+    if let Some(error) = get(data, "error").as_string() {
+        return Piece::Run(Err(error));
+    }
+    let flat = FlatRow {
+        cells: get(data, "cells")
+            .dyn_into::<js_sys::Float64Array>()
+            .map(|a| a.to_vec())
+            .unwrap_or_default(),
+        errors: js_sys::Array::from(&get(data, "errors"))
+            .iter()
+            .map(|e| {
+                let e = js_sys::Array::from(&e);
+                (
+                    e.get(0).as_f64().unwrap_or(0.0) as usize,
+                    e.get(1).as_string().unwrap_or_default(),
+                    e.get(2).as_string().unwrap_or_default(),
+                )
+            })
+            .collect(),
+    };
+    Piece::Row(flat.row())
+}
+
 fn set(o: &js_sys::Object, key: &str, value: &JsValue) {
     let _ = js_sys::Reflect::set(o, &JsValue::from_str(key), value);
 }
@@ -393,16 +449,20 @@ fn get(o: &JsValue, key: &str) -> JsValue {
 
 // ---- the worker's side ------------------------------------------------------------------
 
-/// A worker's job: a map on the paper's roads or on a floor.
+/// A worker's job: a map on the paper's roads or on a floor, or the paper's study.
 enum WorkerJob {
     Road(Box<TuneJob>),
     Floor(Box<FloorTuneJob>),
+    Study(Box<StudyRequest>),
 }
 
 impl WorkerJob {
-    /// The job of `text`: a floor map's ([`floor_request::PREFIX`]) or a road map's.
+    /// The job of `text`: a study's ([`study_request::PREFIX`]), a floor map's
+    /// ([`floor_request::PREFIX`]) or a road map's.
     fn of(text: &str) -> Result<Self, InputError> {
-        if text.starts_with(floor_request::PREFIX) {
+        if text.starts_with(study_request::PREFIX) {
+            Ok(WorkerJob::Study(Box::new(StudyRequest::from_text(text)?)))
+        } else if text.starts_with(floor_request::PREFIX) {
             Ok(WorkerJob::Floor(Box::new(
                 floor_request::FloorMapRequest::from_text(text)?.job()?,
             )))
@@ -413,10 +473,11 @@ impl WorkerJob {
         }
     }
 
-    fn row(&self, i: usize) -> TuneRow {
+    fn piece(&self, i: usize) -> Piece {
         match self {
-            WorkerJob::Road(job) => job.row(i),
-            WorkerJob::Floor(job) => job.row(i),
+            WorkerJob::Road(job) => Piece::Row(job.row(i)),
+            WorkerJob::Floor(job) => Piece::Row(job.row(i)),
+            WorkerJob::Study(study) => Piece::Run(study.run_json(i)),
         }
     }
 }
@@ -426,8 +487,9 @@ thread_local! {
     static JOB: RefCell<Option<WorkerJob>> = const { RefCell::new(None) };
 }
 
-/// Makes the map `text` (`TuneRequest::to_text`, or a map on a floor:
-/// `FloorMapRequest::to_text`) the worker's job, built once for all the rows that follow.
+/// Makes `text` the worker's job (a map: `TuneRequest::to_text`, a map on a floor:
+/// `FloorMapRequest::to_text`, or the study: `StudyRequest::to_text`), built once for all the
+/// rows or runs that follow.
 /// Throws an `Error` (`field: message`) if the text is refused.
 #[wasm_bindgen]
 pub fn ridelab_worker_job(text: &str) -> Result<(), JsError> {
@@ -436,8 +498,9 @@ pub fn ridelab_worker_job(text: &str) -> Result<(), JsError> {
     Ok(())
 }
 
-/// Computes row `row` of the worker's job ([`ridelab_worker_job`]) in a web worker:
-/// `{cells: Float64Array [value, travel, …], errors: [[column, field, message], …]}`.
+/// Computes piece `row` of the worker's job ([`ridelab_worker_job`]) in a web worker: a map's
+/// row `{cells: Float64Array [value, travel, …], errors: [[column, field, message], …]}`, or a
+/// study's run `{json}` (its JSON) or `{error}` (`field: message`).
 #[wasm_bindgen]
 pub fn ridelab_worker_row(row: u32) -> Result<JsValue, JsError> {
     JOB.with(|cell| {
@@ -445,20 +508,27 @@ pub fn ridelab_worker_row(row: u32) -> Result<JsValue, JsError> {
         let job = cell
             .as_ref()
             .ok_or_else(|| JsError::new("no job: ridelab_worker_job first"))?;
-        let flat = FlatRow::of(&job.row(row as usize));
         let out = js_sys::Object::new();
-        set(
-            &out,
-            "cells",
-            &js_sys::Float64Array::from(flat.cells.as_slice()).into(),
-        );
-        let errors = js_sys::Array::new();
-        for (j, field, message) in flat.errors {
-            errors.push(
-                &js_sys::Array::of3(&(j as f64).into(), &field.into(), &message.into()).into(),
-            );
+        match job.piece(row as usize) {
+            Piece::Run(Ok(json)) => set(&out, "json", &json.into()),
+            Piece::Run(Err(error)) => set(&out, "error", &error.into()),
+            Piece::Row(r) => {
+                let flat = FlatRow::of(&r);
+                set(
+                    &out,
+                    "cells",
+                    &js_sys::Float64Array::from(flat.cells.as_slice()).into(),
+                );
+                let errors = js_sys::Array::new();
+                for (j, field, message) in flat.errors {
+                    errors.push(
+                        &js_sys::Array::of3(&(j as f64).into(), &field.into(), &message.into())
+                            .into(),
+                    );
+                }
+                set(&out, "errors", &errors.into());
+            }
         }
-        set(&out, "errors", &errors.into());
         Ok(out.into())
     })
 }

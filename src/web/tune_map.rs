@@ -16,13 +16,18 @@ const CELLS_PER_TASK: usize = 4;
 
 /// The options object as (name, value as text) pairs: numbers in Rust's shortest round-trip
 /// text, booleans `true`/`false`, strings as they are, `[min, max]` as `min:max`. `undefined` or
-/// `null`: no options. Refused naming the option.
-fn options(options: &JsValue) -> Result<Vec<(String, String)>, String> {
+/// `null`: no options. Refused naming the option (a non-object naming the call, `call`, with an
+/// `example` of its options).
+pub(super) fn options(
+    options: &JsValue,
+    call: &str,
+    example: &str,
+) -> Result<Vec<(String, String)>, String> {
     if options.is_undefined() || options.is_null() {
         return Ok(Vec::new());
     }
     if !options.is_object() || js_sys::Array::is_array(options) {
-        return Err("tuneMap(options): options must be an object, e.g. {grid: 16}".to_owned());
+        return Err(format!("{call}: options must be an object, e.g. {example}"));
     }
     let mut out = Vec::new();
     for key in js_sys::Object::keys(options.unchecked_ref::<js_sys::Object>()).iter() {
@@ -52,7 +57,7 @@ fn options(options: &JsValue) -> Result<Vec<(String, String)>, String> {
 
 /// The promise behind `tuneMap(options)`.
 pub(super) fn tune_map(shared: &SharedRc, options_js: &JsValue) -> js_sys::Promise {
-    let prepared = options(options_js).and_then(|o| {
+    let prepared = options(options_js, "tuneMap(options)", "{grid: 16}").and_then(|o| {
         let sh = shared.borrow();
         sh.app
             .handle_tune_job(&o)
@@ -64,7 +69,7 @@ pub(super) fn tune_map(shared: &SharedRc, options_js: &JsValue) -> js_sys::Promi
         let workers = workers.unwrap_or_else(|| pool.size());
         let rows: Vec<usize> = (0..job.grid()).collect();
         let started = match request.to_text() {
-            Some(text) => pool.start(&text, &rows, workers),
+            Some(text) => pool.start(&text, &rows, workers, false),
             None => Err("a measured road's profile is not sent to workers".to_owned()),
         };
         match started {
@@ -109,7 +114,7 @@ async fn on_pool(pool: &Pool, id: u64, job: &mut TuneJob) {
 }
 
 /// Yields to the event loop (a `setTimeout(0)` task), so the page draws between cells.
-async fn next_task() {
+pub(super) async fn next_task() {
     let promise = js_sys::Promise::new(&mut |resolve, _reject| {
         if let Some(w) = web_sys::window() {
             let _ = w.set_timeout_with_callback(&resolve);

@@ -171,7 +171,7 @@ try {
   check(
     "the TypeScript declarations (.d.ts) declare class RideLab with the handle's members, no widgetRect",
     /export class RideLab \{/.test(dts) &&
-      ["summary(): string;", "set(name: string, value: number | string): void;", 'study(dt?: number | "auto"): string;', "lastRunMs(): number;", "tuneProgress(): number;", "assessRecord(csvText: string): string;", "recordSummary(): string;", "readonly version: string;"].every((m) => dts.includes(m)) &&
+      ["summary(): string;", "set(name: string, value: number | string): void;", 'study(dt?: number | "auto"): string;', 'studyAsync(dt?: number | "auto", options?: {workers?: number}): Promise<string>;', "lastRunMs(): number;", "tuneProgress(): number;", "assessRecord(csvText: string): string;", "recordSummary(): string;", "readonly version: string;"].every((m) => dts.includes(m)) &&
       noLocator(dts),
     dtsName || "no .d.ts in dist/",
   );

@@ -3,14 +3,16 @@
 // options; workers: 1 against workers: N (the same JSON text, bit for bit); bad options rejected with an Error naming
 // the option; the page keeps drawing while the workers compute; the tuning view on the workers, cancel and resume;
 // without web workers (window.Worker removed) the same JSON on the page's thread and a notice in the view; the service
-// worker precaches the worker script. Figures (not assertions): the 32 x 32 map (paper1, 60 km/h) on 1 and 2 workers.
+// worker precaches the worker script; `studyAsync(dt, options)` (the paper's study, its runs on the workers) gives the
+// text of `study(dt)`, on the workers and without them. Figures (not assertions): the 32 x 32 map (paper1, 60 km/h) on
+// 1 and 2 workers; study(1e-4) on the page's thread, on 1 and 2 workers, and the plain-JS peer.
 //
 // Run: `node tests/browser/tune.mjs` with an existing dist-test/ (run.mjs runs it as a child process and counts its
 // checks). Env: RIDELAB_DIST (default dist-test), RIDELAB_TUNE_PORT (default: a free port), CHROMIUM (default
 // /usr/bin/chromium). Prints one `ok  `/`FAIL` line per check and `figure: ...` lines.
 import { execFileSync, spawn } from "node:child_process";
 import { createServer } from "node:net";
-import { existsSync, mkdtempSync, rmSync } from "node:fs";
+import { existsSync, mkdtempSync, readFileSync, rmSync } from "node:fs";
 import { loadavg, tmpdir } from "node:os";
 import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
@@ -164,6 +166,60 @@ try {
     check(`tuneMap(${JSON.stringify(opts)}) is rejected with an Error naming ${name}`, r.threw && r.isError && r.message.startsWith(`${name}: `), r.message || "resolved");
   }
 
+  // 3b. studyAsync(dt, options): the paper's study with its ten runs on the workers, the text of study(dt); timed
+  // against study(dt) on the page's thread and the plain-JS peer (tests/browser/peer.js).
+  await page.addScriptTag({ content: readFileSync(join(here, "peer.js"), "utf8") });
+  const studies = await page.evaluate(async () => {
+    const r = window.ridelab;
+    // Refused (0.01 s steps over a bump) and left uncaught on purpose: the page must not take it for its own failure.
+    const isPromise = r.studyAsync(0.01, { workers: 1 }) instanceof Promise;
+    const sync = r.study(1e-4);
+    const out = { isPromise, same: [], ms: { sync: [], w1: [], w2: [], js: [] } };
+    for (let i = 0; i < 3; i++) {
+      let t = performance.now();
+      r.study(1e-4);
+      out.ms.sync.push(performance.now() - t);
+      t = performance.now();
+      out.same.push((await r.studyAsync(1e-4, { workers: 1 })) === sync);
+      out.ms.w1.push(performance.now() - t);
+      t = performance.now();
+      out.same.push((await r.studyAsync(1e-4)) === sync);
+      out.ms.w2.push(performance.now() - t);
+      t = performance.now();
+      window.ridelabPeer.paperStudy(1e-4);
+      out.ms.js.push(performance.now() - t);
+    }
+    out.same.push((await r.studyAsync("auto", { workers: 2 })) === r.study("auto"));
+    r.set("k_seat", 12345.5);
+    r.set("tyre_contact", "liftoff");
+    out.same.push((await r.studyAsync(2e-3)) === r.study(2e-3));
+    r.set("k_seat", 8000);
+    r.set("tyre_contact", "linear");
+    return out;
+  });
+  check("studyAsync returns a Promise", studies.isPromise);
+  await page.waitForTimeout(100);
+  const uncaught = pageErrors.filter((e) => e.includes("steps over the road's narrowest bump"));
+  pageErrors.splice(0, pageErrors.length, ...pageErrors.filter((e) => !uncaught.includes(e)));
+  const errorBox = await page.evaluate(() => document.getElementById("ridelab_error").hidden);
+  check("a refusal the caller leaves uncaught is the caller's: the error box stays hidden (it is on the console)", errorBox && uncaught.length >= 1, `${uncaught.length} uncaught, box ${errorBox ? "hidden" : "shown"}`);
+  check("studyAsync(dt) on 1 and all workers gives the text of study(dt) (1e-4, auto, and a changed vehicle with lift-off)", studies.same.length === 8 && studies.same.every(Boolean), JSON.stringify(studies.same));
+  const bestStudy = Object.fromEntries(Object.entries(studies.ms).map(([k, v]) => [k, Math.min(...v)]));
+  figure("study(1e-4) on the page's thread vs studyAsync(1e-4) on 1 and 2 workers vs the JS peer, best of 3 (ms)", { study: +bestStudy.sync.toFixed(1), studyAsync_1: +bestStudy.w1.toFixed(1), studyAsync_2: +bestStudy.w2.toFixed(1), js_peer: +bestStudy.js.toFixed(1), js_over_studyAsync_2: +(bestStudy.js / bestStudy.w2).toFixed(2), js_over_study: +(bestStudy.js / bestStudy.sync).toFixed(2) });
+  for (const [args, name] of [[[-1], "dt"], [["soon"], "dt"], [[2e-6], "dt"], [[1e-3, { workers: 0 }], "workers"], [[1e-3, { grid: 4 }], "grid"], [[1e-3, [2]], "studyAsync(dt, options)"]]) {
+    const r = await page.evaluate(async (a) => {
+      try {
+        await window.ridelab.studyAsync(...a);
+        return { threw: false };
+      } catch (e) {
+        return { threw: true, isError: e instanceof Error, message: e.message };
+      }
+    }, args);
+    check(`studyAsync(${args.map((a) => JSON.stringify(a)).join(", ")}) is rejected with an Error naming ${name}`, r.threw && r.isError && r.message.startsWith(`${name}: `), r.message || "resolved");
+  }
+
+  check("no warning from the pool after studyAsync (its runs were made on the workers)", warnings.length === 0, warnings.join(" | "));
+
   // 4. the tuning view on the workers: progress, cancel, resume, complete (20 s runs at dt = 1e-4 s: seconds of work).
   await page.evaluate(() => {
     window.ridelab.set("dt", 1e-4);
@@ -199,6 +255,8 @@ try {
   });
   const loneMap = await timedMap(lone, { grid: 6, metric: "aw", k_seat_range: [3000, 30000], c_seat_range: "200:3000", travel_limit: 0.03, paper_speeds: true, combine: "mean" });
   check("without web workers tuneMap gives the same JSON text on the page's thread", loneMap.json === small.json, `${loneMap.json.length} characters`);
+  const loneStudy = await lone.evaluate(async () => (await window.ridelab.studyAsync(2e-3)) === window.ridelab.study(2e-3));
+  check("… and studyAsync the text of study(dt) on the page's thread", loneStudy);
   await clickText(lone, "Tuning map").catch(() => clickText(lone, "Tuning"));
   await lone.waitForFunction(() => window.ridelab.tuneProgress() >= 1, null, { timeout: 180000, polling: 100 }).catch(() => {});
   const notice = await lone.evaluate(() => window.ridelab.widgetRect("The map is computed on the page's thread"));
