@@ -465,6 +465,11 @@ fn the_study_by_parts_is_the_study() {
     assert_eq!(bad.field, "grid");
     let bad = StudyRequest::from_text("study=1&settings=&dt=-3").unwrap_err();
     assert_eq!(bad.field, "dt");
+    // A worker prepares a run when it makes it: a step too small for the page's budget is then
+    // that run's refusal, the one study(dt) gives.
+    let small = StudyRequest::from_text("study=1&settings=&dt=2e-6").unwrap();
+    let whole = RideLabApp::default().handle_study(Some(2e-6)).unwrap_err();
+    assert_eq!(small.run_json(0).unwrap_err(), whole);
     // The options: workers only, 1 to the most.
     let opt = |n: &str, v: &str| vec![(n.to_owned(), v.to_owned())];
     assert_eq!(workers_option(&[]).unwrap(), None);

@@ -17,8 +17,8 @@ use super::tune_request::{MAX_WORKERS, parse_workers};
 use crate::error::{InputError, parse_number};
 use crate::msg;
 use crate::pipeline::prepared::Prepared;
-use crate::pipeline::scenario::check_dt;
-use crate::pipeline::study::{paper_scenarios, report_of, summarize_prepared};
+use crate::pipeline::scenario::{Scenario, check_dt};
+use crate::pipeline::study::{paper_scenarios, report_of, summarize_prepared, summarize_within};
 use crate::settings::{Settings, query};
 
 /// The start of every study's text (a map's starts with `settings=` or `floor=1&`).
@@ -27,15 +27,18 @@ pub const PREFIX: &str = "study=1&";
 /// The option names of `studyAsync(dt, options)`.
 pub const OPTIONS: [&str; 1] = ["workers"];
 
-/// The paper's study of a vehicle at a step, checked, its runs prepared: they can be made
-/// anywhere, in any order.
+/// The paper's study of a vehicle at a step, checked: its runs can be made anywhere, in any
+/// order.
 #[derive(Debug, Clone)]
 pub struct StudyRequest {
     /// The page's settings; the study uses their vehicle (parameters and contact settings).
     pub settings: Settings,
     /// The step (s), or `None` for each run's automatic step.
     pub dt: Option<f64>,
-    /// The runs, prepared within the page's budget, in the report's order.
+    /// The runs' scenarios, in the report's order.
+    scenarios: Vec<Scenario>,
+    /// The runs prepared within the page's budget ([`StudyRequest::new`]), or none (rebuilt
+    /// from text in a worker, which prepares only the runs it is given).
     prepared: Vec<Prepared>,
 }
 
@@ -44,34 +47,46 @@ impl StudyRequest {
     /// first, then the vehicle as a whole, then each run prepared in turn within the page's
     /// budget (so that a step too small for it is refused here, before any run is made).
     pub fn new(settings: &Settings, dt: Option<f64>) -> Result<Self, InputError> {
+        let mut study = Self::unprepared(settings, dt)?;
+        study.prepared = study
+            .scenarios
+            .iter()
+            .map(|scenario| Prepared::new(&settings.vehicle, scenario, PAGE_BUDGET))
+            .collect::<Result<_, _>>()?;
+        Ok(study)
+    }
+
+    /// As [`StudyRequest::new`], the runs prepared only when made.
+    fn unprepared(settings: &Settings, dt: Option<f64>) -> Result<Self, InputError> {
         if let Some(dt) = dt {
             check_dt(dt)?;
         }
         settings.vehicle.validate()?;
-        let prepared = paper_scenarios(dt)
-            .iter()
-            .map(|scenario| Prepared::new(&settings.vehicle, scenario, PAGE_BUDGET))
-            .collect::<Result<_, _>>()?;
         Ok(Self {
             settings: settings.clone(),
             dt,
-            prepared,
+            scenarios: paper_scenarios(dt),
+            prepared: Vec::new(),
         })
     }
 
     /// How many runs the study has.
     pub fn runs(&self) -> usize {
-        self.prepared.len()
+        self.scenarios.len()
     }
 
     /// Run `i` (of [`StudyRequest::runs`]) as JSON: one entry of the report's `runs`, within
     /// the page's budget. The error is the engine's `field: message`, as `study(dt)` gives it.
     pub fn run_json(&self, i: usize) -> Result<String, String> {
-        let prepared = self
-            .prepared
+        let scenario = self
+            .scenarios
             .get(i)
             .ok_or_else(|| format!("study: there is no run {i}"))?;
-        let run = summarize_prepared(prepared).map_err(|e| e.to_string())?;
+        let run = match self.prepared.get(i) {
+            Some(prepared) => summarize_prepared(prepared),
+            None => summarize_within(&self.settings.vehicle, scenario, PAGE_BUDGET),
+        }
+        .map_err(|e| e.to_string())?;
         serde_json::to_string(&run).map_err(|e| format!("study: {e}"))
     }
 
@@ -105,7 +120,8 @@ impl StudyRequest {
         )
     }
 
-    /// The request of [`StudyRequest::to_text`], checked again.
+    /// The request of [`StudyRequest::to_text`], checked again (the step and the vehicle; each
+    /// run within the budget when it is made).
     pub fn from_text(text: &str) -> Result<Self, InputError> {
         let rest = text
             .strip_prefix(PREFIX)
@@ -133,7 +149,7 @@ impl StudyRequest {
                 }
             }
         }
-        Self::new(&settings, dt)
+        Self::unprepared(&settings, dt)
     }
 }
 
