@@ -285,20 +285,29 @@ impl<const N: usize> Newmark<N> {
         let mut a1 = g1.data.0[0];
         let mut base = [0.0; N];
         if FUSED {
-            // Eight partial sums: column j of pk goes to sum 2j mod 8, of pc to 2j + 1 mod 8.
-            let mut sums = [[0.0; N]; 8];
-            sums[0] = a1;
-            for j in 0..N {
-                let (kj, cj) = ((2 * j) % 8, (2 * j + 1) % 8);
+            // Four partial sums (pk's even and odd columns, pc's even and odd), two columns at
+            // a time so that every sum's index is fixed: a sum picked by a computed index is
+            // kept in memory, not in a register (the run's step took twice as long).
+            let mut sums = [a1, [0.0; N], [0.0; N], [0.0; N]];
+            let mut j = 0;
+            while j + 2 <= N {
                 for i in 0..N {
-                    sums[kj][i] = pk[j][i].mul_add(dp[j], sums[kj][i]);
-                    sums[cj][i] = pc[j][i].mul_add(vp[j], sums[cj][i]);
+                    sums[0][i] = pk[j][i].mul_add(dp[j], sums[0][i]);
+                    sums[1][i] = pc[j][i].mul_add(vp[j], sums[1][i]);
+                    sums[2][i] = pk[j + 1][i].mul_add(dp[j + 1], sums[2][i]);
+                    sums[3][i] = pc[j + 1][i].mul_add(vp[j + 1], sums[3][i]);
+                }
+                j += 2;
+            }
+            if j < N {
+                for i in 0..N {
+                    sums[0][i] = pk[j][i].mul_add(dp[j], sums[0][i]);
+                    sums[1][i] = pc[j][i].mul_add(vp[j], sums[1][i]);
                 }
             }
             for i in 0..N {
                 let s = &sums;
-                a1[i] = ((s[0][i] + s[1][i]) + (s[2][i] + s[3][i]))
-                    + ((s[4][i] + s[5][i]) + (s[6][i] + s[7][i]));
+                a1[i] = (s[0][i] + s[2][i]) + (s[1][i] + s[3][i]);
             }
         } else {
             // One sum per row, as in [`Newmark::kernel`]. (Without fused multiply-adds the
