@@ -433,6 +433,25 @@ fn the_study_by_parts_is_the_study() {
         let runs: Vec<_> = runs.into_iter().map(|(_, r)| r).collect();
         assert_eq!(runs.len(), 10);
         assert_eq!(request.report_json(&runs).unwrap(), whole, "dt {dt:?}");
+        // Handed out longest first: every run once, in order of their steps.
+        let order = request.longest_first();
+        let mut sorted = order.clone();
+        sorted.sort_unstable();
+        assert_eq!(sorted, (0..10).collect::<Vec<_>>());
+        let steps: Vec<u64> = ridelab::pipeline::study::paper_scenarios(dt)
+            .iter()
+            .map(|s| {
+                ridelab::pipeline::prepared::Prepared::new(app.vehicle(), s, UI_MAX_STEPS)
+                    .unwrap()
+                    .plan
+                    .steps
+            })
+            .collect();
+        assert!(
+            order.windows(2).all(|w| steps[w[0]] >= steps[w[1]]),
+            "{order:?} {steps:?}"
+        );
+        assert!(steps[order[0]] > steps[order[9]], "{steps:?}");
         // A refused run is the study's error; a run missing is said, not filled in.
         let mut refused = runs.clone();
         refused[3] = Err("dt: the run was refused".to_owned());

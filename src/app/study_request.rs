@@ -75,6 +75,19 @@ impl StudyRequest {
         self.scenarios.len()
     }
 
+    /// The runs' indices, the longest (most steps) first: the order to hand them to workers
+    /// in, so that the last to finish is a short one. In index order if not prepared here.
+    pub fn longest_first(&self) -> Vec<usize> {
+        // (Ten runs: inserted in place; a library sort added 7 kB to the bundle.)
+        let steps = |i: usize| self.prepared.get(i).map_or(0, |p| p.plan.steps);
+        let mut order: Vec<usize> = Vec::with_capacity(self.runs());
+        for i in 0..self.runs() {
+            let at = order.iter().position(|&j| steps(j) < steps(i));
+            order.insert(at.unwrap_or(order.len()), i);
+        }
+        order
+    }
+
     /// Run `i` (of [`StudyRequest::runs`]) as JSON: one entry of the report's `runs`, within
     /// the page's budget. The error is the engine's `field: message`, as `study(dt)` gives it.
     pub fn run_json(&self, i: usize) -> Result<String, String> {

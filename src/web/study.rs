@@ -30,8 +30,7 @@ pub(super) fn study_async(
         let (request, workers, pool) = prepared.map_err(|e| JsValue::from(JsError::new(&e)))?;
         let mut runs: Vec<Option<Result<String, String>>> = vec![None; request.runs()];
         let workers = workers.unwrap_or_else(|| pool.size());
-        let all: Vec<usize> = (0..runs.len()).collect();
-        match pool.start(&request.to_text(), &all, workers, false) {
+        match pool.start(&request.to_text(), &request.longest_first(), workers, false) {
             Ok(id) => {
                 on_pool(&pool, id, &mut runs).await;
                 pool.cancel(id);
