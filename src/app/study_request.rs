@@ -144,14 +144,7 @@ impl StudyRequest {
         for part in rest.split('&') {
             let (name, value) = part.split_once('=').unwrap_or((part, ""));
             match name {
-                "settings" => {
-                    let text = query::decode(value).map_err(|e| InputError::new(name, e))?;
-                    let (entries, errors) = query::parse(&text);
-                    if let Some(e) = errors.into_iter().next() {
-                        return Err(e);
-                    }
-                    settings.set_many(&entries)?;
-                }
+                "settings" => settings.set_encoded(name, value)?,
                 "dt" if value == "auto" => dt = None,
                 "dt" => dt = Some(parse_number(name, value)?),
                 _ => {

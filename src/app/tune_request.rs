@@ -159,12 +159,7 @@ impl TuneRequest {
         for part in text.split('&') {
             let (name, value) = part.split_once('=').unwrap_or((part, ""));
             if name == "settings" {
-                let settings = query::decode(value).map_err(|e| InputError::new(name, e))?;
-                let (entries, errors) = query::parse(&settings);
-                if let Some(e) = errors.into_iter().next() {
-                    return Err(e);
-                }
-                request.settings.set_many(&entries)?;
+                request.settings.set_encoded(name, value)?;
             } else {
                 request.set_option(name, value)?;
             }

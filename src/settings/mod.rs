@@ -241,6 +241,18 @@ impl Settings {
         self.set(key, key.value(text)?)
     }
 
+    /// Applies the settings string `encoded` (`query::encode` of [`Settings::to_query`], the
+    /// text a web worker rebuilds a job from) as one batch ([`Settings::set_many`]); refused
+    /// naming `field` if it does not decode, else the first refused entry.
+    pub fn set_encoded(&mut self, field: &str, encoded: &str) -> Result<(), InputError> {
+        let text = query::decode(encoded).map_err(|e| InputError::new(field, e))?;
+        let (entries, errors) = query::parse(&text);
+        if let Some(e) = errors.into_iter().next() {
+            return Err(e);
+        }
+        self.set_many(&entries)
+    }
+
     /// Applies a batch at once — `road` entries first (a new road starts from its defaults),
     /// then the others in order — and validates once, so entries that constrain each other
     /// (moving both axles and the seat) need no particular order. All or nothing: on error

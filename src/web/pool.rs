@@ -165,33 +165,32 @@ impl Pool {
 
     /// Rows of map job `id` finished since the last call.
     pub(super) fn poll(&self, id: u64) -> Vec<(usize, TuneRow)> {
-        self.take(id)
-            .into_iter()
-            .filter_map(|(i, p)| match p {
-                Piece::Row(row) => Some((i, row)),
-                Piece::Run(_) => None,
-            })
-            .collect()
+        self.take(id, |p| match p {
+            Piece::Row(row) => Some(row),
+            Piece::Run(_) => None,
+        })
     }
 
     /// Runs of study job `id` finished since the last call: each its JSON or its refusal.
     pub(super) fn poll_runs(&self, id: u64) -> Vec<(usize, Result<String, String>)> {
-        self.take(id)
-            .into_iter()
-            .filter_map(|(i, p)| match p {
-                Piece::Run(run) => Some((i, run)),
-                Piece::Row(_) => None,
-            })
-            .collect()
+        self.take(id, |p| match p {
+            Piece::Run(run) => Some(run),
+            Piece::Row(_) => None,
+        })
     }
 
-    fn take(&self, id: u64) -> Vec<(usize, Piece)> {
-        let mut inner = self.inner.borrow_mut();
-        inner
+    /// The pieces of job `id` finished since the last call, those of the kind `keep` takes.
+    fn take<T>(&self, id: u64, keep: impl Fn(Piece) -> Option<T>) -> Vec<(usize, T)> {
+        let done = self
+            .inner
+            .borrow_mut()
             .jobs
             .get_mut(&id)
             .map(|j| std::mem::take(&mut j.done))
-            .unwrap_or_default()
+            .unwrap_or_default();
+        done.into_iter()
+            .filter_map(|(i, p)| keep(p).map(|t| (i, t)))
+            .collect()
     }
 
     /// Hands out no more rows of job `id`, and forgets it once its rows in flight are back.

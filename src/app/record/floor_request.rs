@@ -183,14 +183,7 @@ impl FloorMapRequest {
         for part in head.split('&') {
             let (k, v) = part.split_once('=').unwrap_or((part, ""));
             match k {
-                "settings" => {
-                    let q = query::decode(v).map_err(|e| InputError::new(k, e))?;
-                    let (entries, errors) = query::parse(&q);
-                    if let Some(e) = errors.into_iter().next() {
-                        return Err(e);
-                    }
-                    r.settings.set_many(&entries)?;
-                }
+                "settings" => r.settings.set_encoded(k, v)?,
                 "metric" => r.metric = FloorMetric::from_name(v)?,
                 "domain" => {
                     r.domain = match v {
