@@ -5,7 +5,7 @@
 //!
 //! | option | value | default |
 //! |--------|-------|---------|
-//! | `workers` | how many web workers compute runs, 1–[`MAX_WORKERS`] | all (`navigator.hardwareConcurrency`) |
+//! | `workers` | how many web workers compute runs, 1–[`MAX_WORKERS`](super::tune_request::MAX_WORKERS) | all (`navigator.hardwareConcurrency`) |
 //!
 //! Every number crosses as Rust's shortest round-trip text, so a run made from the text is bit
 //! for bit the run made from the request.
@@ -13,7 +13,7 @@
 use serde_json::value::RawValue;
 
 use super::runs::PAGE_BUDGET;
-use super::tune_request::{MAX_WORKERS, parse_workers};
+use super::tune_request::parse_workers;
 use crate::error::{InputError, parse_number};
 use crate::msg;
 use crate::pipeline::prepared::Prepared;
@@ -176,6 +176,5 @@ pub fn workers_option(options: &[(String, String)]) -> Result<Option<usize>, Inp
             ));
         }
     }
-    debug_assert!(workers.is_none_or(|w| w <= MAX_WORKERS));
     Ok(workers)
 }

@@ -19,6 +19,7 @@ use std::rc::Rc;
 
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
+use wasm_bindgen_futures::JsFuture;
 
 use crate::InputError;
 use crate::app::floor_request;
@@ -99,7 +100,8 @@ pub(super) struct Pool {
 
 impl Pool {
     /// A pool of `navigator.hardwareConcurrency` workers (1 to [`MAX_WORKERS`]), none started
-    /// yet; `on_change` is called when a piece of a job started with `repaint` arrives or the pool fails.
+    /// yet; `on_change` is called when a piece of a job started with `repaint` arrives or the
+    /// pool fails.
     pub(super) fn new(on_change: Rc<dyn Fn()>) -> Self {
         let cores = web_sys::window()
             .map(|w| w.navigator().hardware_concurrency())
@@ -191,6 +193,21 @@ impl Pool {
         done.into_iter()
             .filter_map(|(i, p)| keep(p).map(|t| (i, t)))
             .collect()
+    }
+
+    /// Waits on job `id` until `collect` (which polls the pool) says the job is complete, or
+    /// the pool fails: then a warning on the console says that `what` finishes on the page's
+    /// thread.
+    pub(super) async fn follow(&self, id: u64, what: &str, mut collect: impl FnMut(&Pool) -> bool) {
+        while !collect(self) {
+            if let Some(reason) = self.failure() {
+                web_sys::console::warn_1(
+                    &format!("RideLab: {what} finishes on the page's thread: {reason}").into(),
+                );
+                return;
+            }
+            let _ = JsFuture::from(self.changed(id)).await;
+        }
     }
 
     /// Hands out no more rows of job `id`, and forgets it once its rows in flight are back.

@@ -4,10 +4,8 @@
 //! available (a warning on the console says why).
 
 use wasm_bindgen::prelude::*;
-use wasm_bindgen_futures::JsFuture;
 
 use super::SharedRc;
-use super::pool::Pool;
 use super::tune_map::{next_task, options};
 use crate::app::study_request::workers_option;
 
@@ -32,7 +30,15 @@ pub(super) fn study_async(
         let workers = workers.unwrap_or_else(|| pool.size());
         match pool.start(&request.to_text(), &request.longest_first(), workers, false) {
             Ok(id) => {
-                on_pool(&pool, id, &mut runs).await;
+                pool.follow(id, "studyAsync", |pool| {
+                    for (i, run) in pool.poll_runs(id) {
+                        if let Some(slot) = runs.get_mut(i) {
+                            *slot = Some(run);
+                        }
+                    }
+                    runs.iter().all(Option::is_some)
+                })
+                .await;
                 pool.cancel(id);
             }
             Err(reason) => web_sys::console::warn_1(
@@ -52,25 +58,4 @@ pub(super) fn study_async(
             .map(JsValue::from)
             .map_err(|e| JsError::new(&e).into())
     })
-}
-
-/// Collects the runs of pool job `id` into `runs` until all are in or the pool fails.
-async fn on_pool(pool: &Pool, id: u64, runs: &mut [Option<Result<String, String>>]) {
-    loop {
-        for (i, run) in pool.poll_runs(id) {
-            if let Some(slot) = runs.get_mut(i) {
-                *slot = Some(run);
-            }
-        }
-        if runs.iter().all(Option::is_some) {
-            return;
-        }
-        if let Some(reason) = pool.failure() {
-            web_sys::console::warn_1(
-                &format!("RideLab: studyAsync finishes on the page's thread: {reason}").into(),
-            );
-            return;
-        }
-        let _ = JsFuture::from(pool.changed(id)).await;
-    }
 }

@@ -7,9 +7,7 @@ use wasm_bindgen::prelude::*;
 use wasm_bindgen_futures::JsFuture;
 
 use super::SharedRc;
-use super::pool::Pool;
 use crate::app::RideLabApp;
-use crate::pipeline::tune::TuneJob;
 
 /// Cells computed on the page's thread between two yields to the event loop.
 const CELLS_PER_TASK: usize = 4;
@@ -74,7 +72,13 @@ pub(super) fn tune_map(shared: &SharedRc, options_js: &JsValue) -> js_sys::Promi
         };
         match started {
             Ok(id) => {
-                on_pool(&pool, id, &mut job).await;
+                pool.follow(id, "tuneMap", |pool| {
+                    for (i, row) in pool.poll(id) {
+                        let _ = job.put_row(i, row);
+                    }
+                    job.is_done()
+                })
+                .await;
                 pool.cancel(id);
             }
             Err(reason) => web_sys::console::warn_1(
@@ -92,25 +96,6 @@ pub(super) fn tune_map(shared: &SharedRc, options_js: &JsValue) -> js_sys::Promi
             .map(JsValue::from)
             .map_err(|e| JsError::new(&e).into())
     })
-}
-
-/// Collects the rows of pool job `id` into `job` until it is complete or the pool fails.
-async fn on_pool(pool: &Pool, id: u64, job: &mut TuneJob) {
-    loop {
-        for (i, row) in pool.poll(id) {
-            let _ = job.put_row(i, row);
-        }
-        if job.is_done() {
-            return;
-        }
-        if let Some(reason) = pool.failure() {
-            web_sys::console::warn_1(
-                &format!("RideLab: tuneMap finishes on the page's thread: {reason}").into(),
-            );
-            return;
-        }
-        let _ = JsFuture::from(pool.changed(id)).await;
-    }
 }
 
 /// Yields to the event loop (a `setTimeout(0)` task), so the page draws between cells.
